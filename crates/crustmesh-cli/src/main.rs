@@ -1,0 +1,188 @@
+//! `crustmesh`, the native command line: Triangle-style files in and out.
+//!
+//! ```text
+//! crustmesh triangulate FILE.node      writes FILE.1.node and FILE.1.ele (Triangle's formats)
+//! crustmesh triangulate POINTS.txt     the same from plain `x y` lines
+//! ```
+//! Errors name the file, the line and what was expected; output files are written atomically
+//! (a temporary file renamed into place), so a failed run never leaves half a file behind.
+
+mod output;
+
+use crustmesh::formats::triangle::{read_ele, read_node, read_xy, write_ele, write_node, NodeFile};
+use crustmesh::{Error, Orientation};
+use output::{output_base, write_atomically};
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+const USAGE: &str = "\
+crustmesh: Delaunay triangulation, reconstruction and meshing
+
+usage:
+  crustmesh triangulate FILE [--json OUT.json] [--quiet]
+      FILE is Triangle's .node format, or plain `x y` lines (any other extension).
+      Writes FILE.1.node and FILE.1.ele next to FILE, as Triangle does (counter-clockwise, y up).
+      --json OUT.json  also writes {\"triangles\", \"halfedges\", \"hull\"} in Delaunator's order,
+                       exactly the arrays the npm package returns for the same points.
+      --quiet          prints nothing on success.
+  crustmesh check FILE.node FILE.ele
+      Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and
+      checks it exactly: halfedge symmetry, orientation, a convex hull, the empty-circumcircle
+      property on every interior edge, every distinct point used. Prints the first violation.
+  crustmesh --help | --version
+";
+
+/// What went wrong, and the exit code it deserves.
+enum Failure {
+    Usage(String),
+    Input(String),
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(message)) => {
+            eprintln!("crustmesh: {message}\n\n{USAGE}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Input(message)) => {
+            eprintln!("crustmesh: error: {message}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), Failure> {
+    match args.first().map(String::as_str) {
+        None => Err(Failure::Usage("no command given".into())),
+        Some("--help" | "-h" | "help") => {
+            print!("{USAGE}");
+            Ok(())
+        }
+        Some("--version" | "-V") => {
+            println!("crustmesh {}", env!("CARGO_PKG_VERSION"));
+            Ok(())
+        }
+        Some("triangulate") => triangulate(&args[1..]),
+        Some("check") => check(&args[1..]),
+        Some(other) => Err(Failure::Usage(format!("unknown command {other:?}"))),
+    }
+}
+
+struct TriangulateArgs {
+    input: PathBuf,
+    json: Option<PathBuf>,
+    quiet: bool,
+}
+
+fn parse_triangulate_args(args: &[String]) -> Result<TriangulateArgs, Failure> {
+    let mut input = None;
+    let mut json = None;
+    let mut quiet = false;
+    let mut it = args.iter();
+    while let Some(arg) = it.next() {
+        match arg.as_str() {
+            "--json" => {
+                let path = it.next().ok_or_else(|| Failure::Usage("--json needs a file name".into()))?;
+                json = Some(PathBuf::from(path));
+            }
+            "--quiet" | "-Q" => quiet = true,
+            flag if flag.starts_with('-') && flag.len() > 1 => {
+                return Err(Failure::Usage(format!("unknown option {flag:?}")))
+            }
+            file => {
+                if input.replace(PathBuf::from(file)).is_some() {
+                    return Err(Failure::Usage("triangulate takes one input file".into()));
+                }
+            }
+        }
+    }
+    let input = input.ok_or_else(|| Failure::Usage("triangulate needs an input file".into()))?;
+    Ok(TriangulateArgs { input, json, quiet })
+}
+
+/// Reads a point file: Triangle's `.node` by extension, plain `x y` lines otherwise.
+fn read_points(path: &Path) -> Result<NodeFile, Failure> {
+    let text = std::fs::read(path).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))?;
+    let text = String::from_utf8(text)
+        .map_err(|e| Failure::Input(format!("{}: not a text file (invalid UTF-8 at byte {})", path.display(), e.utf8_error().valid_up_to())))?;
+    let in_file = |e: Error| Failure::Input(format!("{}: {e}", path.display()));
+    if path.extension().is_some_and(|e| e == "node") {
+        read_node(&text).map_err(in_file)
+    } else {
+        let coords = read_xy(&text).map_err(in_file)?;
+        Ok(NodeFile { coords, first_index: 0, ..Default::default() })
+    }
+}
+
+fn triangulate(args: &[String]) -> Result<(), Failure> {
+    let args = parse_triangulate_args(args)?;
+    let mut file = read_points(&args.input)?;
+    let in_file = |e: Error| Failure::Input(format!("{}: {e}", args.input.display()));
+    let t = crustmesh::triangulate(&file.coords).map_err(in_file)?;
+
+    // Boundary markers as Triangle writes them: hull vertices without a marker get 1.
+    let mut markers = file.markers.take().unwrap_or_else(|| vec![0; file.len()]);
+    if !t.is_empty() {
+        for &h in &t.hull {
+            if markers[h as usize] == 0 {
+                markers[h as usize] = 1;
+            }
+        }
+    }
+    file.markers = Some(markers);
+
+    let base = output_base(&args.input);
+    let node_path = base.with_extension("node");
+    let ele_path = base.with_extension("ele");
+    let write = |path: &Path, text: &str| {
+        write_atomically(path, text.as_bytes()).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))
+    };
+    write(&node_path, &write_node(&file))?;
+    write(&ele_path, &write_ele(&t.triangles, file.first_index))?;
+    if let Some(json_path) = &args.json {
+        let mut js = t.clone();
+        js.reverse_orientation();
+        debug_assert_eq!(js.orientation(), Orientation::Clockwise);
+        write(json_path, &output::triangulation_json(&js))?;
+    }
+    if !args.quiet {
+        let distinct = t.triangles.iter().chain(t.hull.iter()).collect::<std::collections::BTreeSet<_>>().len();
+        println!(
+            "{}: {} points ({} distinct), {} triangles, hull of {}; wrote {} and {}",
+            args.input.display(),
+            file.len(),
+            distinct,
+            t.len(),
+            t.hull.len(),
+            node_path.display(),
+            ele_path.display()
+        );
+    }
+    Ok(())
+}
+
+fn check(args: &[String]) -> Result<(), Failure> {
+    let [node_path, ele_path] = args else {
+        return Err(Failure::Usage("check takes FILE.node FILE.ele".into()));
+    };
+    let (node_path, ele_path) = (Path::new(node_path), Path::new(ele_path));
+    let node = read_points(node_path)?;
+    let text = std::fs::read_to_string(ele_path).map_err(|e| Failure::Input(format!("{}: {e}", ele_path.display())))?;
+    let ele = read_ele(&text, node.first_index, node.len())
+        .map_err(|e| Failure::Input(format!("{}: {e}", ele_path.display())))?;
+    let n_triangles = ele.triangles.len() / 3;
+    let t = crustmesh::Triangulation::from_triangles(node.len(), ele.triangles, Orientation::CounterClockwise)
+        .map_err(|e| Failure::Input(format!("{}: {e}", ele_path.display())))?;
+    crustmesh::check::check_triangulation(&node.coords, &t)
+        .map_err(|e| Failure::Input(format!("{}: not a Delaunay triangulation: {e}", ele_path.display())))?;
+    println!(
+        "{}: a Delaunay triangulation of {} points: {} triangles, hull of {}",
+        ele_path.display(),
+        node.len(),
+        n_triangles,
+        t.hull.len()
+    );
+    Ok(())
+}

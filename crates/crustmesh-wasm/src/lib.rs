@@ -1,0 +1,123 @@
+//! The wasm-bindgen layer of the npm package `crustmesh`: typed arrays in, typed arrays out, every
+//! error a JS `Error` with a message. No algorithm lives here; each function converts its arguments,
+//! calls `crustmesh`, and converts the result (including the orientation flip to Delaunator's order
+//! that API.md asks of every JS triangle array).
+//!
+//! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
+
+use crustmesh::delaunay::Triangulation;
+use crustmesh::Orientation;
+use wasm_bindgen::prelude::*;
+
+/// The crate version, to check that the JS wrapper and the module match.
+#[wasm_bindgen]
+pub fn version() -> String {
+    env!("CARGO_PKG_VERSION").to_string()
+}
+
+fn js_error(e: crustmesh::Error) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// A triangulation whose arrays JS takes one by one (each take moves the array out once).
+#[wasm_bindgen]
+pub struct RawTriangulation {
+    triangles: Vec<u32>,
+    halfedges: Vec<i32>,
+    hull: Vec<u32>,
+}
+
+#[wasm_bindgen]
+impl RawTriangulation {
+    /// Three point ids per triangle, Delaunator's order.
+    #[wasm_bindgen(js_name = takeTriangles)]
+    pub fn take_triangles(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.triangles)
+    }
+    /// Opposite halfedge per halfedge, -1 on the hull.
+    #[wasm_bindgen(js_name = takeHalfedges)]
+    pub fn take_halfedges(&mut self) -> Vec<i32> {
+        std::mem::take(&mut self.halfedges)
+    }
+    /// Hull point ids, Delaunator's order.
+    #[wasm_bindgen(js_name = takeHull)]
+    pub fn take_hull(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.hull)
+    }
+}
+
+/// Delaunay triangulation of `coords` (x0, y0, x1, y1, ...), in Delaunator's order.
+#[wasm_bindgen]
+pub fn triangulate(coords: &[f64]) -> Result<RawTriangulation, JsError> {
+    let t = crustmesh::delaunay::triangulate_oriented(coords, Orientation::Clockwise).map_err(js_error)?;
+    let Triangulation { triangles, halfedges, hull, .. } = t;
+    Ok(RawTriangulation { triangles, halfedges, hull })
+}
+
+/// Voronoi cells clipped to `bounds` (xmin, ymin, xmax, ymax) for a triangulation in Delaunator's
+/// order, given by its arrays (validated before use).
+#[wasm_bindgen]
+pub fn voronoi(
+    coords: &[f64],
+    triangles: Vec<u32>,
+    halfedges: Vec<i32>,
+    hull: Vec<u32>,
+    bounds: &[f64],
+) -> Result<RawVoronoi, JsError> {
+    let bounds: [f64; 4] = bounds
+        .try_into()
+        .map_err(|_| JsError::new("bounds: expected [xmin, ymin, xmax, ymax]"))?;
+    let t = Triangulation::from_parts(coords.len() / 2, triangles, halfedges, hull, Orientation::Clockwise)
+        .map_err(js_error)?;
+    let v = crustmesh::voronoi(coords, &t, bounds).map_err(js_error)?;
+    Ok(RawVoronoi { circumcenters: v.circumcenters, cell_coords: v.cell_coords, offsets: v.offsets })
+}
+
+/// Voronoi arrays for JS.
+#[wasm_bindgen]
+pub struct RawVoronoi {
+    circumcenters: Vec<f64>,
+    cell_coords: Vec<f64>,
+    offsets: Vec<u32>,
+}
+
+#[wasm_bindgen]
+impl RawVoronoi {
+    /// x, y of the circumcentre of each triangle.
+    #[wasm_bindgen(js_name = takeCircumcenters)]
+    pub fn take_circumcenters(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.circumcenters)
+    }
+    /// Corners of all cells, flat.
+    #[wasm_bindgen(js_name = takeCellCoords)]
+    pub fn take_cell_coords(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.cell_coords)
+    }
+    /// Corner offsets per cell (n + 1).
+    #[wasm_bindgen(js_name = takeOffsets)]
+    pub fn take_offsets(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.offsets)
+    }
+}
+
+/// Exact orientation in the JS convention (npm `robust-predicates`): positive when a, b, c are
+/// counter-clockwise on a y-down screen (clockwise with y up).
+#[wasm_bindgen]
+pub fn orient2d(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64) -> f64 {
+    -crustmesh::predicates::orient2d([ax, ay], [bx, by], [cx, cy])
+}
+
+/// Exact in-circle test in the JS convention (npm `robust-predicates`): for a, b, c in the JS
+/// triangles' order, negative when d is inside their circle, positive outside, zero on it.
+#[wasm_bindgen]
+#[allow(clippy::too_many_arguments)] // the flat signature robust-predicates users know
+pub fn incircle(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64, dx: f64, dy: f64) -> f64 {
+    crustmesh::predicates::incircle([ax, ay], [bx, by], [cx, cy], [dx, dy])
+}
+
+/// Circumcircle of a triangle: [cx, cy, r].
+#[wasm_bindgen]
+pub fn circumcircle(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64) -> Vec<f64> {
+    let c = crustmesh::geometry::circumcircle([ax, ay], [bx, by], [cx, cy]);
+    vec![c.center[0], c.center[1], c.radius]
+}

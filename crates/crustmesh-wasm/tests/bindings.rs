@@ -1,0 +1,89 @@
+//! The binding layer inside wasm (Node with `wasm-pack test --node`, Chromium with
+//! `wasm-pack test --headless --chrome -- --features browser`): errors become JS `Error`s with a
+//! message, the module keeps working after one, arrays come out in Delaunator's order.
+
+use crustmesh::delaunay::Triangulation;
+use crustmesh::Orientation;
+use crustmesh_wasm as raw;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::*;
+
+#[cfg(feature = "browser")]
+wasm_bindgen_test_configure!(run_in_browser);
+
+fn message(e: wasm_bindgen::JsError) -> String {
+    let value = JsValue::from(e);
+    let error = value.dyn_ref::<js_sys::Error>().expect("a JS Error");
+    String::from(error.message())
+}
+
+fn points(n: usize) -> Vec<f64> {
+    // a deterministic spiral with some jitter: no three collinear in practice
+    (0..n)
+        .flat_map(|i| {
+            let t = i as f64 * 0.618_033_988_75 * std::f64::consts::TAU;
+            let r = (i as f64).sqrt();
+            [r * t.cos() + 0.001 * (i % 7) as f64, r * t.sin()]
+        })
+        .collect()
+}
+
+#[wasm_bindgen_test]
+fn triangulate_returns_delaunay_in_delaunators_order() {
+    let coords = points(500);
+    let mut t = raw::triangulate(&coords).map_err(message).unwrap();
+    let (triangles, halfedges, hull) = (t.take_triangles(), t.take_halfedges(), t.take_hull());
+    let tri = Triangulation::from_parts(500, triangles, halfedges, hull, Orientation::Clockwise).unwrap();
+    crustmesh::check::check_triangulation(&coords, &tri).unwrap();
+    // The same arrays as the native core builds for that orientation.
+    let native = crustmesh::delaunay::triangulate_oriented(&coords, Orientation::Clockwise).unwrap();
+    assert_eq!(tri, native);
+}
+
+#[wasm_bindgen_test]
+fn errors_are_js_errors_and_the_module_keeps_working() {
+    for (coords, expected) in [
+        (vec![0.0, 0.0, 1.0], "length 3 is not a multiple of 2"),
+        (vec![0.0, 0.0, f64::NAN, 1.0], "coords[2] is NaN"),
+        (vec![0.0, 0.0, 1.0, f64::INFINITY], "coords[3] is inf"),
+        (vec![0.0, 0.0, 1e300, 1.0], "coords[2] = 1e300 is outside the range"),
+    ] {
+        let e = raw::triangulate(&coords).err().expect("an error");
+        let m = message(e);
+        assert!(m.contains(expected), "{m}");
+        let mut ok = raw::triangulate(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]).map_err(message).unwrap();
+        assert_eq!(ok.take_triangles().len(), 3);
+    }
+}
+
+#[wasm_bindgen_test]
+fn voronoi_rejects_inconsistent_arrays_without_panicking() {
+    let coords = [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0];
+    let bounds = [0.0, 0.0, 1.0, 1.0];
+    let e = raw::voronoi(&coords, vec![0, 1, 9], vec![-1, -1, -1], vec![0, 1], &bounds).err().unwrap();
+    assert!(message(e).contains("triangles[2] = 9 is not a point id"));
+    let e = raw::voronoi(&coords, vec![0, 1, 2], vec![2, -1, -1], vec![0, 1, 2], &bounds).err().unwrap();
+    assert!(message(e).contains("has no matching twin"));
+    let e = raw::voronoi(&coords, vec![], vec![], vec![], &[0.0, 1.0]).err().unwrap();
+    assert!(message(e).contains("bounds"));
+    let e = raw::voronoi(&coords, vec![], vec![], vec![], &[1.0, 0.0, 0.0, 1.0]).err().unwrap();
+    assert!(message(e).contains("xmin <= xmax"));
+    // A good call still works, and the four cells are quarters.
+    let mut t = raw::triangulate(&coords).map_err(message).unwrap();
+    let mut v = raw::voronoi(&coords, t.take_triangles(), t.take_halfedges(), t.take_hull(), &bounds)
+        .map_err(message)
+        .unwrap();
+    assert_eq!(v.take_offsets(), vec![0, 4, 8, 12, 16]);
+    assert_eq!(v.take_cell_coords().len(), 32);
+}
+
+#[wasm_bindgen_test]
+fn predicates_use_the_js_convention() {
+    // Counter-clockwise with y up is clockwise on screen: negative in the JS convention.
+    assert!(raw::orient2d(0.0, 0.0, 1.0, 0.0, 0.0, 1.0) < 0.0);
+    assert!(raw::orient2d(0.0, 0.0, 0.0, 1.0, 1.0, 0.0) > 0.0);
+    // (0,0), (0,1), (1,0) is in the JS triangles' order; its circumcircle contains (0.5, 0.5).
+    assert!(raw::incircle(0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.5, 0.5) < 0.0);
+    assert!(raw::incircle(0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 3.0, 3.0) > 0.0);
+    assert_eq!(raw::circumcircle(0.0, 0.0, 2.0, 0.0, 0.0, 2.0)[..2], [1.0, 1.0]);
+}

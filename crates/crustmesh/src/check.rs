@@ -1,0 +1,164 @@
+//! Invariant checkers, one per structure, used by unit tests, property tests and fuzz targets.
+//!
+//! Each returns `Ok(())` or a message naming the first violated invariant and where. All geometric
+//! decisions use the exact predicates, so a passing check is a proof, not an approximation.
+
+use crate::delaunay::{next_halfedge, Orientation, Triangulation, EMPTY};
+use crate::predicates::{incircle, orient2d};
+
+fn point(coords: &[f64], i: u32) -> [f64; 2] {
+    [coords[2 * i as usize], coords[2 * i as usize + 1]]
+}
+
+/// Checks a [`Triangulation`] of `coords`:
+/// - array shapes, ids in range, no repeated vertex in a triangle;
+/// - halfedge symmetry: `halfedges[halfedges[e]] == e`, joining the same two points reversed;
+/// - every triangle non-degenerate and in the triangulation's [`Orientation`] (exact orient2d);
+/// - the hull: consecutive hull vertices are joined by hull halfedges, every hull halfedge is used
+///   once, and the hull turns consistently (convex, exact orient2d);
+/// - the Delaunay property on every interior edge (exact incircle: no opposite vertex strictly
+///   inside a circumcircle);
+/// - every distinct input point is a vertex; Euler's formula `triangles = 2n - 2 - hull`.
+pub fn check_triangulation(coords: &[f64], t: &Triangulation) -> Result<(), String> {
+    let n = coords.len() / 2;
+    let tris = &t.triangles;
+    let half = &t.halfedges;
+    if tris.len() % 3 != 0 || half.len() != tris.len() {
+        return Err(format!(
+            "shape: {} triangle entries and {} halfedges",
+            tris.len(),
+            half.len()
+        ));
+    }
+    if let Some(e) = tris.iter().position(|&v| v as usize >= n) {
+        return Err(format!("triangles[{e}] = {} is not a point id (n = {n})", tris[e]));
+    }
+    let sign = match t.orientation() {
+        Orientation::CounterClockwise => 1.0,
+        Orientation::Clockwise => -1.0,
+    };
+    for tri in 0..t.len() {
+        let [a, b, c] = [tris[3 * tri], tris[3 * tri + 1], tris[3 * tri + 2]];
+        if a == b || b == c || a == c {
+            return Err(format!("triangle {tri} repeats a vertex: {a} {b} {c}"));
+        }
+        let o = orient2d(point(coords, a), point(coords, b), point(coords, c)) * sign;
+        if o <= 0.0 {
+            return Err(format!(
+                "triangle {tri} ({a} {b} {c}) is {}",
+                if o == 0.0 { "degenerate" } else { "in the wrong orientation" }
+            ));
+        }
+    }
+    let mut hull_edges = 0usize;
+    for e in 0..half.len() {
+        let o = half[e];
+        if o == EMPTY {
+            hull_edges += 1;
+            continue;
+        }
+        if o < 0 || o as usize >= half.len() {
+            return Err(format!("halfedges[{e}] = {o} is out of range"));
+        }
+        let o = o as usize;
+        if half[o] != e as i32 {
+            return Err(format!("halfedges not symmetric: halfedges[{e}] = {o}, halfedges[{o}] = {}", half[o]));
+        }
+        if tris[e] != tris[next_halfedge(o)] || tris[next_halfedge(e)] != tris[o] {
+            return Err(format!("halfedges {e} and {o} do not join the same points"));
+        }
+        // Delaunay: the vertex opposite the twin is not inside this triangle's circumcircle.
+        if e < o {
+            let tri = e / 3;
+            let [a, b, c] = [tris[3 * tri], tris[3 * tri + 1], tris[3 * tri + 2]];
+            let far = tris[next_halfedge(next_halfedge(o))];
+            let inside =
+                incircle(point(coords, a), point(coords, b), point(coords, c), point(coords, far))
+                    * sign;
+            if inside > 0.0 {
+                return Err(format!(
+                    "edge {}-{} is not Delaunay: point {far} is inside the circumcircle of triangle {tri}",
+                    tris[e],
+                    tris[next_halfedge(e)]
+                ));
+            }
+        }
+    }
+    check_hull(coords, t, hull_edges, sign)?;
+    check_vertices(coords, t)
+}
+
+fn check_hull(coords: &[f64], t: &Triangulation, hull_edges: usize, sign: f64) -> Result<(), String> {
+    let hull = &t.hull;
+    let n = coords.len() / 2;
+    if let Some(i) = hull.iter().position(|&v| v as usize >= n) {
+        return Err(format!("hull[{i}] = {} is not a point id", hull[i]));
+    }
+    if t.is_empty() {
+        return Ok(());
+    }
+    if hull.len() != hull_edges {
+        return Err(format!("hull has {} vertices but there are {hull_edges} hull halfedges", hull.len()));
+    }
+    // Each hull edge hull[i] -> hull[i+1] must be a halfedge with no twin.
+    let mut outgoing = vec![u32::MAX; n];
+    for e in 0..t.halfedges.len() {
+        if t.halfedges[e] == EMPTY {
+            let from = t.triangles[e] as usize;
+            if outgoing[from] != u32::MAX {
+                return Err(format!("point {from} starts two hull edges"));
+            }
+            outgoing[from] = t.triangles[next_halfedge(e)];
+        }
+    }
+    for i in 0..hull.len() {
+        let (a, b) = (hull[i], hull[(i + 1) % hull.len()]);
+        if outgoing[a as usize] != b {
+            return Err(format!("hull[{i}] -> hull[{}] ({a} -> {b}) is not a hull edge", (i + 1) % hull.len()));
+        }
+        let c = hull[(i + 2) % hull.len()];
+        if orient2d(point(coords, a), point(coords, b), point(coords, c)) * sign < 0.0 {
+            return Err(format!("hull is not convex at hull[{}] = {b}", (i + 1) % hull.len()));
+        }
+    }
+    Ok(())
+}
+
+fn check_vertices(coords: &[f64], t: &Triangulation) -> Result<(), String> {
+    let n = coords.len() / 2;
+    let mut used = vec![false; n];
+    for &v in t.triangles.iter().chain(t.hull.iter()) {
+        used[v as usize] = true;
+    }
+    // Sort by position: an unused point must share its position with a used one.
+    let key = |i: usize| (coords[2 * i], coords[2 * i + 1]);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&a, &b| key(a).0.total_cmp(&key(b).0).then(key(a).1.total_cmp(&key(b).1)));
+    let mut distinct = 0usize;
+    let mut start = 0;
+    while start < n {
+        let mut end = start + 1;
+        while end < n && key(order[end]) == key(order[start]) {
+            end += 1;
+        }
+        distinct += 1;
+        let group = &order[start..end];
+        let used_count = group.iter().filter(|&&i| used[i]).count();
+        if used_count != 1 {
+            return Err(format!(
+                "point {} (and {} copies) is used by {used_count} vertices, expected exactly 1",
+                group[0],
+                group.len() - 1
+            ));
+        }
+        start = end;
+    }
+    if !t.is_empty() && t.len() != 2 * distinct - 2 - t.hull.len() {
+        return Err(format!(
+            "Euler's formula fails: {} triangles, {distinct} distinct points, hull of {}",
+            t.len(),
+            t.hull.len()
+        ));
+    }
+    Ok(())
+}

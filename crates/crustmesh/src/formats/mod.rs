@@ -1,0 +1,5 @@
+//! File formats read and written by the CLI and the course page.
+//!
+//! Every reader reports errors with the 1-based line number and what was expected there.
+
+pub mod triangle;

@@ -1,0 +1,65 @@
+//! Circumcircles and small planar helpers shared by the algorithms and the lessons.
+//!
+//! These are constructions (they compute new coordinates in floating point), not predicates: no
+//! combinatorial decision in crustmesh rests on them.
+
+/// A circle given by its centre and radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Circle {
+    /// Centre.
+    pub center: [f64; 2],
+    /// Radius.
+    pub radius: f64,
+}
+
+/// The circumcentre of the triangle `a, b, c`, computed relative to `a` for accuracy. For a
+/// degenerate (collinear) triangle the coordinates are infinite or NaN.
+///
+/// ```
+/// let c = crustmesh::geometry::circumcenter([0.0, 0.0], [2.0, 0.0], [0.0, 2.0]);
+/// assert_eq!(c, [1.0, 1.0]);
+/// ```
+#[inline]
+pub fn circumcenter(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
+    let (bx, by) = (b[0] - a[0], b[1] - a[1]);
+    let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
+    let bl = bx * bx + by * by;
+    let cl = cx * cx + cy * cy;
+    let d = 0.5 / (bx * cy - by * cx);
+    [a[0] + (cy * bl - by * cl) * d, a[1] + (bx * cl - cx * bl) * d]
+}
+
+/// The circumcircle of the triangle `a, b, c`.
+pub fn circumcircle(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Circle {
+    let center = circumcenter(a, b, c);
+    Circle { center, radius: distance(center, a) }
+}
+
+/// Euclidean distance.
+#[inline]
+pub fn distance(p: [f64; 2], q: [f64; 2]) -> f64 {
+    (p[0] - q[0]).hypot(p[1] - q[1])
+}
+
+/// Signed area of a closed polygon given as a list of points (positive when counter-clockwise with
+/// y up), by the shoelace formula.
+pub fn polygon_area(points: &[[f64; 2]]) -> f64 {
+    let n = points.len();
+    let mut twice = 0.0;
+    for i in 0..n {
+        let (p, q) = (points[i], points[(i + 1) % n]);
+        twice += p[0] * q[1] - q[0] * p[1];
+    }
+    0.5 * twice
+}
+
+/// The circumcentres of all triangles of a triangulation, `[x, y]` per triangle, flat.
+pub fn circumcenters(coords: &[f64], triangles: &[u32]) -> Vec<f64> {
+    let p = |i: u32| [coords[2 * i as usize], coords[2 * i as usize + 1]];
+    let mut out = Vec::with_capacity(triangles.len() / 3 * 2);
+    for t in triangles.chunks_exact(3) {
+        let c = circumcenter(p(t[0]), p(t[1]), p(t[2]));
+        out.extend_from_slice(&c);
+    }
+    out
+}

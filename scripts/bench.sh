@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# `npm run bench`: the JS benchmarks (crustmesh against its peers, one Node process), then the
+# native ones (cargo bench). Numbers go to BENCHMARKS.md with the command that produced them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+bash scripts/build.sh
+echo "## npm: crustmesh vs delaunator (node bench/triangulate.mjs)"
+node bench/triangulate.mjs
+echo
+echo "## native (cargo bench -p crustmesh --bench triangulate)"
+cargo bench -q -p crustmesh --bench triangulate

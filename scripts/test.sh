@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# `npm test`: the same set-up as `npm start` (plus Chromium and Triangle), then every test layer:
+#   1. cargo test --workspace                      native unit, property and doc tests
+#   2. cargo clippy, warnings as errors
+#   3. wasm-pack test --node and --headless --chrome  the binding crate inside wasm
+#   4. node:test suites against the packed package  npm pack, installed into a temporary app,
+#                                                   imported by name
+#   5. a real browser (Debian's Chromium via playwright-core) against the course page
+set -euo pipefail
+cd "$(dirname "$0")/.."
+repo=$(pwd)
+export PATH="$HOME/.cargo/bin:$PATH"
+step() { echo; echo "==== $* ===="; }
+
+step "set-up"
+bash scripts/setup.sh --browser --triangle
+step "build"
+bash scripts/build.sh
+
+step "cargo test"
+cargo test --workspace --quiet
+step "cargo clippy"
+cargo clippy --workspace --all-targets --quiet -- -D warnings
+
+step "wasm-pack test --node"
+(cd crates/crustmesh-wasm && wasm-pack test --node)
+step "wasm-pack test --headless --chrome"
+(cd crates/crustmesh-wasm && wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)" -- --features browser)
+
+step "CLI (release build for the interop tests)"
+cargo build --release --quiet -p crustmesh-cli
+
+bash scripts/test-js.sh
+echo
+echo "all test layers passed"

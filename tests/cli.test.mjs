@@ -1,0 +1,87 @@
+// The native CLI against the packed npm package and against Shewchuk's Triangle itself.
+
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync, spawnSync } from 'node:child_process';
+import { createHash } from 'node:crypto';
+import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import init, { triangulate } from 'crustmesh';
+import { fixtures, repoRoot } from './helpers.mjs';
+
+await init();
+
+const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/release/crustmesh');
+const triangleBin = process.env.TRIANGLE_BIN ?? join(repoRoot, '.cache/triangle/triangle');
+
+function writeNode(path, coords, firstIndex = 1) {
+  const n = coords.length / 2;
+  // String(x) is the shortest round-trip decimal: the CLI reads back the very same doubles.
+  const lines = [`# ${n} points`, `${n} 2 0 0`];
+  for (let i = 0; i < n; i++) lines.push(`${i + firstIndex} ${coords[2 * i]} ${coords[2 * i + 1]}`);
+  writeFileSync(path, lines.join('\n') + '\n');
+}
+
+const hash = (typed) => createHash('sha256').update(new Uint8Array(typed.buffer, typed.byteOffset, typed.byteLength)).digest('hex').slice(0, 16);
+
+for (const { name, coords } of fixtures()) {
+  test(`fixture ${name}: the CLI and the npm package give identical arrays; Triangle reads ours and we read Triangle's`, (t) => {
+    const dir = mkdtempSync(join(tmpdir(), 'crustmesh-cli-'));
+    const file = join(dir, 'points.node');
+    writeNode(file, coords);
+    execFileSync(cli, ['triangulate', file, '--json', join(dir, 'points.json'), '--quiet']);
+    const native = JSON.parse(readFileSync(join(dir, 'points.json'), 'utf8'));
+    const wasm = triangulate(coords);
+    const pairs = [
+      ['triangles', Uint32Array.from(native.triangles), wasm.triangles],
+      ['halfedges', Int32Array.from(native.halfedges), wasm.halfedges],
+      ['hull', Uint32Array.from(native.hull), wasm.hull],
+    ];
+    for (const [what, a, b] of pairs) {
+      assert.equal(hash(a), hash(b), `${what}: native and wasm hashes`);
+      assert.deepEqual(a, b, what);
+    }
+    t.diagnostic(pairs.map(([what, a]) => `${what} ${hash(a)}`).join(', '));
+
+    // Triangle loads our .node/.ele (-r: read a mesh and keep it, -Q: quiet) and keeps every triangle.
+    const ours = spawnSync(triangleBin, ['-rQ', join(dir, 'points.1')], { encoding: 'utf8' });
+    assert.equal(ours.status, 0, `triangle -r read our files: ${ours.stdout}${ours.stderr}`);
+    const header = (path) => readFileSync(path, 'utf8').split('\n').find((l) => l.trim() && !l.startsWith('#'));
+    assert.equal(Number(header(join(dir, 'points.2.ele')).split(/\s+/)[0]), wasm.triangles.length / 3);
+
+    // We read what Triangle writes (its own Delaunay triangulation of the same file) and check it.
+    const tri = mkdtempSync(join(tmpdir(), 'crustmesh-triangle-'));
+    writeNode(join(tri, 'points.node'), coords, 0);
+    execFileSync(triangleBin, ['-Q', join(tri, 'points.node')]);
+    const checked = spawnSync(cli, ['check', join(tri, 'points.1.node'), join(tri, 'points.1.ele')], { encoding: 'utf8' });
+    assert.equal(checked.status, 0, checked.stdout + checked.stderr);
+    assert.match(checked.stdout, /a Delaunay triangulation of/);
+  });
+}
+
+test('malformed files: a clear error with the line, exit code 1, and no output written', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'crustmesh-bad-'));
+  const cases = [
+    ['truncated.node', '4 2 0 0\n1 0 0\n2 1 0\n', /line 4: the file ends after 2 of 4 vertices/],
+    ['word.node', '2 2 0 0\n1 0 0\n2 one 0\n', /line 3: expected x \(a number\), found "one"/],
+    ['header.node', 'points 2 0 0\n', /line 1: expected the number of vertices/],
+    ['words.txt', '0 0\n1 1\nhello world\n', /line 3: expected x \(a number\), found "hello"/],
+    ['nan.txt', '0 0\n1 nan\n', /line 2: y is "nan": expected a finite number/],
+    ['huge.txt', '0 0\n1 1e300\n2 2\n', /coords\[3\] = 1e300 is outside the range/],
+    ['binary.txt', Buffer.from([0x00, 0xff, 0xfe, 0x41]), /not a text file/],
+  ];
+  for (const [name, content, message] of cases) {
+    const path = join(dir, name);
+    writeFileSync(path, content);
+    const run = spawnSync(cli, ['triangulate', path], { encoding: 'utf8' });
+    assert.equal(run.status, 1, `${name}: exit code`);
+    assert.match(run.stderr, message, name);
+    assert.match(run.stderr, new RegExp(name.replace('.', '\\.')), `${name}: the message names the file`);
+  }
+  assert.deepEqual(readdirSync(dir).filter((f) => f.includes('.1.')), [], 'nothing half-written');
+  const usage = spawnSync(cli, ['triangulate'], { encoding: 'utf8' });
+  assert.equal(usage.status, 2);
+  assert.match(usage.stderr, /needs an input file/);
+  assert.ok(existsSync(cli));
+});

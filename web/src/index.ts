@@ -1,0 +1,11 @@
+// crustmesh: Delaunay triangulation, Voronoi diagrams, reconstruction and meshing, from Rust via
+// WebAssembly. `await init()` once, then every call is synchronous.
+
+export { init, type InitInput } from './init.js';
+export { init as default } from './init.js';
+export { triangulate, Delaunator, type Triangulation } from './triangulate.js';
+export { Delaunay } from './delaunay.js';
+export { Voronoi, type Bounds, type CellPolygon } from './voronoi.js';
+export { orient2d, incircle, circumcircle } from './predicates.js';
+export { Path, Polygon, type PathContext } from './path.js';
+export { type Coords } from './coords.js';

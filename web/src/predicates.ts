@@ -1,0 +1,30 @@
+// The exact predicates, in the JS orientation convention (that of npm `robust-predicates` and of
+// every JS triangle array: counter-clockwise on a y-down screen).
+
+import * as raw from './wasm/crustmesh.js';
+import { assertReady } from './init.js';
+
+/** Exact orientation: positive when a, b, c turn like the JS triangles (counter-clockwise on a
+ * y-down screen), negative the other way, zero when collinear. */
+export function orient2d(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): number {
+  assertReady();
+  return raw.orient2d(ax, ay, bx, by, cx, cy);
+}
+
+/** Exact in-circle test: for a, b, c in the JS triangles' order, negative when d is strictly inside
+ * their circumcircle, positive outside, zero on it (robust-predicates' convention). */
+export function incircle(
+  ax: number, ay: number, bx: number, by: number, cx: number, cy: number, dx: number, dy: number,
+): number {
+  assertReady();
+  return raw.incircle(ax, ay, bx, by, cx, cy, dx, dy);
+}
+
+/** The circumcircle of a triangle. */
+export function circumcircle(
+  ax: number, ay: number, bx: number, by: number, cx: number, cy: number,
+): { x: number; y: number; r: number } {
+  assertReady();
+  const c = raw.circumcircle(ax, ay, bx, by, cx, cy);
+  return { x: c[0], y: c[1], r: c[2] };
+}
