@@ -19,7 +19,7 @@ printf '{ "name": "crustmesh-test-app", "private": true, "type": "module" }\n' >
 for peer in delaunator d3-delaunay robust-predicates playwright-core; do
   ln -s "$repo/node_modules/$peer" "$app/app/node_modules/$peer"
 done
-cp tests/*.mjs "$app/app/tests/"
+cp tests/*.mjs tests/*.ts "$app/app/tests/"
 
 step "node:test against the packed package"
 export CRUSTMESH_REPO="$repo"

@@ -168,6 +168,29 @@ for (const { name, coords } of fixtures()) {
   });
 }
 
+test('points outside the box keep the part of their cell inside it, like d3-delaunay', () => {
+  const coords = Float64Array.from({ length: 400 }, (_, k) => (Math.abs(Math.sin(k * 7.13 + 1.7) * 1e4) % 10));
+  const bounds = [3, 3, 7, 7];
+  const ours = new Delaunay(coords).voronoi(bounds);
+  const theirs = d3.Delaunay.from(Array.from({ length: 200 }, (_, i) => [coords[2 * i], coords[2 * i + 1]])).voronoi(bounds);
+  let total = 0;
+  let outside = 0;
+  for (let i = 0; i < 200; i++) {
+    const mine = ours.cellPolygon(i);
+    const truth = trueCell(coords, i, bounds);
+    assert.equal(mine === null, truth === null, `point ${i}`);
+    if (!mine) continue;
+    total += -ringArea(mine);
+    const [x, y] = [coords[2 * i], coords[2 * i + 1]];
+    if (x < 3 || x > 7 || y < 3 || y > 7) outside++;
+    assert.ok(ringDistance(mine, truth) <= CELL_TOLERANCE * 6, `cell ${i} is the true cell`);
+    const d3Cell = theirs.cellPolygon(i);
+    assert.ok(d3Cell && ringDistance(mine, d3Cell) <= CELL_TOLERANCE * 6, `cell ${i} equals d3's`);
+  }
+  assert.ok(outside > 0, 'some cells belong to points outside the box');
+  assert.ok(Math.abs(total - 16) < 1e-12 * 16, 'the cells tile the box');
+});
+
 test('find() returns the nearest point, like brute force, from any start', () => {
   const { coords } = fixtures().find((f) => f.name === 'ukraine');
   const delaunay = new Delaunay(coords);
