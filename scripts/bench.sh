@@ -3,10 +3,14 @@
 # native ones (cargo bench). Numbers go to BENCHMARKS.md with the command that produced them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+bash scripts/setup.sh --browser
 bash scripts/build.sh
 echo "## npm: crustmesh vs delaunator (node bench/triangulate.mjs)"
 node bench/triangulate.mjs
 echo
-echo "## native (cargo bench -p crustmesh --bench triangulate)"
+echo "## rendering: crustmesh-render in wasm vs Canvas2D in Chromium (node bench/render.mjs)"
+node bench/render.mjs
+echo
+echo "## native (cargo bench -p crustmesh --bench triangulate; cargo bench -p crustmesh-render --bench frame)"
 cargo bench -q -p crustmesh --bench triangulate
+cargo bench -q -p crustmesh-render --bench frame

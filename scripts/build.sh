@@ -10,4 +10,6 @@ npx tsc -p tsconfig.json
 mkdir -p dist/wasm
 cp web/src/wasm/crustmesh.js web/src/wasm/crustmesh.d.ts \
    web/src/wasm/crustmesh_bg.wasm web/src/wasm/crustmesh_bg.wasm.d.ts dist/wasm/
+# The course page (not part of the npm package): imports 'crustmesh' through index.html's import map.
+npx tsc -p tsconfig.page.json
 echo "build: dist/ ready ($(du -k dist/wasm/crustmesh_bg.wasm | cut -f1) KiB of wasm)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # `npm test`: the same set-up as `npm start` (plus Chromium and Triangle), then every test layer:
 #   1. cargo test --workspace                      native unit, property and doc tests
-#   2. cargo clippy, warnings as errors
+#   2. cargo fmt --check; cargo clippy (native and wasm32), warnings as errors
 #   3. wasm-pack test --node and --headless --chrome  the binding crate inside wasm
 #   4. node:test suites against the packed package  npm pack, installed into a temporary app,
 #                                                   imported by name
@@ -19,8 +19,10 @@ bash scripts/build.sh
 
 step "cargo test"
 cargo test --workspace --quiet
-step "cargo clippy"
+step "cargo fmt --check, cargo clippy"
+cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+cargo clippy -p crustmesh-wasm --tests --target wasm32-unknown-unknown --quiet -- -D warnings
 
 step "wasm-pack test --node"
 (cd crates/crustmesh-wasm && wasm-pack test --node)

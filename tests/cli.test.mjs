@@ -8,7 +8,7 @@ import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } fro
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import init, { triangulate } from 'crustmesh';
-import { fixtures, repoRoot } from './helpers.mjs';
+import { fixtures, repoRoot, decodePng } from './helpers.mjs';
 
 await init();
 
@@ -59,6 +59,27 @@ for (const { name, coords } of fixtures()) {
     assert.match(checked.stdout, /a Delaunay triangulation of/);
   });
 }
+
+test('--png draws the triangulation: the picture has the size asked for, points where the points are', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'crustmesh-png-'));
+  const file = join(dir, 'square.txt');
+  writeFileSync(file, '0 0\n10 0\n10 10\n0 10\n5 5\n');
+  execFileSync(cli, ['triangulate', file, '--png', join(dir, 'square.png'), '--size', '300x200', '--quiet']);
+  const png = await decodePng(readFileSync(join(dir, 'square.png')));
+  assert.deepEqual([png.width, png.height], [300, 200]);
+  const at = (x, y) => Array.from(png.data.subarray(4 * (y * png.width + x), 4 * (y * png.width + x) + 4));
+  // The picture fits the square into 300x200 with a 12 px margin: the centre point is drawn at the
+  // centre, in the points' colour (vermillion); a spot inside a triangle is background.
+  const [r, g, b] = at(150, 100);
+  assert.ok(r > 180 && g < 140 && b < 90, `a point at the centre: ${[r, g, b]}`);
+  assert.deepEqual(at(150, 60), [255, 255, 255, 255]);
+  let ink = 0;
+  for (let i = 0; i < png.data.length; i += 4) if (png.data[i] < 250 || png.data[i + 2] < 250) ink++;
+  assert.ok(ink > 1500, `edges are drawn (${ink} inked pixels)`);
+  const bad = spawnSync(cli, ['triangulate', file, '--png', join(dir, 'x.png'), '--size', '0x10'], { encoding: 'utf8' });
+  assert.equal(bad.status, 2);
+  assert.match(bad.stderr, /each side must be between 1 and/);
+});
 
 test('malformed files: a clear error with the line, exit code 1, and no output written', () => {
   const dir = mkdtempSync(join(tmpdir(), 'crustmesh-bad-'));

@@ -9,3 +9,4 @@ export { Voronoi, type Bounds, type CellPolygon } from './voronoi.js';
 export { orient2d, incircle, circumcircle } from './predicates.js';
 export { Path, Polygon, type PathContext } from './path.js';
 export { type Coords } from './coords.js';
+export { Scene, palette, rgba, fade, type Color, type Style, type HighlightState, type Rect, type ViewTransform, type Palette } from './render.js';

@@ -15,6 +15,13 @@ export type InitInput =
 
 let loading: Promise<void> | null = null;
 let ready = false;
+let memory: WebAssembly.Memory | null = null;
+
+/** The module's memory (for zero-copy views of pixel buffers); valid after `init()`. */
+export function wasmMemory(): WebAssembly.Memory {
+  assertReady();
+  return memory as WebAssembly.Memory;
+}
 
 // Node is detected without depending on its type definitions.
 const nodeProcess = (globalThis as { process?: { versions?: { node?: string } } }).process;
@@ -59,7 +66,8 @@ export function init(input?: InitInput): Promise<void> {
   if (!loading) {
     loading = (async () => {
       const module_or_path = await resolveInput(input);
-      await initWasm({ module_or_path: module_or_path as never });
+      const exports = await initWasm({ module_or_path: module_or_path as never });
+      memory = exports.memory;
       ready = true;
     })();
     loading.catch(() => {

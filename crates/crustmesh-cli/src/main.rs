@@ -19,11 +19,13 @@ const USAGE: &str = "\
 crustmesh: Delaunay triangulation, reconstruction and meshing
 
 usage:
-  crustmesh triangulate FILE [--json OUT.json] [--quiet]
+  crustmesh triangulate FILE [--json OUT.json] [--png OUT.png [--size WxH]] [--quiet]
       FILE is Triangle's .node format, or plain `x y` lines (any other extension).
       Writes FILE.1.node and FILE.1.ele next to FILE, as Triangle does (counter-clockwise, y up).
       --json OUT.json  also writes {\"triangles\", \"halfedges\", \"hull\"} in Delaunator's order,
                        exactly the arrays the npm package returns for the same points.
+      --png OUT.png    draws the triangulation (edges and points, y up) into a PNG picture.
+      --size WxH       its size in pixels (default 800x600).
       --quiet          prints nothing on success.
   crustmesh check FILE.node FILE.ele
       Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and
@@ -73,12 +75,30 @@ fn run(args: &[String]) -> Result<(), Failure> {
 struct TriangulateArgs {
     input: PathBuf,
     json: Option<PathBuf>,
+    png: Option<PathBuf>,
+    size: (u32, u32),
     quiet: bool,
+}
+
+/// Parses `WxH` (for example `800x600`).
+fn parse_size(text: &str) -> Result<(u32, u32), Failure> {
+    let bad = || Failure::Usage(format!("--size {text:?}: expected WIDTHxHEIGHT in pixels, for example 800x600"));
+    let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
+    let (w, h): (u32, u32) = (w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?);
+    if w == 0 || h == 0 || w > crustmesh_render::scene::MAX_SIDE || h > crustmesh_render::scene::MAX_SIDE {
+        return Err(Failure::Usage(format!(
+            "--size {text}: each side must be between 1 and {}",
+            crustmesh_render::scene::MAX_SIDE
+        )));
+    }
+    Ok((w, h))
 }
 
 fn parse_triangulate_args(args: &[String]) -> Result<TriangulateArgs, Failure> {
     let mut input = None;
     let mut json = None;
+    let mut png = None;
+    let mut size = None;
     let mut quiet = false;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
@@ -86,6 +106,14 @@ fn parse_triangulate_args(args: &[String]) -> Result<TriangulateArgs, Failure> {
             "--json" => {
                 let path = it.next().ok_or_else(|| Failure::Usage("--json needs a file name".into()))?;
                 json = Some(PathBuf::from(path));
+            }
+            "--png" => {
+                let path = it.next().ok_or_else(|| Failure::Usage("--png needs a file name".into()))?;
+                png = Some(PathBuf::from(path));
+            }
+            "--size" => {
+                let text = it.next().ok_or_else(|| Failure::Usage("--size needs WIDTHxHEIGHT".into()))?;
+                size = Some(parse_size(text)?);
             }
             "--quiet" | "-Q" => quiet = true,
             flag if flag.starts_with('-') && flag.len() > 1 => {
@@ -99,14 +127,22 @@ fn parse_triangulate_args(args: &[String]) -> Result<TriangulateArgs, Failure> {
         }
     }
     let input = input.ok_or_else(|| Failure::Usage("triangulate needs an input file".into()))?;
-    Ok(TriangulateArgs { input, json, quiet })
+    if size.is_some() && png.is_none() {
+        return Err(Failure::Usage("--size goes with --png".into()));
+    }
+    Ok(TriangulateArgs { input, json, png, size: size.unwrap_or((800, 600)), quiet })
 }
 
 /// Reads a point file: Triangle's `.node` by extension, plain `x y` lines otherwise.
 fn read_points(path: &Path) -> Result<NodeFile, Failure> {
     let text = std::fs::read(path).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))?;
-    let text = String::from_utf8(text)
-        .map_err(|e| Failure::Input(format!("{}: not a text file (invalid UTF-8 at byte {})", path.display(), e.utf8_error().valid_up_to())))?;
+    let text = String::from_utf8(text).map_err(|e| {
+        Failure::Input(format!(
+            "{}: not a text file (invalid UTF-8 at byte {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })?;
     let in_file = |e: Error| Failure::Input(format!("{}: {e}", path.display()));
     if path.extension().is_some_and(|e| e == "node") {
         read_node(&text).map_err(in_file)
@@ -136,16 +172,22 @@ fn triangulate(args: &[String]) -> Result<(), Failure> {
     let base = output_base(&args.input);
     let node_path = base.with_extension("node");
     let ele_path = base.with_extension("ele");
-    let write = |path: &Path, text: &str| {
-        write_atomically(path, text.as_bytes()).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))
+    let write = |path: &Path, bytes: &[u8]| {
+        write_atomically(path, bytes).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))
     };
-    write(&node_path, &write_node(&file))?;
-    write(&ele_path, &write_ele(&t.triangles, file.first_index))?;
+    write(&node_path, write_node(&file).as_bytes())?;
+    write(&ele_path, write_ele(&t.triangles, file.first_index).as_bytes())?;
     if let Some(json_path) = &args.json {
         let mut js = t.clone();
         js.reverse_orientation();
         debug_assert_eq!(js.orientation(), Orientation::Clockwise);
-        write(json_path, &output::triangulation_json(&js))?;
+        write(json_path, output::triangulation_json(&js).as_bytes())?;
+    }
+    if let Some(png_path) = &args.png {
+        let (w, h) = args.size;
+        let png = crustmesh_render::picture::triangulation_png(&file.coords, &t, w, h, true)
+            .map_err(|e| Failure::Input(format!("{}: {e}", png_path.display())))?;
+        write(png_path, &png)?;
     }
     if !args.quiet {
         let distinct = t.triangles.iter().chain(t.hull.iter()).collect::<std::collections::BTreeSet<_>>().len();

@@ -5,6 +5,10 @@
 //!
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
+mod render;
+
+pub use render::{palette, RawScene};
+
 use crustmesh::delaunay::Triangulation;
 use crustmesh::Orientation;
 use wasm_bindgen::prelude::*;
@@ -15,7 +19,7 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-fn js_error(e: crustmesh::Error) -> JsError {
+pub(crate) fn js_error(e: crustmesh::Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
@@ -64,9 +68,7 @@ pub fn voronoi(
     hull: Vec<u32>,
     bounds: &[f64],
 ) -> Result<RawVoronoi, JsError> {
-    let bounds: [f64; 4] = bounds
-        .try_into()
-        .map_err(|_| JsError::new("bounds: expected [xmin, ymin, xmax, ymax]"))?;
+    let bounds: [f64; 4] = bounds.try_into().map_err(|_| JsError::new("bounds: expected [xmin, ymin, xmax, ymax]"))?;
     let t = Triangulation::from_parts(coords.len() / 2, triangles, halfedges, hull, Orientation::Clockwise)
         .map_err(js_error)?;
     let v = crustmesh::voronoi(coords, &t, bounds).map_err(js_error)?;

@@ -70,9 +70,8 @@ fn voronoi_rejects_inconsistent_arrays_without_panicking() {
     assert!(message(e).contains("xmin <= xmax"));
     // A good call still works, and the four cells are quarters.
     let mut t = raw::triangulate(&coords).map_err(message).unwrap();
-    let mut v = raw::voronoi(&coords, t.take_triangles(), t.take_halfedges(), t.take_hull(), &bounds)
-        .map_err(message)
-        .unwrap();
+    let mut v =
+        raw::voronoi(&coords, t.take_triangles(), t.take_halfedges(), t.take_hull(), &bounds).map_err(message).unwrap();
     assert_eq!(v.take_offsets(), vec![0, 4, 8, 12, 16]);
     assert_eq!(v.take_cell_coords().len(), 32);
 }
@@ -86,4 +85,23 @@ fn predicates_use_the_js_convention() {
     assert!(raw::incircle(0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 0.5, 0.5) < 0.0);
     assert!(raw::incircle(0.0, 0.0, 0.0, 1.0, 1.0, 0.0, 3.0, 3.0) > 0.0);
     assert_eq!(raw::circumcircle(0.0, 0.0, 2.0, 0.0, 0.0, 2.0)[..2], [1.0, 1.0]);
+}
+
+#[wasm_bindgen_test]
+fn scenes_draw_and_reject_bad_input() {
+    let mut scene = raw::RawScene::new(40, 30).map_err(message).unwrap();
+    let edges = scene.layer("edges");
+    scene.segments(edges, &[2.0, 2.0, 38.0, 28.0], &[0, 1], 0x0072b2ff, 1.0, 0).map_err(message).unwrap();
+    assert_eq!(scene.render(), vec![0, 0, 40, 30], "the first frame is drawn in full");
+    assert_eq!(scene.render(), vec![0, 0, 0, 0], "nothing changed");
+    let pixels = scene.rgba(0, 0, 40, 30).0;
+    assert_eq!(pixels.len(), 40 * 30 * 4);
+    assert!(pixels.chunks(4).any(|p| p[0] < 100 && p[2] > 150), "the blue line is there");
+    let e = scene.segments(edges, &[0.0, 0.0], &[0, 3], 0, 1.0, 0).err().unwrap();
+    assert!(message(e).contains("ids[1] = 3 is not a point id"));
+    let e = scene.points(edges, &[0.0, 0.0], 0, 3.0, 9).err().unwrap();
+    assert!(message(e).contains("state: 9"));
+    let e = raw::RawScene::new(0, 3).err().unwrap();
+    assert!(message(e).contains("between 1 and"));
+    assert!(scene.png().map_err(message).unwrap().starts_with(b"\x89PNG"));
 }

@@ -24,11 +24,7 @@ pub fn check_triangulation(coords: &[f64], t: &Triangulation) -> Result<(), Stri
     let tris = &t.triangles;
     let half = &t.halfedges;
     if tris.len() % 3 != 0 || half.len() != tris.len() {
-        return Err(format!(
-            "shape: {} triangle entries and {} halfedges",
-            tris.len(),
-            half.len()
-        ));
+        return Err(format!("shape: {} triangle entries and {} halfedges", tris.len(), half.len()));
     }
     if let Some(e) = tris.iter().position(|&v| v as usize >= n) {
         return Err(format!("triangles[{e}] = {} is not a point id (n = {n})", tris[e]));
@@ -72,9 +68,7 @@ pub fn check_triangulation(coords: &[f64], t: &Triangulation) -> Result<(), Stri
             let tri = e / 3;
             let [a, b, c] = [tris[3 * tri], tris[3 * tri + 1], tris[3 * tri + 2]];
             let far = tris[next_halfedge(next_halfedge(o))];
-            let inside =
-                incircle(point(coords, a), point(coords, b), point(coords, c), point(coords, far))
-                    * sign;
+            let inside = incircle(point(coords, a), point(coords, b), point(coords, c), point(coords, far)) * sign;
             if inside > 0.0 {
                 return Err(format!(
                     "edge {}-{} is not Delaunay: point {far} is inside the circumcircle of triangle {tri}",

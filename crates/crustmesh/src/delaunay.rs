@@ -140,9 +140,8 @@ pub fn triangulate_oriented(coords: &[f64], orientation: Orientation) -> Result<
         .map(|(i, p)| Site { position: Point2::new(p[0], p[1]), id: i as u32 })
         .collect();
     // Coordinates were validated above, so spade's own validation cannot fail; map it anyway.
-    let dt: DelaunayTriangulation<Site> = DelaunayTriangulation::bulk_load(sites).map_err(|e| {
-        Error::InvalidArgument { argument: "coords", message: format!("{e:?}") }
-    })?;
+    let dt: DelaunayTriangulation<Site> = DelaunayTriangulation::bulk_load(sites)
+        .map_err(|e| Error::InvalidArgument { argument: "coords", message: format!("{e:?}") })?;
 
     let mut ids: Vec<u32> = dt.vertices().map(|v| v.data().id).collect();
     if ids.len() < n {
@@ -176,11 +175,7 @@ pub fn triangulate_oriented(coords: &[f64], orientation: Orientation) -> Result<
 /// clockwise (Delaunator) layouts follow `prev`. The twin `d ^ 1` is stored beside `d`, so its
 /// face and slot are local too. No lookup table, no hash map, no random reads of spade's arrays:
 /// the conversion costs a small fraction of the triangulation.
-fn flat_arrays(
-    dt: &DelaunayTriangulation<Site>,
-    ids: &[u32],
-    orientation: Orientation,
-) -> (Vec<u32>, Vec<i32>) {
+fn flat_arrays(dt: &DelaunayTriangulation<Site>, ids: &[u32], orientation: Orientation) -> (Vec<u32>, Vec<i32>) {
     let len = 3 * dt.num_inner_faces();
     let mut triangles = vec![0u32; len];
     let mut halfedges = vec![EMPTY; len];
@@ -214,8 +209,7 @@ fn flat_arrays(
         let twin_face = twin.face().fix().index();
         if twin_face != 0 {
             let t = twin.fix().index();
-            halfedges[h] =
-                (3 * (twin_face - 1) + slot(t, twin.next().fix().index(), twin.prev().fix().index())) as i32;
+            halfedges[h] = (3 * (twin_face - 1) + slot(t, twin.next().fix().index(), twin.prev().fix().index())) as i32;
         }
     }
     (triangles, halfedges)
@@ -379,7 +373,9 @@ impl Triangulation {
                 2 => {
                     let (e, o) = (edges[k].2 as usize, edges[k + 1].2 as usize);
                     if triangles[e] == triangles[o] {
-                        return Err(bad(format!("edge {a}-{b} is used twice in the same direction (inconsistent orientation)")));
+                        return Err(bad(format!(
+                            "edge {a}-{b} is used twice in the same direction (inconsistent orientation)"
+                        )));
                     }
                     halfedges[e] = o as i32;
                     halfedges[o] = e as i32;

@@ -72,10 +72,9 @@ impl fmt::Display for Error {
                 "{argument}: length {len} is not a multiple of {dim} (expected x, y{} per point)",
                 if *dim == 3 { ", z" } else { "" }
             ),
-            Error::NonFinite { argument, index, value } => write!(
-                f,
-                "{argument}[{index}] is {value}: every coordinate must be a finite number"
-            ),
+            Error::NonFinite { argument, index, value } => {
+                write!(f, "{argument}[{index}] is {value}: every coordinate must be a finite number")
+            }
             Error::OutOfRange { argument, index, value } => write!(
                 f,
                 "{argument}[{index}] = {value:e} is outside the range of the exact predicates \

@@ -89,22 +89,10 @@ mod tests {
     #[test]
     fn range_is_checked() {
         assert!(check_coords("coords", &[0.0, 1.0, -2.5, 1e60], 2).is_ok());
-        assert!(matches!(
-            check_coords("coords", &[0.0, 1.0, 1e300, 0.0], 2),
-            Err(Error::OutOfRange { index: 2, .. })
-        ));
-        assert!(matches!(
-            check_coords("coords", &[0.0, 1e-300], 2),
-            Err(Error::OutOfRange { index: 1, .. })
-        ));
-        assert!(matches!(
-            check_coords("coords", &[0.0, f64::NAN], 2),
-            Err(Error::NonFinite { index: 1, .. })
-        ));
-        assert!(matches!(
-            check_coords("coords", &[0.0, 1.0, 2.0], 2),
-            Err(Error::OddLength { len: 3, .. })
-        ));
+        assert!(matches!(check_coords("coords", &[0.0, 1.0, 1e300, 0.0], 2), Err(Error::OutOfRange { index: 2, .. })));
+        assert!(matches!(check_coords("coords", &[0.0, 1e-300], 2), Err(Error::OutOfRange { index: 1, .. })));
+        assert!(matches!(check_coords("coords", &[0.0, f64::NAN], 2), Err(Error::NonFinite { index: 1, .. })));
+        assert!(matches!(check_coords("coords", &[0.0, 1.0, 2.0], 2), Err(Error::OddLength { len: 3, .. })));
     }
 
     #[test]

@@ -60,7 +60,9 @@ pub fn voronoi(coords: &[f64], t: &Triangulation, bounds: [f64; 4]) -> Result<Vo
         return Err(Error::InvalidBounds { reason: "every bound must be a finite number" });
     }
     if xmax < xmin || ymax < ymin {
-        return Err(Error::InvalidBounds { reason: "expected [xmin, ymin, xmax, ymax] with xmin <= xmax and ymin <= ymax" });
+        return Err(Error::InvalidBounds {
+            reason: "expected [xmin, ymin, xmax, ymax] with xmin <= xmax and ymin <= ymax",
+        });
     }
     let n = coords.len() / 2;
     let (offsets_nb, neighbors) = t.neighbors(n);

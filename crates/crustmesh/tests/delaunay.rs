@@ -58,13 +58,29 @@ fn random_sets_including_degenerate_ones() {
     }
     // Grids: many cocircular quadruples.
     for side in [2, 3, 10, 40] {
-        cases.push((format!("grid {side}"), (0..side * side).flat_map(|i| [(i % side) as f64, (i / side) as f64]).collect()));
+        cases.push((
+            format!("grid {side}"),
+            (0..side * side).flat_map(|i| [(i % side) as f64, (i / side) as f64]).collect(),
+        ));
     }
     // All points on one circle (exactly representable: a 3-4-5 family), plus the centre.
-    let circle: Vec<f64> = [(5.0, 0.0), (4.0, 3.0), (3.0, 4.0), (0.0, 5.0), (-3.0, 4.0), (-4.0, 3.0), (-5.0, 0.0), (-4.0, -3.0), (-3.0, -4.0), (0.0, -5.0), (3.0, -4.0), (4.0, -3.0)]
-        .iter()
-        .flat_map(|&(x, y)| [x, y])
-        .collect();
+    let circle: Vec<f64> = [
+        (5.0, 0.0),
+        (4.0, 3.0),
+        (3.0, 4.0),
+        (0.0, 5.0),
+        (-3.0, 4.0),
+        (-4.0, 3.0),
+        (-5.0, 0.0),
+        (-4.0, -3.0),
+        (-3.0, -4.0),
+        (0.0, -5.0),
+        (3.0, -4.0),
+        (4.0, -3.0),
+    ]
+    .iter()
+    .flat_map(|&(x, y)| [x, y])
+    .collect();
     cases.push(("cocircular".into(), circle.clone()));
     cases.push(("cocircular + centre".into(), [circle, vec![0.0, 0.0]].concat()));
     // Duplicates and near-duplicates (2^-50 apart), many collinear points on the hull.
@@ -78,7 +94,8 @@ fn random_sets_including_degenerate_ones() {
     }
     cases.push(("duplicates".into(), dup));
     let mut hull_line: Vec<f64> = (0..50).flat_map(|i| [i as f64, 0.0]).collect();
-    hull_line.extend(uniform(100, &mut rng).iter().enumerate().map(|(k, v)| if k % 2 == 1 { v + 1.0 } else { v / 2.0 }));
+    hull_line
+        .extend(uniform(100, &mut rng).iter().enumerate().map(|(k, v)| if k % 2 == 1 { v + 1.0 } else { v / 2.0 }));
     cases.push(("collinear hull edge".into(), hull_line));
     for (name, coords) in cases {
         let t = triangulate(&coords).unwrap();
@@ -122,7 +139,11 @@ fn bad_input_is_an_error_not_a_panic() {
     assert!(matches!(triangulate(&[0.0, 0.0, 1e-44, 0.0]), Err(Error::OutOfRange { index: 2, .. })));
     // The extremes of the range are fine.
     let big = crustmesh::predicates::MAX_COORDINATE;
-    assert_exact("extremes", &[0.0, 0.0, big, 0.0, 0.0, big, big / 3.0, big / 7.0], &triangulate(&[0.0, 0.0, big, 0.0, 0.0, big, big / 3.0, big / 7.0]).unwrap());
+    assert_exact(
+        "extremes",
+        &[0.0, 0.0, big, 0.0, 0.0, big, big / 3.0, big / 7.0],
+        &triangulate(&[0.0, 0.0, big, 0.0, 0.0, big, big / 3.0, big / 7.0]).unwrap(),
+    );
     let small = crustmesh::predicates::MIN_COORDINATE;
     let tiny = [small, small, 2.0 * small, small, small, 3.0 * small, 5.0 * small, 4.0 * small];
     assert_exact("tiny", &tiny, &triangulate(&tiny).unwrap());
@@ -204,7 +225,8 @@ fn find_and_neighbors_agree_with_brute_force() {
     assert_eq!(t.find(&coords, f64::NAN, 0.0, 0), None);
     let (offsets, list) = t.neighbors(2000);
     for i in 0..2000 {
-        let mine: std::collections::BTreeSet<u32> = list[offsets[i] as usize..offsets[i + 1] as usize].iter().copied().collect();
+        let mine: std::collections::BTreeSet<u32> =
+            list[offsets[i] as usize..offsets[i + 1] as usize].iter().copied().collect();
         let mut expected = std::collections::BTreeSet::new();
         for e in 0..t.triangles.len() {
             let (a, b) = (t.triangles[e], t.triangles[next_halfedge(e)]);

@@ -39,7 +39,8 @@ fn check_cells(name: &str, coords: &[f64], bounds: [f64; 4]) {
         total += area;
         for c in &cell {
             let own = (coords[2 * i] - c[0]).hypot(coords[2 * i + 1] - c[1]);
-            let nearest = (0..n).map(|j| (coords[2 * j] - c[0]).hypot(coords[2 * j + 1] - c[1])).fold(f64::INFINITY, f64::min);
+            let nearest =
+                (0..n).map(|j| (coords[2 * j] - c[0]).hypot(coords[2 * j + 1] - c[1])).fold(f64::INFINITY, f64::min);
             assert!(own - nearest <= CORNER_TOLERANCE * diagonal, "{name}: cell {i} has a corner nearer another point");
             assert!(c[0] >= x0 && c[0] <= x1 && c[1] >= y0 && c[1] <= y1, "{name}: cell {i} leaves the box");
         }

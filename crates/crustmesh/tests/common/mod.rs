@@ -27,7 +27,12 @@ impl Big {
         let bits = x.to_bits();
         let exponent = ((bits >> 52) & 0x7ff) as u32;
         let mut mantissa = bits & ((1u64 << 52) - 1);
-        let shift = if exponent == 0 { 0 } else { mantissa |= 1 << 52; exponent - 1 };
+        let shift = if exponent == 0 {
+            0
+        } else {
+            mantissa |= 1 << 52;
+            exponent - 1
+        };
         let mut limbs = vec![mantissa as u32, (mantissa >> 32) as u32];
         shl(&mut limbs, shift);
         trim(&mut limbs);

@@ -1,0 +1,722 @@
+//! A scene: named layers of primitives in world coordinates, drawn into one pixmap, redrawing only
+//! what changed.
+//!
+//! The page fills layers from whole arrays (all points, all edges of a triangulation) and asks for a
+//! frame; the scene compares each layer with what it drew last time (a hash and a device-space box
+//! per primitive), clears and redraws only the rectangle that covers the differences, and reports
+//! that rectangle so the page copies only those pixels to its canvas. Dragging one point of a 7k
+//! point triangulation changes a dozen edges: the frame costs a small rectangle, not the canvas.
+//!
+//! Within a layer, fills are drawn first (grouped by colour: adjacent triangles of one colour form a
+//! single path, so they show no seams), then lines, circles and arrows, then points; within each of
+//! these, items are drawn in an order fixed by their content (the 32-pixel tile their box starts in,
+//! then their hash), not by the order they were added, so that a partial redraw blends overlapping
+//! items exactly as a full redraw does and every frame is byte-identical to drawing the scene from
+//! scratch; the tile order also keeps consecutive items close in the pixmap (cache friendly). Layers are drawn in the order
+//! they were created.
+//!
+//! ```
+//! use crustmesh_render::{Scene, Style, View};
+//! let mut scene = Scene::new(200, 100).unwrap();
+//! scene.set_view(View::default());
+//! let edges = scene.layer("edges");
+//! scene.segments(edges, &[10.0, 10.0, 190.0, 90.0], &[0, 1], Style::EDGES).unwrap();
+//! let dirty = scene.render();
+//! assert!(!dirty.is_empty());
+//! assert!(scene.render().is_empty(), "nothing changed: nothing to redraw");
+//! ```
+
+use crate::raster::{self, Clip, Rgba};
+use crate::style::Style;
+use crate::view::View;
+use crustmesh::delaunay::next_halfedge;
+use crustmesh::{Error, Result};
+use std::hash::Hasher;
+use tiny_skia::{FillRule, Mask, Paint, PathBuilder, Pixmap, Transform};
+
+/// The largest canvas side accepted, in device pixels (a 16k screen at 2x has 15360).
+pub const MAX_SIDE: u32 = 16384;
+
+/// One drawable element in world coordinates.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// A line segment.
+    Segment([f64; 2], [f64; 2]),
+    /// A point, drawn as a disc of the style's radius (CSS pixels).
+    Disc([f64; 2]),
+    /// A circle of a world radius, stroked.
+    Circle([f64; 2], f64),
+    /// A filled polygon (a triangle, a Voronoi cell).
+    Polygon(Box<[[f64; 2]]>),
+    /// An arrow from the first point to the second.
+    Arrow([f64; 2], [f64; 2]),
+}
+
+/// A shape and its style.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Item {
+    /// What to draw.
+    pub shape: Shape,
+    /// How.
+    pub style: Style,
+}
+
+#[derive(Debug)]
+struct Layer {
+    name: String,
+    visible: bool,
+    items: Vec<Item>,
+    /// (tile, hash, device box) of every item as last drawn, sorted by (tile, hash).
+    drawn: Vec<(u64, u64, Clip)>,
+    drawn_visible: bool,
+}
+
+/// Named layers drawn into one pixmap; see the [module docs](self).
+pub struct Scene {
+    pixmap: Pixmap,
+    view: View,
+    background: Rgba,
+    layers: Vec<Layer>,
+    /// The view, background and size the pixmap was last drawn with (None: never drawn).
+    drawn_state: Option<(View, Rgba)>,
+}
+
+/// FNV-1a, 64-bit: a fast, deterministic hash of a primitive's bits.
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.0 ^= b as u64;
+            self.0 = self.0.wrapping_mul(0x100_0000_01b3);
+        }
+    }
+    fn write_u64(&mut self, v: u64) {
+        // Word at a time: the same distribution for our purpose, eight times fewer steps.
+        self.0 ^= v;
+        self.0 = self.0.wrapping_mul(0x100_0000_01b3);
+        self.0 ^= self.0 >> 29;
+    }
+}
+
+fn hash_item(item: &Item) -> u64 {
+    let mut h = Fnv(0xcbf2_9ce4_8422_2325);
+    let point = |h: &mut Fnv, p: &[f64; 2]| {
+        h.write_u64(p[0].to_bits());
+        h.write_u64(p[1].to_bits());
+    };
+    match &item.shape {
+        Shape::Segment(a, b) => {
+            h.write_u64(1);
+            point(&mut h, a);
+            point(&mut h, b);
+        }
+        Shape::Disc(c) => {
+            h.write_u64(2);
+            point(&mut h, c);
+        }
+        Shape::Circle(c, r) => {
+            h.write_u64(3);
+            point(&mut h, c);
+            h.write_u64(r.to_bits());
+        }
+        Shape::Polygon(points) => {
+            h.write_u64(4 + ((points.len() as u64) << 8));
+            for p in points.iter() {
+                point(&mut h, p);
+            }
+        }
+        Shape::Arrow(a, b) => {
+            h.write_u64(5);
+            point(&mut h, a);
+            point(&mut h, b);
+        }
+    }
+    h.write_u64(item.style.color.to_u32() as u64 | (item.style.width.to_bits() as u64) << 32);
+    h.write_u64(item.style.radius.to_bits() as u64);
+    h.finish()
+}
+
+/// The arrow head's length in CSS pixels for a line of `width`.
+fn head_length(width: f32) -> f32 {
+    (4.0 * width).max(7.0)
+}
+
+impl Scene {
+    /// A scene drawing into a `width` x `height` device-pixel canvas.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] for a zero size or a side above [`MAX_SIDE`].
+    pub fn new(width: u32, height: u32) -> Result<Scene> {
+        Ok(Scene {
+            pixmap: new_pixmap(width, height)?,
+            view: View::default(),
+            background: crate::style::palette::BACKGROUND,
+            layers: Vec::new(),
+            drawn_state: None,
+        })
+    }
+
+    /// Changes the canvas size (the next frame is drawn in full).
+    pub fn resize(&mut self, width: u32, height: u32) -> Result<()> {
+        if (width, height) != (self.pixmap.width(), self.pixmap.height()) {
+            self.pixmap = new_pixmap(width, height)?;
+            self.drawn_state = None;
+        }
+        Ok(())
+    }
+
+    /// Sets the view transform.
+    pub fn set_view(&mut self, view: View) {
+        self.view = view;
+    }
+
+    /// The view transform.
+    pub fn view(&self) -> View {
+        self.view
+    }
+
+    /// Sets the background colour.
+    pub fn set_background(&mut self, color: Rgba) {
+        self.background = color;
+    }
+
+    /// True when the background is opaque: then every pixel is opaque and the pixmap's
+    /// premultiplied bytes are already straight RGBA (a canvas can take them without conversion).
+    pub fn is_opaque(&self) -> bool {
+        self.background.a == 255
+    }
+
+    /// The index of the layer called `name`, created on top of the others if it does not exist.
+    pub fn layer(&mut self, name: &str) -> usize {
+        if let Some(i) = self.layers.iter().position(|l| l.name == name) {
+            return i;
+        }
+        self.layers.push(Layer {
+            name: name.to_string(),
+            visible: true,
+            items: Vec::new(),
+            drawn: Vec::new(),
+            drawn_visible: false,
+        });
+        self.layers.len() - 1
+    }
+
+    fn layer_mut(&mut self, layer: usize) -> Result<&mut Layer> {
+        let n = self.layers.len();
+        self.layers.get_mut(layer).ok_or_else(|| Error::InvalidArgument {
+            argument: "layer",
+            message: format!("layer {layer} does not exist (there are {n})"),
+        })
+    }
+
+    /// Removes every item of a layer.
+    pub fn clear(&mut self, layer: usize) -> Result<()> {
+        self.layer_mut(layer)?.items.clear();
+        Ok(())
+    }
+
+    /// Shows or hides a layer.
+    pub fn set_visible(&mut self, layer: usize, visible: bool) -> Result<()> {
+        self.layer_mut(layer)?.visible = visible;
+        Ok(())
+    }
+
+    /// Number of items in a layer.
+    pub fn len(&self, layer: usize) -> usize {
+        self.layers.get(layer).map_or(0, |l| l.items.len())
+    }
+
+    /// Adds one item.
+    pub fn push(&mut self, layer: usize, item: Item) -> Result<()> {
+        self.layer_mut(layer)?.items.push(item);
+        Ok(())
+    }
+
+    /// Adds every point of `coords` (x, y pairs) as a disc.
+    pub fn points(&mut self, layer: usize, coords: &[f64], style: Style) -> Result<()> {
+        let coords = pairs("coords", coords)?;
+        let l = self.layer_mut(layer)?;
+        l.items.extend(coords.iter().map(|&c| Item { shape: Shape::Disc(c), style }));
+        Ok(())
+    }
+
+    /// Adds segments between points: `ids` holds pairs of point indices into `coords`.
+    pub fn segments(&mut self, layer: usize, coords: &[f64], ids: &[u32], style: Style) -> Result<()> {
+        let points = pairs("coords", coords)?;
+        if ids.len() % 2 != 0 {
+            return Err(Error::InvalidArgument {
+                argument: "ids",
+                message: format!("length {} is not a multiple of 2", ids.len()),
+            });
+        }
+        check_ids("ids", ids, points.len())?;
+        let l = self.layer_mut(layer)?;
+        l.items.extend(
+            ids.chunks_exact(2)
+                .map(|e| Item { shape: Shape::Segment(points[e[0] as usize], points[e[1] as usize]), style }),
+        );
+        Ok(())
+    }
+
+    /// Adds every edge of a triangulation once (Delaunator's data model: an edge is drawn from the
+    /// halfedge with the larger id, or from its only halfedge on the hull).
+    pub fn triangulation_edges(
+        &mut self,
+        layer: usize,
+        coords: &[f64],
+        triangles: &[u32],
+        halfedges: &[i32],
+        style: Style,
+    ) -> Result<()> {
+        let points = pairs("coords", coords)?;
+        if triangles.len() % 3 != 0 || halfedges.len() != triangles.len() {
+            return Err(Error::InvalidArgument {
+                argument: "triangles",
+                message: format!(
+                    "{} triangle entries and {} halfedges: expected a multiple of 3 and equal lengths",
+                    triangles.len(),
+                    halfedges.len()
+                ),
+            });
+        }
+        check_ids("triangles", triangles, points.len())?;
+        let l = self.layer_mut(layer)?;
+        for e in 0..triangles.len() {
+            if (halfedges[e] as i64) < e as i64 {
+                let (a, b) = (triangles[e] as usize, triangles[next_halfedge(e)] as usize);
+                l.items.push(Item { shape: Shape::Segment(points[a], points[b]), style });
+            }
+        }
+        Ok(())
+    }
+
+    /// Adds filled triangles, one colour each (`colors` has one `0xRRGGBBAA` per triangle, or a
+    /// single colour for all).
+    pub fn triangles(&mut self, layer: usize, coords: &[f64], triangles: &[u32], colors: &[u32]) -> Result<()> {
+        let points = pairs("coords", coords)?;
+        if triangles.len() % 3 != 0 {
+            return Err(Error::InvalidArgument {
+                argument: "triangles",
+                message: format!("length {} is not a multiple of 3", triangles.len()),
+            });
+        }
+        check_ids("triangles", triangles, points.len())?;
+        let n = triangles.len() / 3;
+        if colors.len() != n && colors.len() != 1 {
+            return Err(Error::InvalidArgument {
+                argument: "colors",
+                message: format!("{} colours for {n} triangles: expected {n} or 1", colors.len()),
+            });
+        }
+        let l = self.layer_mut(layer)?;
+        for (t, tri) in triangles.chunks_exact(3).enumerate() {
+            let color = Rgba::from_u32(colors[if colors.len() == 1 { 0 } else { t }]);
+            let shape = Shape::Polygon(tri.iter().map(|&v| points[v as usize]).collect());
+            l.items.push(Item { shape, style: Style::new(color) });
+        }
+        Ok(())
+    }
+
+    /// Adds circles: `circles` holds x, y, radius (world units) per circle.
+    pub fn circles(&mut self, layer: usize, circles: &[f64], style: Style) -> Result<()> {
+        if circles.len() % 3 != 0 {
+            return Err(Error::InvalidArgument {
+                argument: "circles",
+                message: format!("length {} is not a multiple of 3 (x, y, r per circle)", circles.len()),
+            });
+        }
+        let l = self.layer_mut(layer)?;
+        l.items.extend(circles.chunks_exact(3).map(|c| Item { shape: Shape::Circle([c[0], c[1]], c[2]), style }));
+        Ok(())
+    }
+
+    /// Adds polygons (Voronoi cells): polygon `i` has the corners `offsets[i]..offsets[i + 1]` of
+    /// `coords`. `fill` fills them, `stroke` draws their sides; either may be absent.
+    pub fn polygons(
+        &mut self,
+        layer: usize,
+        coords: &[f64],
+        offsets: &[u32],
+        fill: Option<Style>,
+        stroke: Option<Style>,
+    ) -> Result<()> {
+        let points = pairs("coords", coords)?;
+        if offsets.windows(2).any(|w| w[0] > w[1]) || offsets.last().is_some_and(|&o| o as usize > points.len()) {
+            return Err(Error::InvalidArgument {
+                argument: "offsets",
+                message: "offsets must be non-decreasing and at most the number of corners".into(),
+            });
+        }
+        let l = self.layer_mut(layer)?;
+        for w in offsets.windows(2) {
+            let ring = &points[w[0] as usize..w[1] as usize];
+            if ring.len() < 2 {
+                continue;
+            }
+            if let Some(style) = fill {
+                l.items.push(Item { shape: Shape::Polygon(ring.into()), style });
+            }
+            if let Some(style) = stroke {
+                for k in 0..ring.len() {
+                    l.items.push(Item { shape: Shape::Segment(ring[k], ring[(k + 1) % ring.len()]), style });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Adds a polyline through `coords`, closed back to its start if `closed`.
+    pub fn polyline(&mut self, layer: usize, coords: &[f64], closed: bool, style: Style) -> Result<()> {
+        let points = pairs("coords", coords)?;
+        let l = self.layer_mut(layer)?;
+        for w in points.windows(2) {
+            l.items.push(Item { shape: Shape::Segment(w[0], w[1]), style });
+        }
+        if closed && points.len() > 2 {
+            l.items.push(Item { shape: Shape::Segment(points[points.len() - 1], points[0]), style });
+        }
+        Ok(())
+    }
+
+    /// Adds arrows: `coords` holds x0, y0, x1, y1 per arrow (pointing at x1, y1).
+    pub fn arrows(&mut self, layer: usize, coords: &[f64], style: Style) -> Result<()> {
+        if coords.len() % 4 != 0 {
+            return Err(Error::InvalidArgument {
+                argument: "coords",
+                message: format!("length {} is not a multiple of 4 (x0, y0, x1, y1 per arrow)", coords.len()),
+            });
+        }
+        let l = self.layer_mut(layer)?;
+        l.items.extend(coords.chunks_exact(4).map(|c| Item { shape: Shape::Arrow([c[0], c[1]], [c[2], c[3]]), style }));
+        Ok(())
+    }
+
+    /// The device-pixel box an item may touch.
+    fn device_box(&self, item: &Item) -> Clip {
+        let v = &self.view;
+        let dpr = v.dpr as f32;
+        let line = 0.5 * item.style.width * dpr + 1.5;
+        let boxed = |points: &[[f64; 2]], pad: f32| {
+            let (mut x0, mut y0, mut x1, mut y1) = (f32::INFINITY, f32::INFINITY, f32::NEG_INFINITY, f32::NEG_INFINITY);
+            for p in points {
+                let [x, y] = v.to_device(*p);
+                x0 = x0.min(x);
+                y0 = y0.min(y);
+                x1 = x1.max(x);
+                y1 = y1.max(y);
+            }
+            Clip::around(x0 - pad, y0 - pad, x1 + pad, y1 + pad)
+        };
+        match &item.shape {
+            Shape::Segment(a, b) => boxed(&[*a, *b], line),
+            Shape::Disc(c) => boxed(&[*c], item.style.radius * dpr + 1.5),
+            Shape::Circle(c, r) => boxed(&[*c], (*r * v.device_scale()) as f32 + line),
+            Shape::Polygon(points) => boxed(points, 1.5),
+            Shape::Arrow(a, b) => boxed(&[*a, *b], line + head_length(item.style.width) * dpr),
+        }
+    }
+
+    /// Draws what changed since the last frame and returns the device-pixel rectangle that was
+    /// redrawn (empty when nothing changed). The first frame, and any frame after the view, the
+    /// background or the size changed, is drawn in full.
+    pub fn render(&mut self) -> Clip {
+        let full = Clip::full(&self.pixmap);
+        let state = (self.view, self.background);
+        let redraw_all = self.drawn_state != Some(state);
+        let mut dirty = if redraw_all { full } else { Clip::EMPTY };
+        // Per layer, (tile, hash, device box, item index) sorted by (tile, hash): the diff's input
+        // and the drawing order.
+        let mut now: Vec<Vec<Entry>> = Vec::with_capacity(self.layers.len());
+        for l in &self.layers {
+            let mut list: Vec<Entry> = l
+                .items
+                .iter()
+                .enumerate()
+                .map(|(i, item)| {
+                    let b = self.device_box(item);
+                    (tile_of(&b), hash_item(item), b, i as u32)
+                })
+                .collect();
+            list.sort_unstable_by_key(|e| (e.0, e.1));
+            if !redraw_all {
+                let shown_before = l.drawn_visible;
+                if l.visible != shown_before {
+                    dirty = if l.visible {
+                        list.iter().fold(dirty, |d, e| d.union(&e.2))
+                    } else {
+                        l.drawn.iter().fold(dirty, |d, e| d.union(&e.2))
+                    };
+                } else if l.visible {
+                    dirty = diff_boxes(&l.drawn, &list, dirty);
+                }
+            }
+            now.push(list);
+        }
+        let dirty = dirty.intersect(&full);
+        if !dirty.is_empty() {
+            self.draw_region(dirty, &now);
+        }
+        for (l, list) in self.layers.iter_mut().zip(now) {
+            l.drawn = list.into_iter().map(|(t, h, b, _)| (t, h, b)).collect();
+            l.drawn_visible = l.visible;
+        }
+        self.drawn_state = Some(state);
+        dirty
+    }
+
+    /// Redraws the whole canvas now (what a frame costs without dirty regions; for benchmarks).
+    pub fn render_full(&mut self) -> Clip {
+        self.drawn_state = None;
+        self.render()
+    }
+
+    fn draw_region(&mut self, clip: Clip, order: &[Vec<Entry>]) {
+        raster::fill_rect(&mut self.pixmap, clip, self.background);
+        let dpr = self.view.dpr as f32;
+        let full = Clip::full(&self.pixmap);
+        let mask = if clip != full { rect_mask(&self.pixmap, clip) } else { None };
+        let view = self.view;
+        for (l, list) in self.layers.iter().zip(order) {
+            if !l.visible {
+                continue;
+            }
+            let visible = || list.iter().filter(|e| !e.2.intersect(&clip).is_empty()).map(|e| &l.items[e.3 as usize]);
+            // Fills, grouped by colour into one path each.
+            let mut fills: Vec<(Rgba, PathBuilder)> = Vec::new();
+            for item in visible() {
+                if let Shape::Polygon(points) = &item.shape {
+                    let slot = match fills.iter().position(|(c, _)| *c == item.style.color) {
+                        Some(i) => i,
+                        None => {
+                            fills.push((item.style.color, PathBuilder::new()));
+                            fills.len() - 1
+                        }
+                    };
+                    let pb = &mut fills[slot].1;
+                    for (k, p) in points.iter().enumerate() {
+                        let [x, y] = view.to_device(*p);
+                        if k == 0 {
+                            pb.move_to(x, y);
+                        } else {
+                            pb.line_to(x, y);
+                        }
+                    }
+                    pb.close();
+                }
+            }
+            for (color, pb) in fills {
+                if let Some(path) = pb.finish() {
+                    let mut paint = Paint::default();
+                    paint.set_color(color.to_skia());
+                    paint.anti_alias = true;
+                    self.pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), mask.as_ref());
+                }
+            }
+            // Lines, circles and arrows, in order.
+            for item in visible() {
+                let s = &item.style;
+                match &item.shape {
+                    Shape::Segment(a, b) => {
+                        raster::segment(
+                            &mut self.pixmap,
+                            clip,
+                            view.to_device(*a),
+                            view.to_device(*b),
+                            s.width * dpr,
+                            s.color,
+                        );
+                    }
+                    Shape::Circle(c, r) => {
+                        let [x, y] = view.to_device(*c);
+                        raster::ring(
+                            &mut self.pixmap,
+                            clip,
+                            x,
+                            y,
+                            (*r * view.device_scale()) as f32,
+                            s.width * dpr,
+                            s.color,
+                        );
+                    }
+                    Shape::Arrow(a, b) => draw_arrow(
+                        &mut self.pixmap,
+                        clip,
+                        mask.as_ref(),
+                        view.to_device(*a),
+                        view.to_device(*b),
+                        s,
+                        dpr,
+                    ),
+                    Shape::Disc(_) | Shape::Polygon(_) => {}
+                }
+            }
+            // Points on top.
+            for item in visible() {
+                if let Shape::Disc(c) = &item.shape {
+                    let [x, y] = view.to_device(*c);
+                    raster::disc(&mut self.pixmap, clip, x, y, item.style.radius * dpr, item.style.color);
+                }
+            }
+        }
+    }
+
+    /// The pixmap (premultiplied RGBA).
+    pub fn pixmap(&self) -> &Pixmap {
+        &self.pixmap
+    }
+
+    /// Width in device pixels.
+    pub fn width(&self) -> u32 {
+        self.pixmap.width()
+    }
+
+    /// Height in device pixels.
+    pub fn height(&self) -> u32 {
+        self.pixmap.height()
+    }
+
+    /// The pixels of a rectangle as straight (not premultiplied) RGBA rows, what a canvas
+    /// `ImageData` takes. The rectangle is clipped to the canvas.
+    pub fn straight_rgba(&self, rect: Clip) -> Vec<u8> {
+        let rect = rect.intersect(&Clip::full(&self.pixmap));
+        if rect.is_empty() {
+            return Vec::new();
+        }
+        let stride = self.pixmap.width() as usize;
+        let data = self.pixmap.data();
+        let mut out = Vec::with_capacity(((rect.x1 - rect.x0) * (rect.y1 - rect.y0) * 4) as usize);
+        for y in rect.y0..rect.y1 {
+            let row = &data[4 * (y as usize * stride + rect.x0 as usize)..4 * (y as usize * stride + rect.x1 as usize)];
+            out.extend_from_slice(row);
+        }
+        demultiply(&mut out);
+        out
+    }
+
+    /// The whole canvas as a PNG file.
+    pub fn png(&self) -> Result<Vec<u8>> {
+        self.pixmap.encode_png().map_err(|e| Error::InvalidArgument { argument: "png", message: e.to_string() })
+    }
+}
+
+/// Turns premultiplied RGBA into straight RGBA in place; opaque pixels (the common case on an
+/// opaque background) are left as they are.
+pub fn demultiply(rgba: &mut [u8]) {
+    for px in rgba.chunks_exact_mut(4) {
+        let a = px[3];
+        if a != 255 && a != 0 {
+            let f = 255.0 / a as f32;
+            for c in &mut px[..3] {
+                *c = ((*c as f32 * f) + 0.5).min(255.0) as u8;
+            }
+        }
+    }
+}
+
+fn new_pixmap(width: u32, height: u32) -> Result<Pixmap> {
+    if width == 0 || height == 0 || width > MAX_SIDE || height > MAX_SIDE {
+        return Err(Error::InvalidArgument {
+            argument: "size",
+            message: format!("{width} x {height} device pixels: each side must be between 1 and {MAX_SIDE}"),
+        });
+    }
+    Pixmap::new(width, height).ok_or_else(|| Error::InvalidArgument {
+        argument: "size",
+        message: format!("cannot allocate {width} x {height} pixels"),
+    })
+}
+
+fn pairs(argument: &'static str, coords: &[f64]) -> Result<Vec<[f64; 2]>> {
+    if coords.len() % 2 != 0 {
+        return Err(Error::OddLength { argument, len: coords.len(), dim: 2 });
+    }
+    Ok(coords.chunks_exact(2).map(|c| [c[0], c[1]]).collect())
+}
+
+fn check_ids(argument: &'static str, ids: &[u32], n: usize) -> Result<()> {
+    match ids.iter().position(|&i| i as usize >= n) {
+        Some(k) => Err(Error::InvalidArgument {
+            argument,
+            message: format!("{argument}[{k}] = {} is not a point id (there are {n} points)", ids[k]),
+        }),
+        None => Ok(()),
+    }
+}
+
+/// (tile, hash, device box, item index): one item as a frame sees it.
+type Entry = (u64, u64, Clip, u32);
+
+/// The 32-pixel tile (row-major) an item's box starts in: the first key of the drawing order.
+fn tile_of(b: &Clip) -> u64 {
+    let t = |v: i32| ((v.clamp(-(1 << 20), 1 << 20) + (1 << 20)) >> 5) as u64;
+    (t(b.y0) << 32) | t(b.x0)
+}
+
+/// Union of the boxes of entries present in one sorted list and not the other (a multiset
+/// difference by tile and hash).
+fn diff_boxes(old: &[(u64, u64, Clip)], new: &[Entry], mut dirty: Clip) -> Clip {
+    let (mut i, mut j) = (0, 0);
+    while i < old.len() || j < new.len() {
+        let (ko, kn) = (old.get(i).map(|e| (e.0, e.1)), new.get(j).map(|e| (e.0, e.1)));
+        match (ko, kn) {
+            (Some(a), Some(b)) if a == b => {
+                i += 1;
+                j += 1;
+            }
+            (Some(a), Some(b)) if a < b => {
+                dirty = dirty.union(&old[i].2);
+                i += 1;
+            }
+            (Some(_), None) => {
+                dirty = dirty.union(&old[i].2);
+                i += 1;
+            }
+            _ => {
+                dirty = dirty.union(&new[j].2);
+                j += 1;
+            }
+        }
+    }
+    dirty
+}
+
+/// A mask letting tiny-skia draw only inside `clip` (None only if allocation fails, in which case
+/// fills are drawn unclipped: a cosmetic fault, never a panic).
+fn rect_mask(pixmap: &Pixmap, clip: Clip) -> Option<Mask> {
+    let (w, h) = (pixmap.width(), pixmap.height());
+    let mut mask = Mask::new(w, h)?;
+    let data = mask.data_mut();
+    for y in clip.y0..clip.y1 {
+        let row = y as usize * w as usize;
+        data[row + clip.x0 as usize..row + clip.x1 as usize].fill(255);
+    }
+    Some(mask)
+}
+
+fn draw_arrow(pixmap: &mut Pixmap, clip: Clip, mask: Option<&Mask>, a: [f32; 2], b: [f32; 2], style: &Style, dpr: f32) {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let len = (dx * dx + dy * dy).sqrt();
+    if len.is_nan() || len <= 0.0 {
+        return;
+    }
+    let head = (head_length(style.width) * dpr).min(0.5 * len);
+    let (ux, uy) = (dx / len, dy / len);
+    let base = [b[0] - ux * head, b[1] - uy * head];
+    raster::segment(pixmap, clip, a, base, style.width * dpr, style.color);
+    let half = 0.45 * head;
+    let mut pb = PathBuilder::new();
+    pb.move_to(b[0], b[1]);
+    pb.line_to(base[0] - uy * half, base[1] + ux * half);
+    pb.line_to(base[0] + uy * half, base[1] - ux * half);
+    pb.close();
+    if let Some(path) = pb.finish() {
+        let mut paint = Paint::default();
+        paint.set_color(style.color.to_skia());
+        paint.anti_alias = true;
+        pixmap.fill_path(&path, &paint, FillRule::Winding, Transform::identity(), mask);
+    }
+}

@@ -1,0 +1,274 @@
+//! crustmesh-render: golden images per primitive kind, the incremental frames against full redraws,
+//! the scanline rasterizers against tiny-skia's own, and bad input.
+//!
+//! Golden images live in tests/golden; `UPDATE_GOLDEN=1 cargo test -p crustmesh-render` rewrites
+//! them (look at the pictures before committing).
+
+use crustmesh_render::{palette, raster, Clip, Rgba, Scene, State, Style, View};
+use std::path::PathBuf;
+use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke, Transform};
+
+/// Largest allowed difference of one channel of one pixel against its golden image.
+const GOLDEN_TOLERANCE: u8 = 3;
+
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/golden")
+}
+
+fn assert_golden(name: &str, scene: &Scene) {
+    let path = golden_dir().join(format!("{name}.png"));
+    if std::env::var_os("UPDATE_GOLDEN").is_some() {
+        std::fs::write(&path, scene.png().unwrap()).unwrap();
+        return;
+    }
+    let golden = Pixmap::load_png(&path)
+        .unwrap_or_else(|e| panic!("{}: {e} (run with UPDATE_GOLDEN=1 to create it)", path.display()));
+    let got = scene.pixmap();
+    assert_eq!((golden.width(), golden.height()), (got.width(), got.height()), "{name}: size");
+    let worst = golden.data().iter().zip(got.data()).map(|(a, b)| a.abs_diff(*b)).max().unwrap_or(0);
+    assert!(worst <= GOLDEN_TOLERANCE, "{name}: a channel differs by {worst} from {}", path.display());
+}
+
+fn ring_of(n: usize, cx: f64, cy: f64, r: f64) -> Vec<f64> {
+    (0..n)
+        .flat_map(|i| {
+            let a = i as f64 / n as f64 * std::f64::consts::TAU;
+            [cx + r * a.cos(), cy + r * a.sin()]
+        })
+        .collect()
+}
+
+fn scene(w: u32, h: u32) -> Scene {
+    let mut s = Scene::new(w, h).unwrap();
+    s.set_view(View::default());
+    s
+}
+
+#[test]
+fn golden_points_and_states() {
+    let mut s = scene(160, 60);
+    let l = s.layer("points");
+    let states = [State::Normal, State::Highlight, State::Muted, State::Selected];
+    for (k, state) in states.iter().enumerate() {
+        let x = 20.0 + 40.0 * k as f64;
+        s.points(l, &[x, 20.0, x + 7.3, 42.6], Style::POINTS.with_state(*state)).unwrap();
+    }
+    s.render();
+    assert_golden("points", &s);
+}
+
+#[test]
+fn golden_segments_widths_and_angles() {
+    let mut s = scene(200, 120);
+    let l = s.layer("lines");
+    for (k, width) in [0.5f32, 1.0, 1.5, 3.0].iter().enumerate() {
+        let cx = 25.0 + 50.0 * k as f64;
+        let spokes = ring_of(12, cx, 60.0, 22.0);
+        let mut coords = vec![cx, 60.0];
+        coords.extend_from_slice(&spokes);
+        let ids: Vec<u32> = (1..=12).flat_map(|i| [0, i]).collect();
+        s.segments(l, &coords, &ids, Style { width: *width, ..Style::EDGES }).unwrap();
+    }
+    s.render();
+    assert_golden("segments", &s);
+}
+
+#[test]
+fn golden_circles_polygons_triangles_arrows() {
+    let mut s = scene(240, 120);
+    let fills = s.layer("fills");
+    let cells = ring_of(6, 50.0, 60.0, 40.0);
+    s.polygons(fills, &cells, &[0, 6], Some(Style::new(palette::VORONOI.fade(0.25))), Some(Style::VORONOI)).unwrap();
+    let tri_coords = [110.0, 100.0, 150.0, 20.0, 190.0, 100.0, 230.0, 20.0];
+    s.triangles(fills, &tri_coords, &[0, 1, 2, 1, 3, 2], &[0x0072b2ff, 0xe69f00ff]).unwrap();
+    let lines = s.layer("lines");
+    s.circles(lines, &[50.0, 60.0, 30.0, 50.0, 60.0, 12.5], Style::CIRCLES).unwrap();
+    s.arrows(
+        lines,
+        &[120.0, 110.0, 220.0, 110.0, 170.0, 60.0, 170.0, 25.0],
+        Style { width: 1.5, ..Style::new(palette::INK) },
+    )
+    .unwrap();
+    s.polyline(
+        lines,
+        &[10.0, 10.0, 30.0, 5.0, 45.0, 14.0],
+        false,
+        Style { width: 2.0, ..Style::new(palette::HIGHLIGHT) },
+    )
+    .unwrap();
+    s.render();
+    assert_golden("shapes", &s);
+}
+
+#[test]
+fn golden_triangulation_with_zoom_and_hidpi() {
+    let coords = ring_of(9, 0.0, 0.0, 1.0).into_iter().chain([0.1, -0.2, -0.3, 0.35]).collect::<Vec<_>>();
+    let t = crustmesh::triangulate(&coords).unwrap();
+    let mut s = scene(200, 200);
+    s.set_view(View::fit([-1.0, -1.0, 1.0, 1.0], 100.0, 100.0, 8.0, true, 2.0));
+    let e = s.layer("edges");
+    s.triangulation_edges(e, &coords, &t.triangles, &t.halfedges, Style::EDGES).unwrap();
+    let p = s.layer("points");
+    s.points(p, &coords, Style::POINTS).unwrap();
+    s.render();
+    assert_golden("triangulation-hidpi", &s);
+}
+
+/// Whatever sequence of changes, a frame drawn incrementally is the frame drawn from scratch.
+#[test]
+fn incremental_frames_equal_full_redraws() {
+    let mut rng = 0x1234_5678_9abc_def0u64;
+    let mut rand = move || {
+        rng ^= rng >> 12;
+        rng ^= rng << 25;
+        rng ^= rng >> 27;
+        (rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut coords: Vec<f64> = (0..120).map(|_| rand() * 300.0).collect();
+    let mut live = scene(300, 300);
+    let mut dirty_area = 0i64;
+    for step in 0..40 {
+        // Move a point, sometimes hide the circles, sometimes add a point.
+        let i = (rand() * (coords.len() / 2) as f64) as usize;
+        coords[2 * i] += (rand() - 0.5) * 20.0;
+        coords[2 * i + 1] += (rand() - 0.5) * 20.0;
+        if step % 7 == 3 {
+            coords.extend_from_slice(&[rand() * 300.0, rand() * 300.0]);
+        }
+        let t = crustmesh::triangulate(&coords).unwrap();
+        let circles: Vec<f64> = t
+            .triangles
+            .chunks_exact(3)
+            .take(5)
+            .flat_map(|tri| {
+                let p = |v: u32| [coords[2 * v as usize], coords[2 * v as usize + 1]];
+                let c = crustmesh::geometry::circumcircle(p(tri[0]), p(tri[1]), p(tri[2]));
+                [c.center[0], c.center[1], c.radius]
+            })
+            .collect();
+        let fill = |s: &mut Scene, show_circles: bool| {
+            let (c, e, p) = (s.layer("circles"), s.layer("edges"), s.layer("points"));
+            for l in [c, e, p] {
+                s.clear(l).unwrap();
+            }
+            s.circles(c, &circles, Style::CIRCLES).unwrap();
+            s.set_visible(c, show_circles).unwrap();
+            s.triangulation_edges(e, &coords, &t.triangles, &t.halfedges, Style::EDGES).unwrap();
+            s.points(p, &coords, Style::POINTS).unwrap();
+        };
+        let show = step % 5 != 2;
+        fill(&mut live, show);
+        let d = live.render();
+
+        dirty_area += ((d.x1 - d.x0) * (d.y1 - d.y0)) as i64;
+        let mut fresh = scene(300, 300);
+        fill(&mut fresh, show);
+        fresh.render();
+        if live.pixmap().data() != fresh.pixmap().data() {
+            let (a, b) = (live.pixmap().data(), fresh.pixmap().data());
+            let k = (0..a.len()).find(|&k| a[k] != b[k]).unwrap() / 4;
+            panic!("step {step}: the incremental frame differs from a full redraw at pixel ({}, {}): {:?} vs {:?}; dirty {d:?}", k % 300, k / 300, &a[4 * k..4 * k + 4], &b[4 * k..4 * k + 4]);
+        }
+    }
+    assert!(dirty_area < 40 * 300 * 300 / 2, "frames redraw less than the whole canvas on average ({dirty_area})");
+    assert!(live.render().is_empty(), "an unchanged scene redraws nothing");
+}
+
+/// The scanline rasterizer stays close to tiny-skia's analytic anti-aliasing: within 2% of its
+/// total ink and 8% per pixel for strokes of 2 px and more. At 1 px tiny-skia draws hairlines,
+/// which under-ink diagonal lines (about 10% here); ours keep the line's true area, exactly half
+/// of the 2 px lines' ink.
+#[test]
+fn segments_match_tiny_skia_closely() {
+    let mut ink_per_width = Vec::new();
+    let lines: Vec<[f32; 4]> = (0..24)
+        .map(|k| {
+            let a = k as f32 * 0.27;
+            let (cx, cy) = (40.0 + (k % 6) as f32 * 60.0, 40.0 + (k / 6) as f32 * 60.0);
+            [cx - 22.0 * a.cos(), cy - 22.0 * a.sin(), cx + 22.0 * a.cos(), cy + 22.0 * a.sin()]
+        })
+        .collect();
+    for width in [1.0f32, 2.0, 3.5] {
+        let mut ours = Pixmap::new(380, 260).unwrap();
+        let mut theirs = Pixmap::new(380, 260).unwrap();
+        ours.fill(tiny_skia::Color::WHITE);
+        theirs.fill(tiny_skia::Color::WHITE);
+        let clip = Clip::full(&ours);
+        let mut pb = PathBuilder::new();
+        for l in &lines {
+            raster::segment(&mut ours, clip, [l[0], l[1]], [l[2], l[3]], width, Rgba::new(0, 0, 0, 255));
+            pb.move_to(l[0], l[1]);
+            pb.line_to(l[2], l[3]);
+        }
+        let mut paint = Paint::default();
+        paint.set_color_rgba8(0, 0, 0, 255);
+        paint.anti_alias = true;
+        theirs.stroke_path(
+            &pb.finish().unwrap(),
+            &paint,
+            &Stroke { width, ..Default::default() },
+            Transform::identity(),
+            None,
+        );
+        // Compare ink (darkness) summed over the picture and per pixel.
+        let ink = |p: &Pixmap| p.data().chunks(4).map(|c| 255.0 - c[0] as f64).collect::<Vec<_>>();
+        let (a, b) = (ink(&ours), ink(&theirs));
+        let (sa, sb): (f64, f64) = (a.iter().sum(), b.iter().sum());
+        let mean_diff = a.iter().zip(&b).map(|(x, y)| (x - y).abs()).sum::<f64>() / sb;
+        if width >= 2.0 {
+            assert!((sa - sb).abs() / sb < 0.02, "width {width}: total ink {sa} vs tiny-skia's {sb}");
+            assert!(mean_diff < 0.08, "width {width}: per-pixel difference {mean_diff} of the ink");
+        } else {
+            assert!(mean_diff < 0.15, "width {width}: per-pixel difference {mean_diff} from tiny-skia's hairlines");
+        }
+        ink_per_width.push(sa / width as f64);
+    }
+    for k in 1..ink_per_width.len() {
+        let ratio = ink_per_width[k] / ink_per_width[0];
+        assert!((ratio - 1.0).abs() < 0.02, "ink grows in proportion to the width: {ink_per_width:?}");
+    }
+}
+
+#[test]
+fn straight_rgba_and_png() {
+    let mut s = scene(20, 10);
+    s.set_background(Rgba::new(0, 0, 0, 0));
+    let l = s.layer("p");
+    s.points(l, &[10.0, 5.0], Style { radius: 3.0, ..Style::new(Rgba::new(200, 100, 50, 128)) }).unwrap();
+    s.render();
+    let rgba = s.straight_rgba(Clip { x0: 0, y0: 0, x1: 20, y1: 10 });
+    assert_eq!(rgba.len(), 20 * 10 * 4);
+    let centre = &rgba[4 * (5 * 20 + 10)..][..4];
+    assert_eq!(centre[3], 128, "half-transparent ink on a transparent background");
+    assert!(
+        centre[0].abs_diff(200) <= 2 && centre[1].abs_diff(100) <= 2 && centre[2].abs_diff(50) <= 2,
+        "demultiplied: {centre:?}"
+    );
+    let png = s.png().unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let back = Pixmap::decode_png(&png).unwrap();
+    assert_eq!(back.data(), s.pixmap().data());
+}
+
+#[test]
+fn bad_input_is_an_error() {
+    assert!(Scene::new(0, 10).is_err());
+    assert!(Scene::new(10, 100_000).is_err());
+    let mut s = scene(10, 10);
+    let l = s.layer("x");
+    assert!(s.points(l, &[1.0, 2.0, 3.0], Style::POINTS).is_err());
+    assert!(s
+        .segments(l, &[0.0, 0.0, 1.0, 1.0], &[0, 2], Style::EDGES)
+        .unwrap_err()
+        .to_string()
+        .contains("ids[1] = 2 is not a point id"));
+    assert!(s.triangulation_edges(l, &[0.0, 0.0], &[0, 0, 0], &[-1], Style::EDGES).is_err());
+    assert!(s.triangles(l, &[0.0, 0.0, 1.0, 0.0, 0.0, 1.0], &[0, 1, 2], &[1, 2]).is_err());
+    assert!(s.polygons(l, &[0.0, 0.0, 1.0, 0.0], &[0, 5], None, Some(Style::EDGES)).is_err());
+    assert!(s.clear(7).is_err());
+    // Non-finite coordinates draw nothing and do not panic.
+    s.points(l, &[f64::NAN, 1.0, f64::INFINITY, 2.0], Style::POINTS).unwrap();
+    s.segments(l, &[f64::NAN, 0.0, 1e300, -1e300], &[0, 1], Style::EDGES).unwrap();
+    s.circles(l, &[5.0, 5.0, f64::INFINITY, 5.0, 5.0, -3.0], Style::CIRCLES).unwrap();
+    s.render();
+}

@@ -1,0 +1,174 @@
+// The common interface of the course's lessons, and the host that gives each lesson its canvas,
+// its controls and its numbers. One module per lesson implements `Lesson`; later issues only add
+// files to lessons/ and a line to lessons/index.ts.
+
+import { Scene, type ViewTransform } from 'crustmesh';
+
+/** The two chapters of the course, in the lecture's order. */
+export type Chapter = 'reconstruction' | 'meshing';
+
+/** A lesson: an idea of the course, with an interactive canvas. */
+export interface Lesson {
+  /** Its address: index.html#id. */
+  id: string;
+  title: string;
+  chapter: Chapter;
+  /** The lesson's statement, a short HTML paragraph shown beside the canvas. */
+  idea: string;
+  /** Builds the lesson in the host; returns what tears it down. */
+  mount(host: LessonHost): { unmount(): void };
+}
+
+/** The world every 2D lesson draws in: WORLD_WIDTH x WORLD_HEIGHT units, y down, scaled to fit. */
+export const WORLD_WIDTH = 900;
+export const WORLD_HEIGHT = 600;
+
+/** Everything a lesson needs from the page. */
+export class LessonHost {
+  readonly canvas: HTMLCanvasElement;
+  readonly controls: HTMLElement;
+  readonly stats: HTMLElement;
+  readonly scene: Scene;
+  private readonly context: CanvasRenderingContext2D;
+  private frame = 0;
+  private readonly cleanups: (() => void)[] = [];
+  private resizeHandlers: (() => void)[] = [];
+  /** Called before each frame is drawn, to refill the scene's layers. */
+  onFrame: (() => void) | null = null;
+
+  constructor(canvas: HTMLCanvasElement, controls: HTMLElement, stats: HTMLElement) {
+    this.canvas = canvas;
+    this.controls = controls;
+    this.stats = stats;
+    const context = canvas.getContext('2d');
+    if (!context) throw new Error('this browser has no 2D canvas');
+    this.context = context;
+    this.scene = new Scene(1, 1);
+    this.fit();
+    const observer = new ResizeObserver(() => {
+      this.fit();
+      this.resizeHandlers.forEach((f) => f());
+      this.redraw();
+    });
+    observer.observe(canvas);
+    this.cleanups.push(() => observer.disconnect());
+  }
+
+  /** Device pixels per CSS pixel now. */
+  get dpr(): number {
+    return window.devicePixelRatio || 1;
+  }
+
+  /** The world-to-CSS-pixel transform in use. */
+  view(): ViewTransform {
+    const scale = this.canvas.clientWidth / WORLD_WIDTH || 1;
+    return { scale, tx: 0, ty: 0, dpr: this.dpr };
+  }
+
+  /** Sizes the canvas's pixel buffer to its CSS size times the device pixel ratio (sharp on HiDPI). */
+  private fit(): void {
+    const width = Math.max(1, Math.round(this.canvas.clientWidth * this.dpr));
+    const height = Math.max(1, Math.round(this.canvas.clientHeight * this.dpr));
+    if (this.canvas.width !== width || this.canvas.height !== height) {
+      this.canvas.width = width;
+      this.canvas.height = height;
+    }
+    this.scene.resize(width, height);
+    this.scene.setView(this.view());
+  }
+
+  /** The world point under a pointer event. */
+  worldOf(event: { clientX: number; clientY: number }): [number, number] {
+    const r = this.canvas.getBoundingClientRect();
+    const s = WORLD_WIDTH / (r.width || 1);
+    return [(event.clientX - r.left) * s, (event.clientY - r.top) * s];
+  }
+
+  /** World units per CSS pixel (for hit radii given in pixels). */
+  get worldPerPixel(): number {
+    return WORLD_WIDTH / (this.canvas.clientWidth || WORLD_WIDTH);
+  }
+
+  /** Asks for a frame (coalesced to one per animation frame). */
+  redraw(): void {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.onFrame?.();
+      this.scene.draw(this.context);
+    });
+  }
+
+  /** Shows a number in the lesson's statistics line: `<output id="stat-NAME">`. */
+  setStat(name: string, label: string, value: number | string): void {
+    let out = this.stats.querySelector<HTMLOutputElement>(`#stat-${name}`);
+    if (!out) {
+      const span = document.createElement('span');
+      span.className = 'stat';
+      span.append(`${label}: `);
+      out = document.createElement('output');
+      out.id = `stat-${name}`;
+      span.append(out);
+      this.stats.append(span);
+    }
+    out.value = String(value);
+  }
+
+  /** A checkbox control. */
+  toggle(id: string, label: string, checked: boolean, onChange: (checked: boolean) => void): HTMLInputElement {
+    const input = document.createElement('input');
+    input.type = 'checkbox';
+    input.id = id;
+    input.checked = checked;
+    input.addEventListener('change', () => onChange(input.checked));
+    const wrap = document.createElement('label');
+    wrap.append(input, ` ${label}`);
+    this.controls.append(wrap);
+    return input;
+  }
+
+  /** A button control. */
+  button(id: string, label: string, onClick: () => void): HTMLButtonElement {
+    const button = document.createElement('button');
+    button.type = 'button';
+    button.id = id;
+    button.textContent = label;
+    button.addEventListener('click', onClick);
+    this.controls.append(button);
+    return button;
+  }
+
+  /** A number input control. */
+  number(id: string, label: string, value: number, min: number, max: number): HTMLInputElement {
+    const input = document.createElement('input');
+    input.type = 'number';
+    input.id = id;
+    input.value = String(value);
+    input.min = String(min);
+    input.max = String(max);
+    const wrap = document.createElement('label');
+    wrap.append(`${label} `, input);
+    this.controls.append(wrap);
+    return input;
+  }
+
+  /** Adds an event listener that is removed when the lesson is left. */
+  listen<K extends keyof HTMLElementEventMap>(target: HTMLElement | Window, type: K, handler: (e: HTMLElementEventMap[K]) => void, options?: AddEventListenerOptions): void {
+    target.addEventListener(type, handler as EventListener, options);
+    this.cleanups.push(() => target.removeEventListener(type, handler as EventListener, options));
+  }
+
+  /** Runs `f` whenever the canvas changes size. */
+  onResize(f: () => void): void {
+    this.resizeHandlers.push(f);
+  }
+
+  /** Tears everything down (listeners, the scene's wasm memory). */
+  dispose(): void {
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.cleanups.forEach((f) => f());
+    this.resizeHandlers = [];
+    this.onFrame = null;
+    this.scene.free();
+  }
+}

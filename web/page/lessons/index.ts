@@ -1,0 +1,20 @@
+// The lessons in the course's order (../shared/docs/CURRICULUM.md). A new lesson is a module in
+// this folder and one entry here.
+
+import type { Chapter, Lesson } from '../lesson.js';
+import { pointsToShape } from './points-to-shape.js';
+
+export const chapters: { id: Chapter; title: string; intro: string }[] = [
+  {
+    id: 'reconstruction',
+    title: 'Reconstruction',
+    intro: 'From points to shape: recovering a curve or a surface from the points a sensor measured on it.',
+  },
+  {
+    id: 'meshing',
+    title: 'Meshing',
+    intro: 'From shape to good triangles: cutting a domain into elements of controlled shape and size, as few as possible.',
+  },
+];
+
+export const lessons: Lesson[] = [pointsToShape];

@@ -1,0 +1,251 @@
+// Pictures drawn in Rust by crustmesh-render (tiny-skia): a Scene of named layers, filled from whole
+// typed arrays, drawn into a canvas with putImageData of the changed rectangle only.
+
+import * as raw from './wasm/crustmesh.js';
+import { assertReady, wasmMemory } from './init.js';
+import { asFloat64, type Coords } from './coords.js';
+import type { Triangulation } from './triangulate.js';
+
+/** A colour: 0xRRGGBBAA, or a CSS hex string '#rgb', '#rrggbb', '#rrggbbaa'. */
+export type Color = number | string;
+
+/** How an element is emphasised. */
+export type HighlightState = 'normal' | 'highlight' | 'muted' | 'selected';
+
+/** Colour and sizes, in CSS pixels. */
+export interface Style {
+  color?: Color;
+  /** Line width (default 1). */
+  width?: number;
+  /** Point radius (default 3). */
+  radius?: number;
+  state?: HighlightState;
+}
+
+/** A rectangle in device pixels. */
+export interface Rect {
+  x: number;
+  y: number;
+  width: number;
+  height: number;
+}
+
+/** The view: world to CSS pixels is `(x * scale + tx, ±y * scale + ty)`, then times `dpr`. */
+export interface ViewTransform {
+  scale: number;
+  tx: number;
+  ty: number;
+  /** World y points up (flipped on screen). Default false: the world is in screen orientation. */
+  yUp?: boolean;
+  /** Device pixels per CSS pixel. */
+  dpr: number;
+}
+
+const STATES: Record<HighlightState, number> = { normal: 0, highlight: 1, muted: 2, selected: 3 };
+const PALETTE_NAMES = ['background', 'ink', 'point', 'edge', 'voronoi', 'circle', 'highlight', 'muted', 'accent', 'yellow'] as const;
+
+/** The course palette (Okabe-Ito, colour-blind safe), as 0xRRGGBBAA. */
+export type Palette = Record<(typeof PALETTE_NAMES)[number], number>;
+
+let paletteCache: Palette | null = null;
+
+/** The course's named colours, shared with the Rust renderer. */
+export function palette(): Palette {
+  assertReady();
+  if (!paletteCache) {
+    const values = raw.palette();
+    paletteCache = Object.fromEntries(PALETTE_NAMES.map((name, i) => [name, values[i]])) as Palette;
+  }
+  return paletteCache;
+}
+
+/** 0xRRGGBBAA from a colour. */
+export function rgba(color: Color): number {
+  if (typeof color === 'number') {
+    if (!Number.isInteger(color) || color < 0 || color > 0xffffffff) throw new Error(`color: ${color} is not 0xRRGGBBAA`);
+    return color >>> 0;
+  }
+  const m = /^#([0-9a-f]{3}|[0-9a-f]{6}|[0-9a-f]{8})$/i.exec(color);
+  if (!m) throw new Error(`color: ${JSON.stringify(color)} is not '#rgb', '#rrggbb' or '#rrggbbaa'`);
+  let hex = m[1];
+  if (hex.length === 3) hex = [...hex].map((c) => c + c).join('');
+  if (hex.length === 6) hex += 'ff';
+  return parseInt(hex, 16) >>> 0;
+}
+
+/** With a fraction of the alpha. */
+export function fade(color: Color, alpha: number): number {
+  const c = rgba(color);
+  return ((c & 0xffffff00) | Math.round((c & 0xff) * Math.min(1, Math.max(0, alpha)))) >>> 0;
+}
+
+function state(s: HighlightState | undefined): number {
+  if (s === undefined) return 0;
+  const v = STATES[s];
+  if (v === undefined) throw new Error(`state: ${JSON.stringify(s)} is not one of ${Object.keys(STATES).join(', ')}`);
+  return v;
+}
+
+/**
+ * A picture in layers, drawn by crustmesh-render. Fill layers with whole arrays (`clear` then add),
+ * then `draw(context)`: only the rectangle that changed since the last frame is redrawn and copied.
+ * Holds wasm memory: call `free()` when done (a FinalizationRegistry frees it otherwise).
+ */
+export class Scene {
+  private readonly raw: raw.RawScene;
+  private readonly layers = new Map<string, number>();
+  private pal: Palette;
+
+  /** A scene for a canvas of `width` x `height` device pixels. */
+  constructor(width: number, height: number) {
+    assertReady();
+    this.raw = new raw.RawScene(Math.round(width), Math.round(height));
+    this.pal = palette();
+  }
+
+  /** Width in device pixels. */
+  get width(): number {
+    return this.raw.width;
+  }
+
+  /** Height in device pixels. */
+  get height(): number {
+    return this.raw.height;
+  }
+
+  /** Changes the size in device pixels (the next frame is drawn in full). */
+  resize(width: number, height: number): void {
+    this.raw.resize(Math.round(width), Math.round(height));
+  }
+
+  /** Sets the world-to-device transform. */
+  setView(view: ViewTransform): void {
+    this.raw.setView(view.scale, view.tx, view.ty, view.yUp ?? false, view.dpr);
+  }
+
+  /** Sets the background colour. */
+  setBackground(color: Color): void {
+    this.raw.setBackground(rgba(color));
+  }
+
+  private id(name: string): number {
+    let id = this.layers.get(name);
+    if (id === undefined) {
+      id = this.raw.layer(name);
+      this.layers.set(name, id);
+    }
+    return id;
+  }
+
+  /** Creates the named layers in this order (bottom first), so drawing order does not depend on
+   * which layer happens to be filled first. */
+  order(...names: string[]): this {
+    for (const name of names) this.id(name);
+    return this;
+  }
+
+  /** Empties a layer. */
+  clear(name: string): this {
+    this.raw.clear(this.id(name));
+    return this;
+  }
+
+  /** Shows or hides a layer. */
+  setVisible(name: string, visible: boolean): this {
+    this.raw.setVisible(this.id(name), visible);
+    return this;
+  }
+
+  /** Points as discs. */
+  points(name: string, coords: Coords, style: Style = {}): this {
+    this.raw.points(this.id(name), asFloat64(coords, 'coords'), rgba(style.color ?? this.pal.point), style.radius ?? 3, state(style.state));
+    return this;
+  }
+
+  /** Segments between points, `ids` holding pairs of point indices. */
+  segments(name: string, coords: Coords, ids: ArrayLike<number>, style: Style = {}): this {
+    this.raw.segments(this.id(name), asFloat64(coords, 'coords'), Uint32Array.from(ids), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    return this;
+  }
+
+  /** Every edge of a triangulation once. */
+  edges(name: string, coords: Coords, t: Pick<Triangulation, 'triangles' | 'halfedges'>, style: Style = {}): this {
+    this.raw.triangulationEdges(this.id(name), asFloat64(coords, 'coords'), t.triangles, t.halfedges, rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    return this;
+  }
+
+  /** Filled triangles: one colour for all, or one per triangle. */
+  triangles(name: string, coords: Coords, triangles: Uint32Array, colors: Color | ArrayLike<number>): this {
+    const list = typeof colors === 'number' || typeof colors === 'string' ? Uint32Array.of(rgba(colors)) : Uint32Array.from(colors as ArrayLike<number>);
+    this.raw.triangles(this.id(name), asFloat64(coords, 'coords'), triangles, list);
+    return this;
+  }
+
+  /** Circles: x, y, radius (world units) per circle. */
+  circles(name: string, circles: Coords, style: Style = {}): this {
+    this.raw.circles(this.id(name), asFloat64(circles, 'circles'), rgba(style.color ?? fade(this.pal.circle, 0.6)), style.width ?? 1, state(style.state));
+    return this;
+  }
+
+  /** Polygons (Voronoi cells): corners `coords`, polygon i is corners offsets[i] .. offsets[i + 1]. */
+  polygons(name: string, coords: Coords, offsets: Uint32Array, style: { fill?: Color; stroke?: Color; width?: number } = {}): this {
+    const fill = style.fill === undefined ? 0 : rgba(style.fill);
+    const stroke = style.stroke === undefined ? 0 : rgba(style.stroke);
+    this.raw.polygons(this.id(name), asFloat64(coords, 'coords'), offsets, fill, stroke, style.width ?? 1);
+    return this;
+  }
+
+  /** A polyline through the points, closed back to the start if `closed`. */
+  polyline(name: string, coords: Coords, closed: boolean, style: Style = {}): this {
+    this.raw.polyline(this.id(name), asFloat64(coords, 'coords'), closed, rgba(style.color ?? this.pal.ink), style.width ?? 1, state(style.state));
+    return this;
+  }
+
+  /** Arrows: x0, y0, x1, y1 per arrow. */
+  arrows(name: string, coords: Coords, style: Style = {}): this {
+    this.raw.arrows(this.id(name), asFloat64(coords, 'coords'), rgba(style.color ?? this.pal.ink), style.width ?? 1.5, state(style.state));
+    return this;
+  }
+
+  /** Draws what changed since the last frame; returns the redrawn rectangle (width 0: nothing). */
+  render(full = false): Rect {
+    const r = full ? this.raw.renderFull() : this.raw.render();
+    return { x: r[0], y: r[1], width: r[2], height: r[3] };
+  }
+
+  /** Straight RGBA of a rectangle (the whole canvas by default), as ImageData takes it. */
+  rgba(rect: Rect = { x: 0, y: 0, width: this.width, height: this.height }): Uint8ClampedArray {
+    return this.raw.rgba(rect.x, rect.y, rect.width, rect.height);
+  }
+
+  /**
+   * Renders and copies the changed rectangle into a 2D canvas context (of the scene's size in device
+   * pixels). Returns the rectangle copied.
+   */
+  draw(context: CanvasRenderingContext2D, full = false): Rect {
+    const rect = this.render(full);
+    if (rect.width > 0 && rect.height > 0) {
+      if (this.raw.opaque()) {
+        // Zero copy: an ImageData viewing the pixmap in wasm memory (made after rendering, since
+        // memory may have grown), of which putImageData copies the dirty rectangle only.
+        const { width, height } = this;
+        const view = new Uint8ClampedArray(wasmMemory().buffer, this.raw.pixelsPtr(), width * height * 4);
+        context.putImageData(new ImageData(view, width, height), 0, 0, rect.x, rect.y, rect.width, rect.height);
+      } else {
+        const image = new ImageData(this.rgba(rect) as Uint8ClampedArray<ArrayBuffer>, rect.width, rect.height);
+        context.putImageData(image, rect.x, rect.y);
+      }
+    }
+    return rect;
+  }
+
+  /** The whole picture as a PNG file. */
+  png(): Uint8Array {
+    return this.raw.png();
+  }
+
+  /** Frees the wasm memory now. */
+  free(): void {
+    this.raw.free();
+  }
+}
