@@ -7,7 +7,7 @@ import { createHash } from 'node:crypto';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import init, { triangulate } from 'crustmesh';
+import init, { triangulate, crust, nnCrust, parametricCurve, epsilonSample } from 'crustmesh';
 import { fixtures, repoRoot, decodePng } from './helpers.mjs';
 
 await init();
@@ -79,6 +79,29 @@ test('--png draws the triangulation: the picture has the size asked for, points 
   const bad = spawnSync(cli, ['triangulate', file, '--png', join(dir, 'x.png'), '--size', '0x10'], { encoding: 'utf8' });
   assert.equal(bad.status, 2);
   assert.match(bad.stderr, /each side must be between 1 and/);
+});
+
+test('crust and --nn: the .edge and .curves files hold what the package computes', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'crustmesh-crust-'));
+  const s = epsilonSample(parametricCurve({ kind: 'rose', a: 0.35, k: 3 }, 2000), 0.3);
+  const file = join(dir, 'samples.node');
+  writeNode(file, s.points, 1);
+  for (const [flag, f] of [[[], crust], [['--nn'], nnCrust]]) {
+    execFileSync(cli, ['crust', file, ...flag, '--png', join(dir, 'crust.png'), '--quiet']);
+    const lines = readFileSync(join(dir, 'samples.1.edge'), 'utf8').split('\n').filter((l) => l.trim() && !l.startsWith('#'));
+    const [count, markers] = lines[0].trim().split(/\s+/).map(Number);
+    assert.equal(markers, 0);
+    const edges = lines.slice(1).flatMap((l) => l.trim().split(/\s+/).slice(1, 3).map((v) => Number(v) - 1));
+    const expected = f(s.points);
+    assert.equal(count, expected.edges.length / 2);
+    assert.deepEqual(edges, [...expected.edges]);
+    const curves = readFileSync(join(dir, 'samples.1.curves'), 'utf8').split('\n').filter((l) => l.trim() && !l.startsWith('#'));
+    assert.equal(curves.length, expected.curves.length);
+    const [kind, ...ids] = curves[0].split('#')[0].trim().split(/\s+/);
+    assert.equal(kind, expected.closed[0] ? 'closed' : 'open');
+    assert.deepEqual(ids.map((v) => Number(v) - 1), [...expected.curves[0]]);
+  }
+  assert.ok(existsSync(join(dir, 'crust.png')));
 });
 
 test('malformed files: a clear error with the line, exit code 1, and no output written', () => {

@@ -10,3 +10,7 @@ export { orient2d, incircle, circumcircle } from './predicates.js';
 export { Path, Polygon, type PathContext } from './path.js';
 export { type Coords } from './coords.js';
 export { Scene, palette, rgba, fade, type Color, type Style, type HighlightState, type Rect, type ViewTransform, type Palette } from './render.js';
+export {
+  crust, nnCrust, medialAxis, lfs, epsilonSample, samplingEpsilon, parametricCurve, freehandCurve, FeatureSize,
+  type Curve, type Curves, type CrustResult, type CrustStages, type MedialAxis, type Sample, type SampleOptions, type ShapeSpec,
+} from './reconstruct.js';

@@ -27,6 +27,11 @@ usage:
       --png OUT.png    draws the triangulation (edges and points, y up) into a PNG picture.
       --size WxH       its size in pixels (default 800x600).
       --quiet          prints nothing on success.
+  crustmesh crust POINTS [--nn] [--png OUT.png [--size WxH]] [--quiet]
+      Reconstructs curves from samples (.node, or plain `x y` lines) with the crust (or NN-crust,
+      --nn) and writes POINTS.1.edge (Triangle's .edge format) and POINTS.1.curves: one component
+      per line, `closed` or `open`, then its sample ids in order (numbered like the input), with a
+      `# not manifold` comment where a sample has more than two edges.
   crustmesh check FILE.node FILE.ele
       Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and
       checks it exactly: halfedge symmetry, orientation, a convex hull, the empty-circumcircle
@@ -68,6 +73,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         }
         Some("triangulate") => triangulate(&args[1..]),
         Some("check") => check(&args[1..]),
+        Some("crust") => crust(&args[1..]),
         Some(other) => Err(Failure::Usage(format!("unknown command {other:?}"))),
     }
 }
@@ -78,6 +84,7 @@ struct TriangulateArgs {
     png: Option<PathBuf>,
     size: (u32, u32),
     quiet: bool,
+    nn: bool,
 }
 
 /// Parses `WxH` (for example `800x600`).
@@ -94,16 +101,18 @@ fn parse_size(text: &str) -> Result<(u32, u32), Failure> {
     Ok((w, h))
 }
 
-fn parse_triangulate_args(args: &[String]) -> Result<TriangulateArgs, Failure> {
+fn parse_triangulate_args(args: &[String], command: &str) -> Result<TriangulateArgs, Failure> {
     let mut input = None;
     let mut json = None;
     let mut png = None;
     let mut size = None;
     let mut quiet = false;
+    let mut nn = false;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         match arg.as_str() {
-            "--json" => {
+            "--nn" if command == "crust" => nn = true,
+            "--json" if command == "triangulate" => {
                 let path = it.next().ok_or_else(|| Failure::Usage("--json needs a file name".into()))?;
                 json = Some(PathBuf::from(path));
             }
@@ -121,16 +130,16 @@ fn parse_triangulate_args(args: &[String]) -> Result<TriangulateArgs, Failure> {
             }
             file => {
                 if input.replace(PathBuf::from(file)).is_some() {
-                    return Err(Failure::Usage("triangulate takes one input file".into()));
+                    return Err(Failure::Usage(format!("{command} takes one input file")));
                 }
             }
         }
     }
-    let input = input.ok_or_else(|| Failure::Usage("triangulate needs an input file".into()))?;
+    let input = input.ok_or_else(|| Failure::Usage(format!("{command} needs an input file")))?;
     if size.is_some() && png.is_none() {
         return Err(Failure::Usage("--size goes with --png".into()));
     }
-    Ok(TriangulateArgs { input, json, png, size: size.unwrap_or((800, 600)), quiet })
+    Ok(TriangulateArgs { input, json, png, size: size.unwrap_or((800, 600)), quiet, nn })
 }
 
 /// Reads a point file: Triangle's `.node` by extension, plain `x y` lines otherwise.
@@ -153,7 +162,7 @@ fn read_points(path: &Path) -> Result<NodeFile, Failure> {
 }
 
 fn triangulate(args: &[String]) -> Result<(), Failure> {
-    let args = parse_triangulate_args(args)?;
+    let args = parse_triangulate_args(args, "triangulate")?;
     let mut file = read_points(&args.input)?;
     let in_file = |e: Error| Failure::Input(format!("{}: {e}", args.input.display()));
     let t = crustmesh::triangulate(&file.coords).map_err(in_file)?;
@@ -226,5 +235,40 @@ fn check(args: &[String]) -> Result<(), Failure> {
         n_triangles,
         t.hull.len()
     );
+    Ok(())
+}
+
+fn crust(args: &[String]) -> Result<(), Failure> {
+    let args = parse_triangulate_args(args, "crust")?;
+    let file = read_points(&args.input)?;
+    let in_file = |e: Error| Failure::Input(format!("{}: {e}", args.input.display()));
+    let r =
+        if args.nn { crustmesh::nn_crust(&file.coords) } else { crustmesh::crust(&file.coords) }.map_err(in_file)?;
+    let base = output_base(&args.input);
+    let (edge_path, curves_path) = (base.with_extension("edge"), base.with_extension("curves"));
+    let write = |path: &Path, bytes: &[u8]| {
+        write_atomically(path, bytes).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))
+    };
+    write(&edge_path, output::edge_file(&r.edges, file.first_index).as_bytes())?;
+    write(&curves_path, output::curves_file(&r, file.first_index).as_bytes())?;
+    if let Some(png_path) = &args.png {
+        let (w, h) = args.size;
+        let png = crustmesh_render::picture::reconstruction_png(&file.coords, &r.edges, w, h, true)
+            .map_err(|e| Failure::Input(format!("{}: {e}", png_path.display())))?;
+        write(png_path, &png)?;
+    }
+    if !args.quiet {
+        let closed = r.closed.iter().filter(|&&c| c).count();
+        let broken = r.manifold.iter().filter(|&&m| !m).count();
+        println!(
+            "{}: {} samples, {} edges, {} curves ({closed} closed, {broken} not manifold); wrote {} and {}",
+            args.input.display(),
+            file.len(),
+            r.edge_count(),
+            r.curves.len(),
+            edge_path.display(),
+            curves_path.display()
+        );
+    }
     Ok(())
 }

@@ -44,3 +44,16 @@ pub fn triangulation_scene(coords: &[f64], t: &Triangulation, width: u32, height
 pub fn triangulation_png(coords: &[f64], t: &Triangulation, width: u32, height: u32, y_up: bool) -> Result<Vec<u8>> {
     triangulation_scene(coords, t, width, height, y_up)?.png()
 }
+
+/// A reconstruction: the samples and the edges between them (pairs of ids), fitted to the canvas.
+pub fn reconstruction_png(coords: &[f64], edges: &[u32], width: u32, height: u32, y_up: bool) -> Result<Vec<u8>> {
+    let mut scene = Scene::new(width, height)?;
+    scene.set_view(View::fit(bounds(coords), width as f64, height as f64, 12.0, y_up, 1.0));
+    let e = scene.layer("edges");
+    scene.segments(e, coords, edges, Style { width: 1.5, ..Style::EDGES })?;
+    let p = scene.layer("points");
+    let radius = if coords.len() > 20_000 { 1.0 } else { 2.5 };
+    scene.points(p, coords, Style { radius, ..Style::POINTS })?;
+    scene.render();
+    scene.png()
+}

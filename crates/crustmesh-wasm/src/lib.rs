@@ -5,8 +5,12 @@
 //!
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
+mod reconstruct;
 mod render;
 
+pub use reconstruct::{
+    crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,
+};
 pub use render::{palette, RawScene};
 
 use crustmesh::delaunay::Triangulation;

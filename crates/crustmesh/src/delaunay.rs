@@ -39,12 +39,13 @@
 //!   valid Delaunay triangulation, not a canonical one.
 //!
 //! # References
-//! Delaunator's data model (mapbox/delaunator); spade's circle-sweep bulk load (Biniaz and
-//! Dastghaibyfard, 2012) on Shewchuk's adaptive predicates.
+//! Delaunator's data model (mapbox/delaunator); spade's incremental insertion on Shewchuk's
+//! adaptive predicates, in the order of a Hilbert curve (Amenta, Choi and Rote's observation that
+//! spatially sorted insertion makes incremental Delaunay fast in practice).
 
 use crate::error::{Error, Result};
 use crate::predicates::check_coords;
-use spade::{DelaunayTriangulation, HasPosition, Point2, Triangulation as _};
+use spade::{DelaunayTriangulation, Point2, Triangulation as _};
 
 /// The halfedge value for "no opposite halfedge" (a hull edge).
 pub const EMPTY: i32 = -1;
@@ -102,19 +103,84 @@ pub fn triangle_of_edge(e: usize) -> usize {
     e / 3
 }
 
-/// A point as spade stores it: its position and the input index it came from.
-#[derive(Clone, Copy, Debug)]
-struct Site {
-    position: Point2<f64>,
-    id: u32,
+/// Bits per axis of the Hilbert curve that orders the insertions.
+const HILBERT_BITS: u32 = 16;
+
+/// The index of the cell `(x, y)` (each below 2^HILBERT_BITS) along a Hilbert curve.
+fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
+    let mut d: u64 = 0;
+    let mut s: u32 = 1 << (HILBERT_BITS - 1);
+    while s > 0 {
+        let rx = u32::from(x & s != 0);
+        let ry = u32::from(y & s != 0);
+        d += (s as u64) * (s as u64) * ((3 * rx) ^ ry) as u64;
+        // Rotate the quadrant so that the curve continues.
+        if ry == 0 {
+            if rx == 1 {
+                let full = (1u32 << HILBERT_BITS) - 1;
+                x = full - x;
+                y = full - y;
+            }
+            std::mem::swap(&mut x, &mut y);
+        }
+        s >>= 1;
+    }
+    d
 }
 
-impl HasPosition for Site {
-    type Scalar = f64;
-    #[inline]
-    fn position(&self) -> Point2<f64> {
-        self.position
+/// Inserts the points one by one in the order of a Hilbert curve over their bounding box, each
+/// insertion starting its walk at the previous point, and returns the triangulation with the input
+/// index of every vertex.
+///
+/// Why not spade's `bulk_load` (a circle sweep): it is as fast on spread-out points but degrades
+/// towards quadratic time when many points are collinear (points along segments, a polygon's
+/// densified edges, medial-axis samples): 3.5 s against 0.3 s here for 128k such points, natively.
+/// Along the curve consecutive points are close, so each walk is short and each insertion is local:
+/// O(n log n) for the sort, and about linear for the insertions on all inputs tried.
+fn insert_in_hilbert_order(coords: &[f64]) -> Result<(DelaunayTriangulation<Point2<f64>>, Vec<u32>)> {
+    let n = coords.len() / 2;
+    let (mut x0, mut y0, mut x1, mut y1) = (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+    for p in coords.chunks_exact(2) {
+        x0 = x0.min(p[0]);
+        y0 = y0.min(p[1]);
+        x1 = x1.max(p[0]);
+        y1 = y1.max(p[1]);
     }
+    let cells = ((1u64 << HILBERT_BITS) - 1) as f64;
+    // Scale each axis by its own extent (halved first, so that 2^201-wide boxes do not overflow).
+    let (sx, sy) = (0.5 * x1 - 0.5 * x0, 0.5 * y1 - 0.5 * y0);
+    let cell = |v: f64, lo: f64, half: f64| {
+        if half > 0.0 {
+            (((0.5 * v - 0.5 * lo) / half) * cells).clamp(0.0, cells) as u32
+        } else {
+            0
+        }
+    };
+    let mut order: Vec<(u64, u32)> = coords
+        .chunks_exact(2)
+        .enumerate()
+        .map(|(i, p)| (hilbert_index(cell(p[0], x0, sx), cell(p[1], y0, sy)), i as u32))
+        .collect();
+    order.sort_unstable();
+    let mut dt: DelaunayTriangulation<Point2<f64>> = DelaunayTriangulation::with_capacity(n, 3 * n, 2 * n);
+    let mut ids = Vec::with_capacity(n);
+    let mut hint = None;
+    let spade_error =
+        |e: spade::InsertionError| Error::InvalidArgument { argument: "coords", message: format!("{e:?}") };
+    for (_, i) in order {
+        let p = Point2::new(coords[2 * i as usize], coords[2 * i as usize + 1]);
+        let before = dt.num_vertices();
+        let handle = match hint {
+            None => dt.insert(p),
+            Some(h) => dt.insert_with_hint(p, h),
+        }
+        .map_err(spade_error)?;
+        if dt.num_vertices() > before {
+            ids.push(i);
+        }
+        hint = Some(handle);
+    }
+    Ok((dt, ids))
 }
 
 /// Triangulates the points `coords = [x0, y0, x1, y1, ...]`. See the [module docs](self) for the
@@ -134,16 +200,7 @@ pub fn triangulate_oriented(coords: &[f64], orientation: Orientation) -> Result<
     if n > MAX_POINTS {
         return Err(Error::TooManyPoints { count: n, limit: MAX_POINTS });
     }
-    let sites: Vec<Site> = coords
-        .chunks_exact(2)
-        .enumerate()
-        .map(|(i, p)| Site { position: Point2::new(p[0], p[1]), id: i as u32 })
-        .collect();
-    // Coordinates were validated above, so spade's own validation cannot fail; map it anyway.
-    let dt: DelaunayTriangulation<Site> = DelaunayTriangulation::bulk_load(sites)
-        .map_err(|e| Error::InvalidArgument { argument: "coords", message: format!("{e:?}") })?;
-
-    let mut ids: Vec<u32> = dt.vertices().map(|v| v.data().id).collect();
+    let (dt, mut ids) = insert_in_hilbert_order(coords)?;
     if ids.len() < n {
         smallest_duplicate_ids(coords, &mut ids);
     }
@@ -168,14 +225,14 @@ pub fn triangulate_oriented(coords: &[f64], orientation: Orientation) -> Result<
 /// Builds `triangles` and `halfedges` from spade's edge structure in one sequential pass over its
 /// directed edges, in the requested orientation.
 ///
-/// Spade numbers inner faces 1..=F (face 0 is the outer face; bulk loading never deletes faces),
+/// Spade numbers inner faces 1..=F (face 0 is the outer face; insertions never delete faces),
 /// so face `f` becomes triangle `f - 1`. Within a face, each directed edge `d` knows its `next` and
 /// `prev` in its own entry, so its slot in the triangle is decided locally: counting from the
 /// face's smallest directed-edge index `m`, counter-clockwise layouts follow `next` from `m`,
 /// clockwise (Delaunator) layouts follow `prev`. The twin `d ^ 1` is stored beside `d`, so its
 /// face and slot are local too. No lookup table, no hash map, no random reads of spade's arrays:
 /// the conversion costs a small fraction of the triangulation.
-fn flat_arrays(dt: &DelaunayTriangulation<Site>, ids: &[u32], orientation: Orientation) -> (Vec<u32>, Vec<i32>) {
+fn flat_arrays(dt: &DelaunayTriangulation<Point2<f64>>, ids: &[u32], orientation: Orientation) -> (Vec<u32>, Vec<i32>) {
     let len = 3 * dt.num_inner_faces();
     let mut triangles = vec![0u32; len];
     let mut halfedges = vec![EMPTY; len];
@@ -216,7 +273,7 @@ fn flat_arrays(dt: &DelaunayTriangulation<Site>, ids: &[u32], orientation: Orien
 }
 
 /// The hull counter-clockwise: the outer face's boundary walked backwards.
-fn hull_ccw(dt: &DelaunayTriangulation<Site>, ids: &[u32]) -> Vec<u32> {
+fn hull_ccw(dt: &DelaunayTriangulation<Point2<f64>>, ids: &[u32]) -> Vec<u32> {
     let mut hull = Vec::new();
     let Some(start) = dt.outer_face().adjacent_edge() else {
         return hull;
@@ -501,6 +558,23 @@ impl Triangulation {
         (offsets, list)
     }
 
+    /// Calls `f` on every triangle around the vertex that halfedge `incoming` ends at (`incoming`
+    /// must be the vertex's inedge, the hull halfedge for a hull vertex).
+    pub fn for_each_triangle_around(&self, incoming: usize, mut f: impl FnMut(usize)) {
+        let mut e = incoming;
+        for _ in 0..self.halfedges.len() {
+            f(e / 3);
+            let back = self.halfedges[next_halfedge(e)];
+            if back == EMPTY {
+                return;
+            }
+            e = back as usize;
+            if e == incoming {
+                return;
+            }
+        }
+    }
+
     /// Walks around the vertex that halfedge `incoming` ends at, calling `f` on each neighbour.
     /// `incoming` must be the vertex's inedge (the hull halfedge for a hull vertex).
     fn for_each_neighbor(&self, incoming: usize, mut f: impl FnMut(u32)) {
@@ -526,7 +600,16 @@ impl Triangulation {
     /// `start` (which makes repeated queries near each other fast). Returns `None` for empty input
     /// or a non-finite query. Ties go to the point found first.
     pub fn find(&self, coords: &[f64], x: f64, y: f64, start: usize) -> Option<usize> {
+        self.find_with(coords, &self.inedges(coords.len() / 2), x, y, start)
+    }
+
+    /// [`find`](Self::find) with the [`inedges`](Self::inedges) computed once by the caller, for
+    /// many queries (each then costs a short walk, not a pass over the triangulation).
+    pub fn find_with(&self, coords: &[f64], inedges: &[i32], x: f64, y: f64, start: usize) -> Option<usize> {
         let n = coords.len() / 2;
+        if inedges.len() != n {
+            return None;
+        }
         if n == 0 || !x.is_finite() || !y.is_finite() {
             return None;
         }
@@ -538,7 +621,6 @@ impl Triangulation {
             // Line or lone points: the candidates are the hull's points.
             return self.hull.iter().map(|&i| i as usize).min_by(|&a, &b| dist(a).total_cmp(&dist(b)));
         }
-        let inedges = self.inedges(n);
         let mut current = start.min(n - 1);
         // A merged duplicate is in no triangle: start from a vertex instead.
         if inedges[current] == EMPTY {

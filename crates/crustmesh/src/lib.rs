@@ -4,6 +4,10 @@
 //! This crate is the pure geometry: no wasm, no graphics, no unsafe code. The 2D Delaunay kernel is
 //! spade's; every orientation and in-circle decision is exact ([`predicates`]).
 //!
+//! Modules follow the course: [`delaunay`] and [`voronoi`]; for reconstruction [`curve`],
+//! [`medial_axis`], [`lfs`], [`sampling`] (epsilon-samples), [`crust`] and [`nn_crust`], whose
+//! results are a [`Reconstruction`].
+//!
 //! ```
 //! let coords = [0.0, 0.0, 2.0, 0.0, 1.0, 2.0, 1.0, 0.5];
 //! let t = crustmesh::triangulate(&coords)?;
@@ -16,13 +20,24 @@
 #![warn(missing_docs)]
 
 pub mod check;
+pub mod crust;
+pub mod curve;
 pub mod delaunay;
 pub mod error;
 pub mod formats;
 pub mod geometry;
+pub mod lfs;
+pub mod medial_axis;
+pub mod nn_crust;
 pub mod predicates;
+pub mod reconstruction;
+pub mod sampling;
 pub mod voronoi;
 
+pub use crust::{crust, crust_stages};
+pub use curve::Curve;
 pub use delaunay::{triangulate, Orientation, Triangulation};
 pub use error::{Error, Result};
+pub use nn_crust::nn_crust;
+pub use reconstruction::Reconstruction;
 pub use voronoi::{voronoi, Voronoi};

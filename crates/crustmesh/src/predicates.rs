@@ -44,6 +44,120 @@ pub fn incircle(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> f64 {
     robust::incircle(coord(a), coord(b), coord(c), coord(d))
 }
 
+/// Exact sign of the dot product `(a - p) . (b - p)`: negative when `p` lies strictly inside the
+/// circle with diameter `ab` (the angle apb is obtuse), zero on it, positive outside. Used by the
+/// crust's local test and by segment encroachment.
+///
+/// ```
+/// use crustmesh::predicates::dot_sign;
+/// assert_eq!(dot_sign([0.0, 0.0], [2.0, 0.0], [1.0, 0.5]), -1); // inside the diametral circle
+/// assert_eq!(dot_sign([0.0, 0.0], [2.0, 0.0], [1.0, 1.0]), 0);  // on it
+/// assert_eq!(dot_sign([0.0, 0.0], [2.0, 0.0], [1.0, 1.5]), 1);
+/// ```
+pub fn dot_sign(a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> i32 {
+    products_sign(&[(a, b, 1.0)], p)
+}
+
+/// Exact sign of `|a - p|^2 - |b - p|^2`: negative when `a` is strictly closer to `p` than `b`.
+///
+/// ```
+/// use crustmesh::predicates::closer_sign;
+/// assert_eq!(closer_sign([0.0, 0.0], [1.0, 0.0], [0.0, 1.0]), 0);
+/// assert_eq!(closer_sign([0.0, 0.0], [0.5, 0.0], [0.0, 1.0]), -1);
+/// ```
+pub fn closer_sign(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> i32 {
+    products_sign(&[(a, a, 1.0), (b, b, -1.0)], p)
+}
+
+/// Exact sign of `sum_k s_k (a_k - p) . (b_k - p)` for signs `s_k` of +1 or -1.
+fn products_sign(terms: &[([f64; 2], [f64; 2], f64)], p: [f64; 2]) -> i32 {
+    // Fast path: the rounded value, kept when it is far from zero relative to its error bound
+    // (each difference and product has a relative error of at most eps, each sum one more).
+    let mut approx = 0.0;
+    let mut magnitude = 0.0;
+    for &(a, b, s) in terms {
+        let (ax, ay, bx, by) = (a[0] - p[0], a[1] - p[1], b[0] - p[0], b[1] - p[1]);
+        approx += s * (ax * bx + ay * by);
+        magnitude += (ax * bx).abs() + (ay * by).abs();
+    }
+    let bound = (6.0 + 2.0 * terms.len() as f64) * f64::EPSILON * magnitude;
+    if approx > bound {
+        return 1;
+    }
+    if approx < -bound {
+        return -1;
+    }
+    // Exact: the differences as two-term expansions, their products as sums of exact products.
+    let mut exact: Vec<f64> = Vec::with_capacity(16 * terms.len());
+    for &(a, b, s) in terms {
+        for d in 0..2 {
+            let (du, eu) = two_diff(a[d], p[d]);
+            let (dv, ev) = two_diff(b[d], p[d]);
+            for (u, v) in [(du, dv), (du, ev), (eu, dv), (eu, ev)] {
+                let (hi, lo) = two_product(u, v);
+                exact.push(s * hi);
+                exact.push(s * lo);
+            }
+        }
+    }
+    expansion_sign(&exact)
+}
+
+/// `a - b` as `(rounded, error)` with `rounded + error == a - b` exactly (Knuth's two-sum).
+#[inline]
+fn two_diff(a: f64, b: f64) -> (f64, f64) {
+    let x = a - b;
+    let bv = a - x;
+    let av = x + bv;
+    (x, (a - av) + (bv - b))
+}
+
+/// `a + b` as `(rounded, error)`, exactly.
+#[inline]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let x = a + b;
+    let bv = x - a;
+    let av = x - bv;
+    (x, (a - av) + (b - bv))
+}
+
+/// `a * b` as `(rounded, error)`, exactly (Dekker's splitting; no fused multiply-add needed).
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let x = a * b;
+    let split = |v: f64| {
+        let c = 134_217_729.0 * v; // 2^27 + 1
+        let hi = c - (c - v);
+        (hi, v - hi)
+    };
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    let err = al * bl - (((x - ah * bh) - al * bh) - ah * bl);
+    (x, err)
+}
+
+/// The exact sign of a sum of doubles: accumulate them into a nonoverlapping expansion (Shewchuk's
+/// grow-expansion) whose largest component carries the sign.
+fn expansion_sign(terms: &[f64]) -> i32 {
+    let mut expansion: Vec<f64> = Vec::with_capacity(terms.len());
+    for &t in terms {
+        let mut q = t;
+        for e in expansion.iter_mut() {
+            let (sum, err) = two_sum(q, *e);
+            *e = err;
+            q = sum;
+        }
+        expansion.push(q);
+        expansion.retain(|v| *v != 0.0);
+    }
+    // Components grow in magnitude towards the end; the last nonzero one decides the sign.
+    match expansion.last() {
+        Some(v) if *v > 0.0 => 1,
+        Some(v) if *v < 0.0 => -1,
+        _ => 0,
+    }
+}
+
 #[inline]
 fn coord(p: [f64; 2]) -> robust::Coord<f64> {
     robust::Coord { x: p[0], y: p[1] }
@@ -93,6 +207,21 @@ mod tests {
         assert!(matches!(check_coords("coords", &[0.0, 1e-300], 2), Err(Error::OutOfRange { index: 1, .. })));
         assert!(matches!(check_coords("coords", &[0.0, f64::NAN], 2), Err(Error::NonFinite { index: 1, .. })));
         assert!(matches!(check_coords("coords", &[0.0, 1.0, 2.0], 2), Err(Error::OddLength { len: 3, .. })));
+    }
+
+    #[test]
+    fn exact_dot_and_distance_signs() {
+        // Small differences far from the origin, where the rounded products carry large errors.
+        let big = 1e15;
+        assert_eq!(dot_sign([big, big], [big + 2.0, big], [big + 1.0, big + 1.0]), 0);
+        assert_eq!(dot_sign([big, big], [big + 2.0, big], [big + 1.0, big + 0.5]), -1);
+        assert_eq!(dot_sign([big, big], [big + 2.0, big], [big + 1.0, big + 1.5]), 1);
+        // Differences below the coordinates' precision: 2^-40 off the circle at 2^10.
+        let (c, e) = (1024.0, 2f64.powi(-40));
+        assert_eq!(dot_sign([c, c], [c + 2.0, c], [c + 1.0, c + 1.0 - e]), -1);
+        assert_eq!(dot_sign([c, c], [c + 2.0, c], [c + 1.0, c + 1.0 + e]), 1);
+        assert_eq!(closer_sign([big, big], [big + 1.0, big], [big, big + 1.0]), 0);
+        assert_eq!(closer_sign([big, big], [big + 1.0, big], [big, big + 1.125]), -1);
     }
 
     #[test]

@@ -222,3 +222,71 @@ impl Rng {
         (self.next_f64() * n as f64) as usize % n.max(1)
     }
 }
+
+/// A smooth simple closed test curve, known in closed form so that it can be drawn as a polyline at
+/// any density (a resampled polyline has corners, where its own lfs vanishes: references are
+/// always drawn from the formula).
+#[derive(Debug, Clone)]
+pub enum TestShape {
+    /// r(t) = 1 + sum_k (a_k cos kt + b_k sin kt) (kept above 0.2: star-shaped, so simple), scaled
+    /// and moved.
+    Fourier { coeffs: Vec<(f64, f64)>, centre: [f64; 2], scale: f64 },
+    /// The course's narrow neck, scaled by 1.2 and moved right by `dx`.
+    Neck { neck: f64, dx: f64 },
+}
+
+impl TestShape {
+    /// The curve as `n` vertices evenly spaced by arc length.
+    pub fn polyline(&self, n: usize) -> crustmesh::Curve {
+        match self {
+            TestShape::Fourier { coeffs, centre, scale } => {
+                let fine = 16 * n;
+                let points: Vec<f64> = (0..fine)
+                    .flat_map(|i| {
+                        let t = std::f64::consts::TAU * i as f64 / fine as f64;
+                        let mut r = 1.0;
+                        for (k, (a, b)) in coeffs.iter().enumerate() {
+                            let kt = (k + 1) as f64 * t;
+                            r += a * kt.cos() + b * kt.sin();
+                        }
+                        let r = r.max(0.2);
+                        [centre[0] + scale * r * t.cos(), centre[1] + scale * r * t.sin()]
+                    })
+                    .collect();
+                crustmesh::Curve { points, closed: true }.resampled(n)
+            }
+            TestShape::Neck { neck, dx } => {
+                let c = crustmesh::Curve::parametric(crustmesh::curve::Shape::Neck { neck: *neck }, n);
+                let points = c.points.chunks_exact(2).flat_map(|p| [p[0] * 1.2 + dx, p[1] * 1.2]).collect();
+                crustmesh::Curve { points, closed: true }
+            }
+        }
+    }
+}
+
+/// A random Fourier shape with decaying coefficients.
+pub fn fourier_shape(rng: &mut Rng, centre: [f64; 2], scale: f64) -> TestShape {
+    let harmonics = 2 + rng.below(5);
+    let coeffs = (1..=harmonics)
+        .map(|k| {
+            let amp = 0.35 / (k as f64).powf(1.3);
+            ((rng.next_f64() - 0.5) * 2.0 * amp, (rng.next_f64() - 0.5) * 2.0 * amp)
+        })
+        .collect();
+    TestShape::Fourier { coeffs, centre, scale }
+}
+
+/// One to three random Fourier shapes side by side (disjoint), and a narrow-necked one if asked.
+pub fn random_shapes(rng: &mut Rng, with_neck: bool) -> Vec<TestShape> {
+    let count = 1 + rng.below(3);
+    let mut shapes = Vec::new();
+    for k in 0..count {
+        let scale = 1.0 + 0.3 * rng.next_f64();
+        shapes.push(fourier_shape(rng, [4.0 * k as f64, 0.3 * k as f64], scale));
+    }
+    if with_neck {
+        let neck = 0.12 + 0.1 * rng.next_f64();
+        shapes.push(TestShape::Neck { neck, dx: 4.0 * count as f64 + 1.0 });
+    }
+    shapes
+}

@@ -1,0 +1,441 @@
+//! Bindings of the reconstruction chapter: crust, NN-crust, medial axis, lfs, epsilon-samples,
+//! the course's curves. Curves cross as three flat arrays (all vertices, vertex offsets per curve,
+//! a closed flag per curve); options objects are parsed strictly (an unknown or mistyped field is
+//! an error naming it).
+
+use crate::js_error;
+use crustmesh::curve::{Curve, Shape};
+use crustmesh::lfs::FeatureSize;
+use crustmesh::sampling::{epsilon_sample_with, sampling_epsilon_with, SampleOptions};
+use crustmesh::Reconstruction;
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+/// Reads an options object strictly: `undefined` and `null` give the defaults, a field not in
+/// `allowed` is an error naming it, a wrong type is an error naming the field and the type.
+pub(crate) fn options<T: for<'de> Deserialize<'de> + Default>(
+    value: JsValue,
+    what: &str,
+    allowed: &[&str],
+) -> Result<T, JsError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(T::default());
+    }
+    check_fields(&value, what, allowed)?;
+    serde_wasm_bindgen::from_value(value).map_err(|e| serde_error(what, e))
+}
+
+/// Rejects an object with a field outside `allowed` (serde reads only the fields it knows, so an
+/// unknown or misspelt one would pass unnoticed).
+pub(crate) fn check_fields(value: &JsValue, what: &str, allowed: &[&str]) -> Result<(), JsError> {
+    if !value.is_object() || js_sys::Array::is_array(value) {
+        return Err(JsError::new(&format!("{what}: expected an object")));
+    }
+    for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !allowed.contains(&key.as_str()) {
+            return Err(JsError::new(&format!(
+                "{what}: unknown field `{key}`, expected one of {}",
+                allowed.join(", ")
+            )));
+        }
+    }
+    Ok(())
+}
+
+pub(crate) fn serde_error(what: &str, e: serde_wasm_bindgen::Error) -> JsError {
+    let text = e.to_string();
+    JsError::new(&format!("{what}: {}", text.trim_start_matches("Error: ")))
+}
+
+/// Curves from the three flat arrays the JS side sends.
+fn curves(points: &[f64], offsets: &[u32], closed: &[u8]) -> Result<Vec<Curve>, JsError> {
+    if offsets.len() != closed.len() + 1 || offsets.first() != Some(&0) {
+        return Err(JsError::new("curves: expected vertex offsets starting at 0, one more than the curves"));
+    }
+    let n = points.len() / 2;
+    let mut out = Vec::with_capacity(closed.len());
+    for (k, w) in offsets.windows(2).enumerate() {
+        let (a, b) = (w[0] as usize, w[1] as usize);
+        if a > b || b > n {
+            return Err(JsError::new(&format!(
+                "curves: the offsets of curve {k} are out of order or beyond the points"
+            )));
+        }
+        let c = Curve::new(points[2 * a..2 * b].to_vec(), closed[k] != 0)
+            .map_err(|e| JsError::new(&format!("curve {k}: {e}")))?;
+        out.push(c);
+    }
+    if out.is_empty() {
+        return Err(JsError::new("curves: no curve given"));
+    }
+    Ok(out)
+}
+
+/// A reconstruction's arrays.
+#[wasm_bindgen]
+pub struct RawReconstruction {
+    edges: Vec<u32>,
+    chain_ids: Vec<u32>,
+    chain_offsets: Vec<u32>,
+    closed: Vec<u8>,
+    manifold: Vec<u8>,
+    stages: Option<Stages>,
+}
+
+struct Stages {
+    voronoi_vertices: Vec<f64>,
+    combined_points: Vec<f64>,
+    combined_triangles: Vec<u32>,
+    combined_halfedges: Vec<i32>,
+    combined_hull: Vec<u32>,
+    discarded: Vec<u32>,
+}
+
+impl RawReconstruction {
+    fn new(r: Reconstruction, stages: Option<Stages>) -> RawReconstruction {
+        let mut chain_offsets = vec![0u32];
+        let mut chain_ids = Vec::new();
+        for c in &r.curves {
+            chain_ids.extend_from_slice(c);
+            chain_offsets.push(chain_ids.len() as u32);
+        }
+        RawReconstruction {
+            edges: r.edges,
+            chain_ids,
+            chain_offsets,
+            closed: r.closed.iter().map(|&b| b as u8).collect(),
+            manifold: r.manifold.iter().map(|&b| b as u8).collect(),
+            stages,
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl RawReconstruction {
+    /// Pairs of sample ids.
+    pub fn edges(&self) -> Vec<u32> {
+        self.edges.clone()
+    }
+    /// All chains' sample ids, one after the other.
+    #[wasm_bindgen(js_name = chainIds)]
+    pub fn chain_ids(&self) -> Vec<u32> {
+        self.chain_ids.clone()
+    }
+    /// Where each chain starts in `chainIds` (one more than the chains).
+    #[wasm_bindgen(js_name = chainOffsets)]
+    pub fn chain_offsets(&self) -> Vec<u32> {
+        self.chain_offsets.clone()
+    }
+    /// 1 per closed chain.
+    pub fn closed(&self) -> Vec<u8> {
+        self.closed.clone()
+    }
+    /// 1 per manifold chain.
+    pub fn manifold(&self) -> Vec<u8> {
+        self.manifold.clone()
+    }
+    /// Whether the stages were computed.
+    #[wasm_bindgen(js_name = hasStages)]
+    pub fn has_stages(&self) -> bool {
+        self.stages.is_some()
+    }
+    /// The Voronoi vertices used (x, y per vertex).
+    #[wasm_bindgen(js_name = voronoiVertices)]
+    pub fn voronoi_vertices(&self) -> Vec<f64> {
+        self.stages.as_ref().map(|s| s.voronoi_vertices.clone()).unwrap_or_default()
+    }
+    /// Samples then Voronoi vertices.
+    #[wasm_bindgen(js_name = combinedPoints)]
+    pub fn combined_points(&self) -> Vec<f64> {
+        self.stages.as_ref().map(|s| s.combined_points.clone()).unwrap_or_default()
+    }
+    /// Triangles of Del(S u V), Delaunator's order.
+    #[wasm_bindgen(js_name = combinedTriangles)]
+    pub fn combined_triangles(&self) -> Vec<u32> {
+        self.stages.as_ref().map(|s| s.combined_triangles.clone()).unwrap_or_default()
+    }
+    /// Halfedges of Del(S u V).
+    #[wasm_bindgen(js_name = combinedHalfedges)]
+    pub fn combined_halfedges(&self) -> Vec<i32> {
+        self.stages.as_ref().map(|s| s.combined_halfedges.clone()).unwrap_or_default()
+    }
+    /// Hull of Del(S u V).
+    #[wasm_bindgen(js_name = combinedHull)]
+    pub fn combined_hull(&self) -> Vec<u32> {
+        self.stages.as_ref().map(|s| s.combined_hull.clone()).unwrap_or_default()
+    }
+    /// Delaunay edges of the samples that the crust drops.
+    pub fn discarded(&self) -> Vec<u32> {
+        self.stages.as_ref().map(|s| s.discarded.clone()).unwrap_or_default()
+    }
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+struct CrustOptions {
+    #[serde(default)]
+    stages: bool,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+struct NoOptions {}
+
+/// The crust of samples; with `{ stages: true }` the two-step stages as well.
+#[wasm_bindgen]
+pub fn crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction, JsError> {
+    let o: CrustOptions = options(options_value, "options", &["stages"])?;
+    if !o.stages {
+        return Ok(RawReconstruction::new(crustmesh::crust(coords).map_err(js_error)?, None));
+    }
+    let s = crustmesh::crust_stages(coords).map_err(js_error)?;
+    let mut combined = s.combined;
+    combined.reverse_orientation();
+    let stages = Stages {
+        voronoi_vertices: s.voronoi_vertices,
+        combined_points: s.combined_points,
+        combined_triangles: combined.triangles,
+        combined_halfedges: combined.halfedges,
+        combined_hull: combined.hull,
+        discarded: s.discarded,
+    };
+    Ok(RawReconstruction::new(s.result, Some(stages)))
+}
+
+/// NN-crust of samples.
+#[wasm_bindgen(js_name = nnCrust)]
+pub fn nn_crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction, JsError> {
+    let _: NoOptions = options(options_value, "options", &[])?;
+    Ok(RawReconstruction::new(crustmesh::nn_crust(coords).map_err(js_error)?, None))
+}
+
+/// The lfs of curves, kept for many questions (sampling at several epsilons, lfs at points).
+#[wasm_bindgen]
+pub struct RawFeatureSize {
+    curves: Vec<Curve>,
+    f: FeatureSize,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase")]
+struct SampleOptionsJs {
+    #[serde(default)]
+    min_spacing: f64,
+    #[serde(default = "default_safety")]
+    safety: f64,
+}
+
+fn default_safety() -> f64 {
+    SampleOptions::default().safety
+}
+
+impl Default for SampleOptionsJs {
+    fn default() -> Self {
+        SampleOptionsJs { min_spacing: 0.0, safety: default_safety() }
+    }
+}
+
+/// An epsilon-sample's arrays.
+#[wasm_bindgen]
+pub struct RawSample {
+    points: Vec<f64>,
+    curve: Vec<u32>,
+    vertex: Vec<u32>,
+    complete: bool,
+}
+
+#[wasm_bindgen]
+impl RawSample {
+    /// x, y per sample.
+    pub fn points(&self) -> Vec<f64> {
+        self.points.clone()
+    }
+    /// The curve of each sample.
+    pub fn curve(&self) -> Vec<u32> {
+        self.curve.clone()
+    }
+    /// The curve vertex of each sample.
+    pub fn vertex(&self) -> Vec<u32> {
+        self.vertex.clone()
+    }
+    /// False when the minimum spacing kept the bound from holding somewhere.
+    pub fn complete(&self) -> bool {
+        self.complete
+    }
+}
+
+/// A medial axis's arrays.
+#[wasm_bindgen]
+pub struct RawMedialAxis {
+    vertices: Vec<f64>,
+    edges: Vec<u32>,
+    inner: Vec<u8>,
+    radius: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl RawMedialAxis {
+    /// x, y per medial-axis point.
+    pub fn vertices(&self) -> Vec<f64> {
+        self.vertices.clone()
+    }
+    /// Pairs of vertex ids.
+    pub fn edges(&self) -> Vec<u32> {
+        self.edges.clone()
+    }
+    /// 1 per inner vertex.
+    pub fn inner(&self) -> Vec<u8> {
+        self.inner.clone()
+    }
+    /// Radius of each vertex's empty disk.
+    pub fn radius(&self) -> Vec<f64> {
+        self.radius.clone()
+    }
+}
+
+#[wasm_bindgen]
+impl RawFeatureSize {
+    /// The lfs of the curves given as flat arrays.
+    #[wasm_bindgen(constructor)]
+    pub fn new(points: &[f64], offsets: &[u32], closed: &[u8]) -> Result<RawFeatureSize, JsError> {
+        let curves = curves(points, offsets, closed)?;
+        let f = FeatureSize::new(&curves).map_err(js_error)?;
+        Ok(RawFeatureSize { curves, f })
+    }
+
+    /// lfs at each of the points (x, y pairs).
+    pub fn at(&self, points: &[f64]) -> Result<Vec<f64>, JsError> {
+        crustmesh::predicates::check_coords("points", points, 2).map_err(js_error)?;
+        let mut start = 0;
+        Ok(points
+            .chunks_exact(2)
+            .map(|p| {
+                let (i, d) = self.f.nearest([p[0], p[1]], start);
+                start = i;
+                d
+            })
+            .collect())
+    }
+
+    /// lfs at every vertex of every curve, curve after curve.
+    #[wasm_bindgen(js_name = atVertices)]
+    pub fn at_vertices(&self) -> Vec<f64> {
+        self.curves.iter().flat_map(|c| self.f.along(c)).collect()
+    }
+
+    /// An epsilon-sample of the curves.
+    pub fn sample(&self, epsilon: f64, options_value: JsValue) -> Result<RawSample, JsError> {
+        let o: SampleOptionsJs = options(options_value, "options", &["minSpacing", "safety"])?;
+        let s = epsilon_sample_with(
+            &self.curves,
+            epsilon,
+            &SampleOptions { min_spacing: o.min_spacing, safety: o.safety },
+            &self.f,
+        )
+        .map_err(js_error)?;
+        Ok(RawSample { points: s.points, curve: s.curve, vertex: s.vertex, complete: s.complete })
+    }
+
+    /// The smallest epsilon for which `points` samples the curves.
+    #[wasm_bindgen(js_name = samplingEpsilon)]
+    pub fn sampling_epsilon(&self, points: &[f64]) -> Result<f64, JsError> {
+        sampling_epsilon_with(points, &self.curves, &self.f).map_err(js_error)
+    }
+
+    /// The medial axis the lfs is measured to.
+    #[wasm_bindgen(js_name = medialAxis)]
+    pub fn medial_axis(&self) -> RawMedialAxis {
+        let m = self.f.medial_axis();
+        RawMedialAxis {
+            vertices: m.vertices.clone(),
+            edges: m.edges.clone(),
+            inner: m.inner.iter().map(|&b| b as u8).collect(),
+            radius: m.radius.clone(),
+        }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase", tag = "kind")]
+enum ShapeJs {
+    Ellipse { a: f64, b: f64 },
+    Superellipse { a: f64, b: f64, p: f64 },
+    Rose { a: f64, k: u32 },
+    SpiralBand { turns: f64, width: f64 },
+    Neck { neck: f64 },
+}
+
+/// `n` vertices (evenly spaced) of one of the course's parametric curves, described by an object
+/// such as `{ kind: 'ellipse', a: 2, b: 1 }`.
+#[wasm_bindgen(js_name = parametricCurve)]
+pub fn parametric_curve(shape: JsValue, n: u32) -> Result<Vec<f64>, JsError> {
+    let kind = if shape.is_object() {
+        js_sys::Reflect::get(&shape, &JsValue::from_str("kind")).ok().and_then(|k| k.as_string())
+    } else {
+        None
+    };
+    let allowed: &[&str] = match kind.as_deref() {
+        Some("ellipse") => &["kind", "a", "b"],
+        Some("superellipse") => &["kind", "a", "b", "p"],
+        Some("rose") => &["kind", "a", "k"],
+        Some("spiralBand") => &["kind", "turns", "width"],
+        Some("neck") => &["kind", "neck"],
+        _ => &["kind"],
+    };
+    check_fields(&shape, "shape", allowed)?;
+    let s: ShapeJs = serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))?;
+    let positive = |name: &str, v: f64| {
+        if v.is_finite() && v > 0.0 {
+            Ok(())
+        } else {
+            Err(JsError::new(&format!("shape: {name} = {v} must be a positive number")))
+        }
+    };
+    let shape = match s {
+        ShapeJs::Ellipse { a, b } => {
+            positive("a", a)?;
+            positive("b", b)?;
+            Shape::Ellipse { a, b }
+        }
+        ShapeJs::Superellipse { a, b, p } => {
+            positive("a", a)?;
+            positive("b", b)?;
+            if !(p > 1.0 && p.is_finite()) {
+                return Err(JsError::new(&format!("shape: p = {p} must be above 1 for a smooth curve")));
+            }
+            Shape::Superellipse { a, b, p }
+        }
+        ShapeJs::Rose { a, k } => {
+            if !(0.0..1.0).contains(&a) || k == 0 {
+                return Err(JsError::new("shape: a rose needs 0 <= a < 1 (simple) and k >= 1"));
+            }
+            Shape::Rose { a, k }
+        }
+        ShapeJs::SpiralBand { turns, width } => {
+            if !(turns > 0.0 && turns <= 20.0 && width > 0.0 && width < 1.0) {
+                return Err(JsError::new("shape: a spiral band needs 0 < turns <= 20 and 0 < width < 1"));
+            }
+            Shape::SpiralBand { turns, width }
+        }
+        ShapeJs::Neck { neck } => {
+            if !(neck > 0.0 && neck < 1.0) {
+                return Err(JsError::new("shape: neck must be in (0, 1)"));
+            }
+            Shape::Neck { neck }
+        }
+    };
+    if !(3..=1_000_000).contains(&n) {
+        return Err(JsError::new(&format!("n: {n} vertices; between 3 and 1000000")));
+    }
+    Ok(Curve::parametric(shape, n as usize).points)
+}
+
+/// A freehand stroke smoothed (`passes` rounds) and resampled to `n` vertices.
+#[wasm_bindgen(js_name = freehandCurve)]
+pub fn freehand_curve(points: &[f64], closed: bool, passes: u32, n: u32) -> Result<Vec<f64>, JsError> {
+    if passes > 1000 || !(3..=1_000_000).contains(&n) {
+        return Err(JsError::new("freehand: passes must be at most 1000 and n between 3 and 1000000"));
+    }
+    Ok(Curve::freehand(points, closed, passes as usize, n as usize).map_err(js_error)?.points)
+}

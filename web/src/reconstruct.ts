@@ -1,0 +1,243 @@
+// Reconstruction: from points to shape. Crust, NN-crust, the medial axis, local feature size,
+// epsilon-samples, and the course's curves.
+
+import * as raw from './wasm/crustmesh.js';
+import { assertReady } from './init.js';
+import { asFloat64, type Coords } from './coords.js';
+import type { Triangulation } from './triangulate.js';
+
+/** A smooth curve, given densely as a polyline (API.md). */
+export interface Curve {
+  points: Float64Array;
+  closed: boolean;
+}
+
+/** One curve or several (a shape with several components). */
+export type Curves = Curve | readonly Curve[];
+
+/** A reconstruction: edges over the samples and the curves they form (API.md `CrustResult`). */
+export interface CrustResult {
+  /** Pairs of sample ids, each edge once (smaller id first), sorted. */
+  edges: Uint32Array;
+  /** One ordered chain of sample ids per component. */
+  curves: Uint32Array[];
+  /** Per component: a closed loop. */
+  closed: boolean[];
+  /** Per component: every sample of degree 2 (1 at the ends of an open chain). */
+  manifold: boolean[];
+  /** With `{ stages: true }`: the steps of the two-step crust. */
+  stages?: CrustStages;
+}
+
+/** The stages of the crust: Voronoi vertices, Del(S u V), the edges kept and dropped. */
+export interface CrustStages {
+  /** The Voronoi vertices of the samples, x, y per vertex. */
+  voronoiVertices: Float64Array;
+  /** The Delaunay triangulation of samples and Voronoi vertices (points: samples first). */
+  combined: Triangulation;
+  /** Edges of Del(S u V) between two samples: the crust. */
+  kept: Uint32Array;
+  /** Delaunay edges of the samples the crust drops. */
+  discarded: Uint32Array;
+}
+
+/** The approximate medial axis: Voronoi vertices of a dense sample and the Voronoi edges between. */
+export interface MedialAxis {
+  vertices: Float64Array;
+  /** Pairs of vertex ids. */
+  edges: Uint32Array;
+  /** 1 for a vertex inside the closed curves. */
+  inner: Uint8Array;
+  /** The radius of each vertex's empty disk. */
+  radius: Float64Array;
+}
+
+/** An epsilon-sample. */
+export interface Sample {
+  /** x, y per sample, in order along each curve. */
+  points: Float64Array;
+  /** The curve each sample lies on. */
+  curve: Uint32Array;
+  /** The curve vertex each sample is. */
+  vertex: Uint32Array;
+  /** False when `minSpacing` kept the bound from holding somewhere. */
+  complete: boolean;
+}
+
+/** Options of `epsilonSample`. */
+export interface SampleOptions {
+  /** Samples never closer than this along a curve (where it binds, `complete` is false). */
+  minSpacing?: number;
+  /** The walk aims at `safety * epsilon` at the polyline's vertices (default 0.97). */
+  safety?: number;
+}
+
+function flatCurves(curves: Curves): [Float64Array, Uint32Array, Uint8Array] {
+  const list: readonly Curve[] = Array.isArray(curves) ? (curves as readonly Curve[]) : [curves as Curve];
+  if (list.length === 0) throw new Error('curves: no curve given');
+  let total = 0;
+  list.forEach((c, k) => {
+    if (c == null || c.points == null || typeof c.closed !== 'boolean') throw new Error(`curves[${k}]: expected { points, closed }`);
+    total += c.points.length;
+  });
+  const points = new Float64Array(total);
+  const offsets = new Uint32Array(list.length + 1);
+  const closed = new Uint8Array(list.length);
+  let at = 0;
+  list.forEach((c, k) => {
+    const p = asFloat64(c.points, `curves[${k}].points`);
+    points.set(p, at);
+    at += p.length;
+    offsets[k + 1] = at / 2;
+    closed[k] = c.closed ? 1 : 0;
+  });
+  return [points, offsets, closed];
+}
+
+function reconstruction(r: raw.RawReconstruction): CrustResult {
+  try {
+    const ids = r.chainIds();
+    const offsets = r.chainOffsets();
+    const curves: Uint32Array[] = [];
+    for (let k = 0; k + 1 < offsets.length; k++) curves.push(ids.slice(offsets[k], offsets[k + 1]));
+    const result: CrustResult = {
+      edges: r.edges(),
+      curves,
+      closed: Array.from(r.closed(), (v) => v === 1),
+      manifold: Array.from(r.manifold(), (v) => v === 1),
+    };
+    if (r.hasStages()) {
+      result.stages = {
+        voronoiVertices: r.voronoiVertices(),
+        combined: { coords: r.combinedPoints(), triangles: r.combinedTriangles(), halfedges: r.combinedHalfedges(), hull: r.combinedHull() },
+        kept: result.edges,
+        discarded: r.discarded(),
+      };
+    }
+    return result;
+  } finally {
+    r.free();
+  }
+}
+
+/**
+ * The crust (Amenta, Bern, Eppstein) of samples x0, y0, x1, y1, ...: for an epsilon-sample of smooth
+ * closed curves, exactly the polygons through the samples when epsilon <= 0.25, and containing every
+ * curve edge when epsilon <= 0.4. Computed from the samples' Delaunay triangulation alone; with
+ * `{ stages: true }` through Del(S u V), returning every stage.
+ */
+export function crust(coords: Coords, options?: { stages?: boolean }): CrustResult {
+  assertReady();
+  return reconstruction(raw.crust(asFloat64(coords, 'coords'), options));
+}
+
+/** NN-crust (Dey, Kumar): nearest neighbours and half-neighbours; exact for epsilon < 1/3. */
+export function nnCrust(coords: Coords, options?: Record<string, never>): CrustResult {
+  assertReady();
+  return reconstruction(raw.nnCrust(asFloat64(coords, 'coords'), options));
+}
+
+/**
+ * The local feature size of curves given densely as polylines (and their medial axis), kept for
+ * many questions: lfs at points, epsilon-samples at several epsilons, the epsilon a sample
+ * achieves. Holds wasm memory: `free()` it (a FinalizationRegistry does otherwise).
+ */
+export class FeatureSize {
+  private readonly raw: raw.RawFeatureSize;
+
+  constructor(curves: Curves) {
+    assertReady();
+    this.raw = new raw.RawFeatureSize(...flatCurves(curves));
+  }
+
+  /** lfs at each point (x, y pairs). */
+  at(points: Coords): Float64Array {
+    return this.raw.at(asFloat64(points, 'points'));
+  }
+
+  /** lfs at every curve vertex, curve after curve. */
+  atVertices(): Float64Array {
+    return this.raw.atVertices();
+  }
+
+  /** An epsilon-sample of the curves. */
+  sample(epsilon: number, options?: SampleOptions): Sample {
+    const s = this.raw.sample(epsilon, options);
+    try {
+      return { points: s.points(), curve: s.curve(), vertex: s.vertex(), complete: s.complete() };
+    } finally {
+      s.free();
+    }
+  }
+
+  /** The smallest epsilon for which `points` is an epsilon-sample of the curves. */
+  samplingEpsilon(points: Coords): number {
+    return this.raw.samplingEpsilon(asFloat64(points, 'points'));
+  }
+
+  /** The approximate medial axis. */
+  medialAxis(): MedialAxis {
+    const m = this.raw.medialAxis();
+    try {
+      return { vertices: m.vertices(), edges: m.edges(), inner: m.inner(), radius: m.radius() };
+    } finally {
+      m.free();
+    }
+  }
+
+  free(): void {
+    this.raw.free();
+  }
+}
+
+function once<T>(curves: Curves, f: (fs: FeatureSize) => T): T {
+  const fs = new FeatureSize(curves);
+  try {
+    return f(fs);
+  } finally {
+    fs.free();
+  }
+}
+
+/** The approximate medial axis of dense curves (inner and outer parts). */
+export function medialAxis(curves: Curves): MedialAxis {
+  return once(curves, (f) => f.medialAxis());
+}
+
+/** lfs at the given points, or at every curve vertex when no points are given. */
+export function lfs(curves: Curves, points?: Coords): Float64Array {
+  return once(curves, (f) => (points === undefined ? f.atVertices() : f.at(points)));
+}
+
+/** An epsilon-sample of the curves: every curve point has a sample within epsilon * lfs. */
+export function epsilonSample(curves: Curves, epsilon: number, options?: SampleOptions): Sample {
+  return once(curves, (f) => f.sample(epsilon, options));
+}
+
+/** The smallest epsilon for which `points` is an epsilon-sample of the curves. */
+export function samplingEpsilon(points: Coords, curves: Curves): number {
+  return once(curves, (f) => f.samplingEpsilon(points));
+}
+
+/** The course's parametric curves. */
+export type ShapeSpec =
+  | { kind: 'ellipse'; a: number; b: number }
+  | { kind: 'superellipse'; a: number; b: number; p: number }
+  | { kind: 'rose'; a: number; k: number }
+  | { kind: 'spiralBand'; turns: number; width: number }
+  | { kind: 'neck'; neck: number };
+
+/** `n` vertices, evenly spaced by arc length, of a parametric curve of the course. */
+export function parametricCurve(shape: ShapeSpec, n = 2000): Curve {
+  assertReady();
+  return { points: raw.parametricCurve(shape, n), closed: true };
+}
+
+/** A freehand stroke (pointer positions), smoothed and resampled to `n` evenly spaced vertices. */
+export function freehandCurve(points: Coords, options: { closed?: boolean; passes?: number; n?: number } = {}): Curve {
+  assertReady();
+  const known = new Set(['closed', 'passes', 'n']);
+  for (const key of Object.keys(options)) if (!known.has(key)) throw new Error(`options: unknown field \`${key}\`, expected one of closed, passes, n`);
+  const closed = options.closed ?? true;
+  return { points: raw.freehandCurve(asFloat64(points, 'points'), closed, options.passes ?? 8, options.n ?? 1000), closed };
+}
