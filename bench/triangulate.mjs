@@ -37,12 +37,29 @@ function grid(n) {
   return Float64Array.from({ length: 2 * n }, (_, k) => (k % 2 === 0 ? Math.floor(k / 2) % side : Math.floor(Math.floor(k / 2) / side)));
 }
 
+/** Points along random segments: many collinear points, a degenerate case for sweeps. */
+function segments(n, count, rand) {
+  const c = new Float64Array(2 * n);
+  const per = Math.ceil(n / count);
+  for (let i = 0; i < n; i++) {
+    const s = Math.floor(i / per);
+    if (i % per === 0) segments.ends = [rand(), rand(), rand(), rand()].map((v) => v * 1000);
+    const [ax, ay, bx, by] = segments.ends;
+    const t = (i % per) / per;
+    c[2 * i] = ax + t * (bx - ax);
+    c[2 * i + 1] = ay + t * (by - ay);
+    void s;
+  }
+  return c;
+}
+
 const rand = mulberry32(20261212);
 const sets = [
   ['100k uniform', uniform(100_000, rand), 15],
   ['1M uniform', uniform(1_000_000, rand), 7],
   ['1M gaussian', gaussian(1_000_000, rand), 7],
   ['1M grid', grid(1_000_000), 7],
+  ['200k on 100 segments', segments(200_000, 100, rand), 7],
 ];
 
 const median = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];

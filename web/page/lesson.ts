@@ -114,6 +114,18 @@ export class LessonHost {
     out.value = String(value);
   }
 
+  /** A one-line message under the canvas (empty text hides it). */
+  message(text: string): void {
+    let p = this.stats.parentElement?.querySelector<HTMLElement>('.note');
+    if (!p) {
+      p = document.createElement('p');
+      p.className = 'note';
+      p.setAttribute('role', 'status');
+      this.stats.after(p);
+    }
+    p.textContent = text;
+  }
+
   /** A checkbox control. */
   toggle(id: string, label: string, checked: boolean, onChange: (checked: boolean) => void): HTMLInputElement {
     const input = document.createElement('input');
@@ -150,6 +162,46 @@ export class LessonHost {
     wrap.append(`${label} `, input);
     this.controls.append(wrap);
     return input;
+  }
+
+  /** A range slider control; `onInput` runs as it moves. The current value is shown beside it. */
+  slider(id: string, label: string, min: number, max: number, step: number, value: number, onInput: (v: number) => void): HTMLInputElement {
+    const input = document.createElement('input');
+    input.type = 'range';
+    input.id = id;
+    input.min = String(min);
+    input.max = String(max);
+    input.step = String(step);
+    input.value = String(value);
+    const shown = document.createElement('output');
+    shown.id = `${id}-value`;
+    shown.value = String(value);
+    input.addEventListener('input', () => {
+      shown.value = input.value;
+      onInput(Number(input.value));
+    });
+    const wrap = document.createElement('label');
+    wrap.append(`${label} `, input, ' ', shown);
+    this.controls.append(wrap);
+    return input;
+  }
+
+  /** A drop-down control. */
+  select(id: string, label: string, options: [value: string, text: string][], value: string, onChange: (v: string) => void): HTMLSelectElement {
+    const select = document.createElement('select');
+    select.id = id;
+    for (const [v, text] of options) {
+      const o = document.createElement('option');
+      o.value = v;
+      o.textContent = text;
+      select.append(o);
+    }
+    select.value = value;
+    select.addEventListener('change', () => onChange(select.value));
+    const wrap = document.createElement('label');
+    wrap.append(`${label} `, select);
+    this.controls.append(wrap);
+    return select;
   }
 
   /** Adds an event listener that is removed when the lesson is left. */

@@ -35,6 +35,22 @@ fn grid(n: usize) -> Vec<f64> {
     (0..n).flat_map(|i| [(i % side) as f64, (i / side) as f64]).collect()
 }
 
+/// Points along `count` random segments: many collinear points.
+fn segments(n: usize, count: usize, rng: &mut Rng) -> Vec<f64> {
+    let per = n.div_ceil(count);
+    let mut out = Vec::with_capacity(2 * n);
+    let mut ends = [0.0; 4];
+    for i in 0..n {
+        if i % per == 0 {
+            ends = [rng.next_f64() * 1000.0, rng.next_f64() * 1000.0, rng.next_f64() * 1000.0, rng.next_f64() * 1000.0];
+        }
+        let t = (i % per) as f64 / per as f64;
+        out.push(ends[0] + t * (ends[2] - ends[0]));
+        out.push(ends[1] + t * (ends[3] - ends[1]));
+    }
+    out
+}
+
 fn median(mut times: Vec<f64>) -> f64 {
     times.sort_by(f64::total_cmp);
     times[times.len() / 2]
@@ -76,6 +92,7 @@ fn main() {
         ("1M uniform", uniform(1_000_000, &mut rng)),
         ("1M gaussian", gaussian(1_000_000, &mut rng)),
         ("1M grid", grid(1_000_000)),
+        ("200k on 100 segments", segments(200_000, 100, &mut rng)),
     ];
     println!("| points | crustmesh::triangulate (ms) | spade bulk_load alone (ms) | ratio |");
     println!("| --- | ---: | ---: | ---: |");

@@ -27,16 +27,14 @@
 //! and lfs tends to zero, as it should.
 
 use crate::curve::Curve;
-use crate::delaunay::{triangulate, Triangulation};
 use crate::error::{Error, Result};
+use crate::kdtree::KdTree;
 use crate::medial_axis::{medial_axis, MedialAxis};
 
 /// Answers lfs(x) queries for a set of curves.
 #[derive(Debug, Clone)]
 pub struct FeatureSize {
-    points: Vec<f64>,
-    t: Triangulation,
-    inedges: Vec<i32>,
+    tree: KdTree,
     medial_axis: MedialAxis,
 }
 
@@ -82,9 +80,7 @@ impl FeatureSize {
                 points.push(ay + s * (by - ay));
             }
         }
-        let t = triangulate(&points)?;
-        let inedges = t.inedges(points.len() / 2);
-        Ok(FeatureSize { points, t, inedges, medial_axis: ma })
+        Ok(FeatureSize { tree: KdTree::new(&points), medial_axis: ma })
     }
 
     /// lfs at a point (the distance to the nearest medial-axis point).
@@ -92,13 +88,11 @@ impl FeatureSize {
         self.nearest(p, 0).1
     }
 
-    /// The nearest medial-axis point's index and distance, walking from `start` (pass the previous
-    /// answer for queries along a curve).
+    /// The nearest medial-axis point's index and distance (`start` is accepted for call sites that
+    /// walk along a curve; the k-d tree does not need it).
     pub fn nearest(&self, p: [f64; 2], start: usize) -> (usize, f64) {
-        match self.t.find_with(&self.points, &self.inedges, p[0], p[1], start) {
-            Some(i) => (i, (self.points[2 * i] - p[0]).hypot(self.points[2 * i + 1] - p[1])),
-            None => (0, f64::NAN),
-        }
+        let _ = start;
+        self.tree.nearest(p).unwrap_or((0, f64::NAN))
     }
 
     /// lfs at every vertex of a curve.

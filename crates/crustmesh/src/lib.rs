@@ -26,6 +26,7 @@ pub mod delaunay;
 pub mod error;
 pub mod formats;
 pub mod geometry;
+pub mod kdtree;
 pub mod lfs;
 pub mod medial_axis;
 pub mod nn_crust;

@@ -3,6 +3,14 @@
 
 import type { Chapter, Lesson } from '../lesson.js';
 import { pointsToShape } from './points-to-shape.js';
+import { medialAxisLesson } from './medial-axis.js';
+import { lfsLesson } from './lfs.js';
+import { epsilonSamplesLesson } from './epsilon-samples.js';
+import { lemmaLesson } from './lemma.js';
+import { delaunayNeighboursLesson } from './delaunay-neighbours.js';
+import { oneSampleLesson } from './one-sample.js';
+import { crustLesson } from './crust.js';
+import { nnCrustLesson } from './nn-crust.js';
 
 export const chapters: { id: Chapter; title: string; intro: string }[] = [
   {
@@ -17,4 +25,14 @@ export const chapters: { id: Chapter; title: string; intro: string }[] = [
   },
 ];
 
-export const lessons: Lesson[] = [pointsToShape];
+export const lessons: Lesson[] = [
+  pointsToShape,
+  medialAxisLesson,
+  lfsLesson,
+  epsilonSamplesLesson,
+  lemmaLesson,
+  delaunayNeighboursLesson,
+  oneSampleLesson,
+  crustLesson,
+  nnCrustLesson,
+];
