@@ -52,6 +52,18 @@ pub enum Shape {
     Arrow([f64; 2], [f64; 2]),
 }
 
+impl Shape {
+    /// A segment with its ends in a fixed order (the smaller x, then y, first): the same edge
+    /// given either way round is the same item, hashes the same and draws the same pixels.
+    pub fn segment(a: [f64; 2], b: [f64; 2]) -> Shape {
+        if (a[0], a[1]) <= (b[0], b[1]) {
+            Shape::Segment(a, b)
+        } else {
+            Shape::Segment(b, a)
+        }
+    }
+}
+
 /// A shape and its style.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Item {
@@ -257,7 +269,7 @@ impl Scene {
         let l = self.layer_mut(layer)?;
         l.items.extend(
             ids.chunks_exact(2)
-                .map(|e| Item { shape: Shape::Segment(points[e[0] as usize], points[e[1] as usize]), style }),
+                .map(|e| Item { shape: Shape::segment(points[e[0] as usize], points[e[1] as usize]), style }),
         );
         Ok(())
     }
@@ -288,7 +300,7 @@ impl Scene {
         for e in 0..triangles.len() {
             if (halfedges[e] as i64) < e as i64 {
                 let (a, b) = (triangles[e] as usize, triangles[next_halfedge(e)] as usize);
-                l.items.push(Item { shape: Shape::Segment(points[a], points[b]), style });
+                l.items.push(Item { shape: Shape::segment(points[a], points[b]), style });
             }
         }
         Ok(())
@@ -362,7 +374,7 @@ impl Scene {
             }
             if let Some(style) = stroke {
                 for k in 0..ring.len() {
-                    l.items.push(Item { shape: Shape::Segment(ring[k], ring[(k + 1) % ring.len()]), style });
+                    l.items.push(Item { shape: Shape::segment(ring[k], ring[(k + 1) % ring.len()]), style });
                 }
             }
         }
@@ -374,10 +386,10 @@ impl Scene {
         let points = pairs("coords", coords)?;
         let l = self.layer_mut(layer)?;
         for w in points.windows(2) {
-            l.items.push(Item { shape: Shape::Segment(w[0], w[1]), style });
+            l.items.push(Item { shape: Shape::segment(w[0], w[1]), style });
         }
         if closed && points.len() > 2 {
-            l.items.push(Item { shape: Shape::Segment(points[points.len() - 1], points[0]), style });
+            l.items.push(Item { shape: Shape::segment(points[points.len() - 1], points[0]), style });
         }
         Ok(())
     }
