@@ -14,3 +14,7 @@ export {
   crust, nnCrust, medialAxis, lfs, epsilonSample, samplingEpsilon, parametricCurve, freehandCurve, FeatureSize,
   type Curve, type Curves, type CrustResult, type CrustStages, type MedialAxis, type Sample, type SampleOptions, type ShapeSpec,
 } from './reconstruct.js';
+export {
+  refine, constrained, conforming, triangulatePolygon, Refiner,
+  type Pslg, type Mesh2D, type MeshStats, type RefineOptions, type RefineEvent, type UnfixedReason,
+} from './mesh.js';

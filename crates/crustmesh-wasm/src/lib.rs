@@ -5,8 +5,11 @@
 //!
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
+mod meshing;
 mod reconstruct;
 mod render;
+
+pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
 
 pub use reconstruct::{
     crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,

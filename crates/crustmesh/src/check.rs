@@ -82,6 +82,98 @@ pub fn check_triangulation(coords: &[f64], t: &Triangulation) -> Result<(), Stri
     check_vertices(coords, t)
 }
 
+/// How far (relative to its length) a split point may lie off its input segment: split points are
+/// rounded constructions.
+pub const SEGMENT_TOLERANCE: f64 = 1e-9;
+
+/// Checks a [`Mesh2D`](crate::Mesh2D) of a validated [`Pslg`](crate::Pslg):
+/// - every triangle counter-clockwise and non-degenerate (exact orient2d), ids in range;
+/// - every edge in at most two triangles, with opposite directions (an oriented manifold);
+/// - every input segment is a chain of mesh segment edges joining its two ends, every chain vertex
+///   within [`SEGMENT_TOLERANCE`] of the segment;
+/// - constrained Delaunay: across every interior edge that is not a mesh segment, the opposite
+///   vertex is not inside the circumcircle (exact incircle).
+pub fn check_mesh(pslg: &crate::Pslg, mesh: &crate::Mesh2D) -> Result<(), String> {
+    use std::collections::HashMap;
+    let n = mesh.vertices.len() / 2;
+    let p = |i: u32| mesh.vertex(i);
+    if mesh.triangles.len() % 3 != 0 {
+        return Err("triangles: length is not a multiple of 3".into());
+    }
+    if let Some(k) = mesh.triangles.iter().chain(mesh.segments.iter()).position(|&v| v as usize >= n) {
+        return Err(format!("vertex id out of range at {k}"));
+    }
+    let mut edges: HashMap<(u32, u32), (usize, usize)> = HashMap::new(); // directed edge -> (triangle, corner)
+    for (t, tri) in mesh.triangles.chunks_exact(3).enumerate() {
+        if orient2d(p(tri[0]), p(tri[1]), p(tri[2])) <= 0.0 {
+            return Err(format!("triangle {t} ({:?}) is not counter-clockwise", tri));
+        }
+        for k in 0..3 {
+            if edges.insert((tri[k], tri[(k + 1) % 3]), (t, k)).is_some() {
+                return Err(format!("edge {}-{} is used twice in the same direction", tri[k], tri[(k + 1) % 3]));
+            }
+        }
+    }
+    let mut is_segment: HashMap<(u32, u32), bool> = HashMap::new();
+    let mut adjacency: HashMap<u32, Vec<u32>> = HashMap::new();
+    for s in mesh.segments.chunks_exact(2) {
+        is_segment.insert((s[0].min(s[1]), s[0].max(s[1])), true);
+        adjacency.entry(s[0]).or_default().push(s[1]);
+        adjacency.entry(s[1]).or_default().push(s[0]);
+    }
+    // Constrained Delaunay across non-segment interior edges.
+    for (&(a, b), &(t, k)) in &edges {
+        if a > b || is_segment.contains_key(&(a, b)) {
+            continue;
+        }
+        if let Some(&(u, kk)) = edges.get(&(b, a)) {
+            let tri = &mesh.triangles[3 * t..3 * t + 3];
+            let far = mesh.triangles[3 * u + (kk + 2) % 3];
+            if incircle(p(tri[0]), p(tri[1]), p(tri[2]), p(far)) > 0.0 {
+                return Err(format!(
+                    "edge {a}-{b} (triangle {t}, corner {k}) is not constrained Delaunay: {far} is inside"
+                ));
+            }
+        }
+    }
+    // Every input segment is a chain of mesh segments.
+    let v = &pslg.vertices;
+    for (k, s) in pslg.segments.chunks_exact(2).enumerate() {
+        let (a, b) = (s[0], s[1]);
+        let (pa, pb) = ([v[2 * a as usize], v[2 * a as usize + 1]], [v[2 * b as usize], v[2 * b as usize + 1]]);
+        let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let on_segment = |q: [f64; 2]| {
+            let t = ((q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1])) / (len * len);
+            let d = (q[0] - pa[0] - t * (pb[0] - pa[0])).hypot(q[1] - pa[1] - t * (pb[1] - pa[1]));
+            (-SEGMENT_TOLERANCE..=1.0 + SEGMENT_TOLERANCE).contains(&t) && d <= SEGMENT_TOLERANCE * len
+        };
+        // Walk from a along segment edges whose vertices lie on the segment, towards b.
+        let (mut prev, mut cur, mut steps) = (u32::MAX, a, 0usize);
+        while cur != b {
+            let next = adjacency.get(&cur).and_then(|list| {
+                list.iter().copied().filter(|&w| w != prev && on_segment(p(w))).min_by(|&x, &y| {
+                    let d = |w: u32| (p(w)[0] - pb[0]).hypot(p(w)[1] - pb[1]);
+                    d(x).total_cmp(&d(y))
+                })
+            });
+            match next {
+                Some(w) => {
+                    prev = cur;
+                    cur = w;
+                }
+                None => {
+                    return Err(format!("input segment {k} ({a}-{b}) is not a chain of mesh segments (stuck at {cur})"))
+                }
+            }
+            steps += 1;
+            if steps > mesh.segments.len() {
+                return Err(format!("input segment {k}: the chain does not reach its end"));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn check_hull(coords: &[f64], t: &Triangulation, hull_edges: usize, sign: f64) -> Result<(), String> {
     let hull = &t.hull;
     let n = coords.len() / 2;

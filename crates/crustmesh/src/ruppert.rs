@@ -1,0 +1,1019 @@
+//! Ruppert's Delaunay refinement of a PSLG into triangles with no angle below a bound, with
+//! concentric shells at small input angles, Ungor's off-centres, size control and a budget.
+//!
+//! ```
+//! use crustmesh::pslg::Pslg;
+//! use crustmesh::ruppert::{refine, RefineOptions};
+//! let square = Pslg::new(vec![0.0, 0.0, 3.0, 0.0, 3.0, 1.0, 0.0, 1.0], vec![0, 1, 1, 2, 2, 3, 3, 0]);
+//! let mesh = refine(&square, &RefineOptions { min_angle: 30.0, ..Default::default() })?;
+//! assert!(mesh.stats.complete && mesh.stats.min_angle >= 30.0);
+//! assert!((mesh.area() - 3.0).abs() < 1e-12);
+//! # Ok::<(), crustmesh::Error>(())
+//! ```
+//!
+//! # The algorithm
+//! The constrained Delaunay triangulation of the PSLG (spade's) is carved: triangles reachable from
+//! the outside or from a hole seed without crossing a segment are left out; region seeds label the
+//! triangles they reach. Then, one operation at a time ([`Refiner::step`]):
+//! 1. a segment **encroached** (a vertex strictly inside its diametral circle, decided exactly) is
+//!    split: at its midpoint, or, next to an input vertex where segments meet, at the power-of-two
+//!    distance from that vertex nearest to the middle (Ruppert's and Shewchuk's **concentric
+//!    shells**), so that splits around a small angle meet on circles and do not cascade;
+//! 2. else the worst **bad triangle** (smallest minimum angle first; too large for the size bound
+//!    after the skinny ones) gets a Steiner point: Ungor's **off-centre** (by default) or the
+//!    circumcentre ([`crate::off_center`]). A candidate that would encroach a segment, or that lies
+//!    beyond one, is **rejected** and the segment is split instead.
+//!
+//! A triangle whose shortest edge joins two points on segments meeting at a small input angle
+//! (below 60 degrees) is left as it is and reported (Miller, Pav and Walkington's rule): refining it
+//! would only start a cascade of splits around that corner.
+//!
+//! # Guarantees and aims
+//! - Terminates on every input (the Steiner budget `max_steiner` bounds the work; `complete` says
+//!   whether it ran out).
+//! - Every triangle meets the angle bound except the reported ones. The proof in the course gives
+//!   termination for alpha up to 20.7 degrees with input angles of at least 90; like Triangle, the
+//!   implementation aims at termination up to 28.6 degrees for inputs without angles under 60, and
+//!   meets 30 to 33.8 degrees on the test suites (tested, not guaranteed).
+//! - The mesh is constrained Delaunay, every input segment is a chain of mesh edges, the triangles
+//!   cover the domain exactly.
+//!
+//! # Limitations
+//! Split points are computed in floating point, so a split vertex lies on its segment only up to
+//! rounding (about 1e-16 relative). Crossing input segments are rejected, not split
+//! ([`crate::pslg::Pslg::validated`]).
+
+use crate::error::{Error, Result};
+use crate::mesh::{min_angle, Mesh2D, MeshStats, Unfixed};
+use crate::off_center::steiner_point;
+use crate::predicates::{dot_sign, incircle, orient2d};
+use crate::pslg::Pslg;
+use spade::handles::{FixedFaceHandle, FixedVertexHandle, InnerTag};
+use spade::{ConstrainedDelaunayTriangulation, Point2, PositionInTriangulation, Triangulation as _};
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashMap, VecDeque};
+
+type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>, (), (), u32>;
+
+/// Face label: not part of the domain (outside or in a hole).
+const OUTSIDE: u32 = 0;
+/// Face label: in the domain, reached by no region seed (region k is label k + 2).
+const DOMAIN: u32 = 1;
+
+/// Input angles below this (degrees) are "small": segments meeting there are protected by shells
+/// and the triangles their splits make are not refined.
+pub const SMALL_INPUT_ANGLE: f64 = 60.0;
+
+/// Options of [`refine`] and [`Refiner`].
+pub struct RefineOptions {
+    /// The angle bound alpha, degrees (0: no angle refinement). Above 34 refinement may not end
+    /// before the budget.
+    pub min_angle: f64,
+    /// Largest triangle area (0 or less: none).
+    pub max_area: f64,
+    /// Steiner points: Ungor's off-centres (true) or circumcentres.
+    pub off_centers: bool,
+    /// At most this many Steiner points (segment splits included).
+    pub max_steiner: usize,
+    /// An optional size function: the largest area wanted at a point.
+    pub size: Option<Box<dyn Fn([f64; 2]) -> f64>>,
+}
+
+impl Default for RefineOptions {
+    fn default() -> Self {
+        RefineOptions { min_angle: 20.0, max_area: 0.0, off_centers: true, max_steiner: 1_000_000, size: None }
+    }
+}
+
+/// What one step of the refiner did.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Event {
+    /// An encroached segment (mesh vertex ids) was split at `point`; `shell` when the split point was
+    /// a concentric-shell point rather than the midpoint.
+    SplitSegment {
+        /// The subsegment's ends.
+        segment: [u32; 2],
+        /// Where it was split.
+        point: [f64; 2],
+        /// A concentric-shell split.
+        shell: bool,
+    },
+    /// A bad triangle's circumcentre was inserted.
+    InsertCircumcenter {
+        /// The triangle's vertices.
+        triangle: [u32; 3],
+        /// The point inserted.
+        point: [f64; 2],
+    },
+    /// A bad triangle's off-centre was inserted.
+    InsertOffCenter {
+        /// The triangle's vertices.
+        triangle: [u32; 3],
+        /// The point inserted.
+        point: [f64; 2],
+    },
+    /// A bad triangle's candidate encroached segments (or lay beyond one): not inserted, the segments
+    /// are queued for splitting.
+    RejectCandidate {
+        /// The triangle's vertices.
+        triangle: [u32; 3],
+        /// The rejected point.
+        candidate: [f64; 2],
+        /// The segments it encroaches.
+        encroached: Vec<[u32; 2]>,
+    },
+    /// A bad triangle was left as it is, and why (it is reported in [`MeshStats::unfixed`]).
+    SkipTriangle {
+        /// The triangle's vertices.
+        triangle: [u32; 3],
+        /// Why it cannot be fixed.
+        reason: Unfixed,
+    },
+    /// Nothing left to do (or the budget ran out: `complete` false).
+    Done {
+        /// Whether every bound is met (the skipped small-angle triangles aside).
+        complete: bool,
+    },
+}
+
+/// Per vertex: where it came from.
+#[derive(Debug, Clone, Copy)]
+struct VertexInfo {
+    /// An input vertex (its input id), or a Steiner point (u32::MAX).
+    input: u32,
+    /// For a point on a segment (a split point, or an input vertex at a segment end: the first
+    /// segment found), the input segment; u32::MAX otherwise.
+    segment: u32,
+}
+
+/// A bad triangle in the queue: worst first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Bad {
+    /// 0 for skinny, 1 for too large; then the minimum angle (skinny) or minus the area ratio.
+    class: u8,
+    key: f64,
+    tri: [u32; 3],
+}
+
+impl Eq for Bad {}
+impl Ord for Bad {
+    fn cmp(&self, other: &Self) -> Ordering {
+        // BinaryHeap is a max-heap: reverse, so the smallest (class, key) comes out first.
+        (other.class, other.key)
+            .partial_cmp(&(self.class, self.key))
+            .unwrap_or(Ordering::Equal)
+            .then_with(|| other.tri.cmp(&self.tri))
+    }
+}
+impl PartialOrd for Bad {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+/// Delaunay refinement, one operation at a time. See the [module docs](self).
+pub struct Refiner {
+    cdt: Cdt,
+    info: Vec<VertexInfo>,
+    /// The input vertices (all of them, duplicates included) and their mesh vertex.
+    input_vertices: Vec<f64>,
+    input_to_mesh: Vec<u32>,
+    /// The number of distinct input vertices: mesh vertices below it are input vertices.
+    unique: usize,
+    /// Input segments as input vertex pairs.
+    input_segments: Vec<[u32; 2]>,
+    /// Input segment by its mesh vertex pair (smaller first).
+    segment_of: HashMap<(u32, u32), u32>,
+    /// For each input vertex that is a segment end: the angles it is the apex of are small.
+    small_corner: Vec<bool>,
+    /// Region seeds: attribute and max area per region label - 2.
+    regions: Vec<(f64, f64)>,
+    options: RefineOptions,
+    encroached: VecDeque<[u32; 2]>,
+    /// Subsegments a rejected candidate encroached: split without re-checking.
+    forced: VecDeque<[u32; 2]>,
+    bad: BinaryHeap<Bad>,
+    /// Bad triangles left because their Steiner point had nowhere to go.
+    skipped: Vec<[u32; 3]>,
+    stats: MeshStats,
+    done: bool,
+    hint: FixedVertexHandle,
+}
+
+fn pt(p: Point2<f64>) -> [f64; 2] {
+    [p.x, p.y]
+}
+
+impl Refiner {
+    /// Builds the carved constrained Delaunay triangulation and the initial queues.
+    ///
+    /// # Errors
+    /// Those of [`Pslg::validated`]; a hole or region seed outside the domain; a domain of zero
+    /// area; an angle bound outside [0, 60) or a negative area bound.
+    pub fn new(pslg: &Pslg, options: RefineOptions) -> Result<Refiner> {
+        if !(options.min_angle >= 0.0 && options.min_angle < 60.0) {
+            return Err(Error::InvalidArgument {
+                argument: "minAngle",
+                message: format!("{} degrees: expected a number in [0, 60)", options.min_angle),
+            });
+        }
+        if options.max_area.is_nan() || options.max_area.is_infinite() {
+            return Err(Error::InvalidArgument {
+                argument: "maxArea",
+                message: format!("{}: expected a finite number (0 or less: none)", options.max_area),
+            });
+        }
+        let pslg = pslg.validated()?;
+        let n = pslg.vertex_count();
+        // The distinct vertices that segments or the input use, in input order.
+        let p = |i: usize| [pslg.vertices[2 * i], pslg.vertices[2 * i + 1]];
+        let mut first_at: HashMap<(u64, u64), u32> = HashMap::with_capacity(n);
+        let mut input_to_mesh = vec![0u32; n];
+        let mut unique: Vec<Point2<f64>> = Vec::with_capacity(n);
+        let mut info = Vec::with_capacity(n);
+        for (i, slot) in input_to_mesh.iter_mut().enumerate() {
+            let key = ((p(i)[0] + 0.0).to_bits(), (p(i)[1] + 0.0).to_bits());
+            let id = *first_at.entry(key).or_insert_with(|| {
+                unique.push(Point2::new(p(i)[0], p(i)[1]));
+                info.push(VertexInfo { input: i as u32, segment: u32::MAX });
+                (unique.len() - 1) as u32
+            });
+            *slot = id;
+        }
+        let input_segments: Vec<[u32; 2]> = pslg.segments.chunks_exact(2).map(|s| [s[0], s[1]]).collect();
+        let edges: Vec<[usize; 2]> = input_segments
+            .iter()
+            .map(|s| [input_to_mesh[s[0] as usize] as usize, input_to_mesh[s[1] as usize] as usize])
+            .collect();
+        for (k, e) in edges.iter().enumerate() {
+            for &v in e {
+                if info[v].segment == u32::MAX {
+                    info[v].segment = k as u32;
+                }
+            }
+        }
+        let mut conflicts = 0usize;
+        let cdt: Cdt = ConstrainedDelaunayTriangulation::try_bulk_load_cdt(unique, edges, |_| conflicts += 1)
+            .map_err(|e| Error::InvalidArgument { argument: "vertices", message: format!("{e:?}") })?;
+        if conflicts > 0 {
+            return Err(Error::InvalidArgument {
+                argument: "segments",
+                message: format!("{conflicts} segments conflict with others"),
+            });
+        }
+        if cdt.num_vertices() != info.len() {
+            return Err(Error::InvalidArgument {
+                argument: "vertices",
+                message: "the triangulation lost a vertex (coordinates out of range?)".into(),
+            });
+        }
+        // Small input angles: for each mesh vertex, the angles between consecutive incident segments.
+        let mut small_corner = vec![false; info.len()];
+        let mut incident: Vec<Vec<[f64; 2]>> = vec![Vec::new(); info.len()];
+        for s in &input_segments {
+            let (a, b) = (input_to_mesh[s[0] as usize] as usize, input_to_mesh[s[1] as usize] as usize);
+            let (pa, pb) = (
+                pslg.vertices[2 * s[0] as usize..2 * s[0] as usize + 2].to_vec(),
+                pslg.vertices[2 * s[1] as usize..2 * s[1] as usize + 2].to_vec(),
+            );
+            incident[a].push([pb[0] - pa[0], pb[1] - pa[1]]);
+            incident[b].push([pa[0] - pb[0], pa[1] - pb[1]]);
+        }
+        for (v, dirs) in incident.iter().enumerate() {
+            if dirs.len() < 2 {
+                continue;
+            }
+            let mut angles: Vec<f64> = dirs.iter().map(|d| d[1].atan2(d[0])).collect();
+            angles.sort_by(f64::total_cmp);
+            let mut gaps: Vec<f64> = angles.windows(2).map(|w| w[1] - w[0]).collect();
+            gaps.push(std::f64::consts::TAU - (angles[angles.len() - 1] - angles[0]));
+            small_corner[v] = gaps.iter().any(|g| g.to_degrees() < SMALL_INPUT_ANGLE);
+        }
+        let mut regions = Vec::new();
+        for r in pslg.regions.chunks_exact(4) {
+            regions.push((r[2], r[3]));
+        }
+        let segment_of = input_segments
+            .iter()
+            .enumerate()
+            .map(|(k, s)| {
+                let (a, b) = (input_to_mesh[s[0] as usize], input_to_mesh[s[1] as usize]);
+                ((a.min(b), a.max(b)), k as u32)
+            })
+            .collect();
+        let mut refiner = Refiner {
+            cdt,
+            info,
+            input_vertices: pslg.vertices.clone(),
+            unique: input_to_mesh.iter().copied().max().map_or(0, |m| m as usize + 1),
+            input_to_mesh,
+            input_segments,
+            segment_of,
+            small_corner,
+            regions,
+            options,
+            encroached: VecDeque::new(),
+            forced: VecDeque::new(),
+            bad: BinaryHeap::new(),
+            skipped: Vec::new(),
+            stats: MeshStats::default(),
+            done: false,
+            hint: FixedVertexHandle::from_index(0),
+        };
+        refiner.carve(&pslg)?;
+        // Initial queues: every segment, every domain triangle.
+        let segments: Vec<[u32; 2]> = refiner
+            .input_segments
+            .iter()
+            .map(|s| [refiner.input_to_mesh[s[0] as usize], refiner.input_to_mesh[s[1] as usize]])
+            .collect();
+        refiner.encroached.extend(segments);
+        let faces: Vec<FixedFaceHandle<InnerTag>> = refiner.cdt.fixed_inner_faces().collect();
+        for f in faces {
+            refiner.consider(f);
+        }
+        Ok(refiner)
+    }
+
+    /// Labels the faces: outside and holes OUTSIDE, regions by their seed, the rest DOMAIN.
+    fn carve(&mut self, pslg: &Pslg) -> Result<()> {
+        let faces: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
+        if faces.is_empty() {
+            return Err(Error::InvalidArgument {
+                argument: "pslg",
+                message: "the vertices are collinear: the domain has no area".into(),
+            });
+        }
+        const UNSET: u32 = u32::MAX;
+        for &f in &faces {
+            *self.cdt.face_data_mut(f) = UNSET;
+        }
+        // From the outside: every face across a non-segment hull edge.
+        let mut seeds = Vec::new();
+        for e in self.cdt.convex_hull() {
+            if !e.as_undirected().is_constraint_edge() {
+                if let Some(f) = e.face().as_inner().or_else(|| e.rev().face().as_inner()) {
+                    seeds.push(f.fix());
+                }
+            }
+        }
+        self.flood(seeds, OUTSIDE, UNSET);
+        // Holes.
+        for (k, h) in pslg.holes.chunks_exact(2).enumerate() {
+            let f = self.face_at([h[0], h[1]]).filter(|&f| *self.cdt.face(f).data() != OUTSIDE).ok_or_else(|| {
+                Error::InvalidArgument {
+                    argument: "holes",
+                    message: format!("hole {k} at ({}, {}) is outside the domain", h[0], h[1]),
+                }
+            })?;
+            if *self.cdt.face(f).data() == UNSET {
+                self.flood(vec![f], OUTSIDE, UNSET);
+            }
+        }
+        // Regions.
+        for (k, r) in pslg.regions.chunks_exact(4).enumerate() {
+            let f = self.face_at([r[0], r[1]]).filter(|&f| *self.cdt.face(f).data() != OUTSIDE).ok_or_else(|| {
+                Error::InvalidArgument {
+                    argument: "regions",
+                    message: format!("region {k} at ({}, {}) is outside the domain", r[0], r[1]),
+                }
+            })?;
+            if *self.cdt.face(f).data() == UNSET {
+                self.flood(vec![f], k as u32 + 2, UNSET);
+            }
+        }
+        let mut any = false;
+        for &f in &faces {
+            let d = self.cdt.face_data_mut(f);
+            if *d == UNSET {
+                *d = DOMAIN;
+            }
+            any |= *d != OUTSIDE;
+        }
+        if !any {
+            return Err(Error::InvalidArgument {
+                argument: "pslg",
+                message: "the segments enclose no area (every triangle is outside or in a hole)".into(),
+            });
+        }
+        Ok(())
+    }
+
+    /// Sets `label` on faces reachable from `seeds` without crossing a constraint, over faces still
+    /// `unset`.
+    fn flood(&mut self, seeds: Vec<FixedFaceHandle<InnerTag>>, label: u32, unset: u32) {
+        let mut stack = seeds;
+        while let Some(f) = stack.pop() {
+            if *self.cdt.face(f).data() != unset {
+                continue;
+            }
+            *self.cdt.face_data_mut(f) = label;
+            for e in self.cdt.face(f).adjacent_edges() {
+                if e.as_undirected().is_constraint_edge() {
+                    continue;
+                }
+                if let Some(g) = e.rev().face().as_inner() {
+                    if *g.data() == unset {
+                        stack.push(g.fix());
+                    }
+                }
+            }
+        }
+    }
+
+    /// The inner face containing a point (None outside the convex hull).
+    fn face_at(&self, p: [f64; 2]) -> Option<FixedFaceHandle<InnerTag>> {
+        match self.cdt.locate_with_hint(Point2::new(p[0], p[1]), self.hint) {
+            PositionInTriangulation::OnFace(f) => Some(f),
+            PositionInTriangulation::OnEdge(e) => {
+                let e = self.cdt.directed_edge(e);
+                e.face().as_inner().or_else(|| e.rev().face().as_inner()).map(|f| f.fix())
+            }
+            PositionInTriangulation::OnVertex(v) => {
+                self.cdt.vertex(v).out_edges().find_map(|e| e.face().as_inner()).map(|f| f.fix())
+            }
+            _ => None,
+        }
+    }
+
+    fn position(&self, v: u32) -> [f64; 2] {
+        pt(self.cdt.vertex(FixedVertexHandle::from_index(v as usize)).position())
+    }
+
+    fn triangle(&self, f: FixedFaceHandle<InnerTag>) -> [u32; 3] {
+        self.cdt.face(f).vertices().map(|v| v.fix().index() as u32)
+    }
+
+    /// The area bound at a triangle (infinity: none).
+    fn area_bound(&self, f: FixedFaceHandle<InnerTag>, centroid: [f64; 2]) -> f64 {
+        let mut bound = if self.options.max_area > 0.0 { self.options.max_area } else { f64::INFINITY };
+        let label = *self.cdt.face(f).data();
+        if label >= 2 {
+            if let Some(&(_, area)) = self.regions.get(label as usize - 2) {
+                if area > 0.0 {
+                    bound = bound.min(area);
+                }
+            }
+        }
+        if let Some(size) = &self.options.size {
+            let s = size(centroid);
+            if s > 0.0 {
+                bound = bound.min(s);
+            }
+        }
+        bound
+    }
+
+    /// Queues a domain face if it is bad.
+    fn consider(&mut self, f: FixedFaceHandle<InnerTag>) {
+        if *self.cdt.face(f).data() == OUTSIDE {
+            return;
+        }
+        let tri = self.triangle(f);
+        let [a, b, c] = tri.map(|v| self.position(v));
+        let angle = min_angle(a, b, c);
+        if angle < self.options.min_angle {
+            self.bad.push(Bad { class: 0, key: angle, tri });
+            return;
+        }
+        let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
+        let bound = self.area_bound(f, centroid);
+        let area = crate::mesh::area(a, b, c);
+        if area > bound {
+            self.bad.push(Bad { class: 1, key: -area / bound, tri });
+        }
+    }
+
+    /// The face with these three vertices (in any rotation), if it still exists.
+    fn find_face(&self, tri: [u32; 3]) -> Option<FixedFaceHandle<InnerTag>> {
+        let (a, b) = (FixedVertexHandle::from_index(tri[0] as usize), FixedVertexHandle::from_index(tri[1] as usize));
+        let e = self.cdt.get_edge_from_neighbors(a, b)?;
+        let f = e.face().as_inner()?;
+        (f.vertices().map(|v| v.fix().index() as u32).contains(&tri[2])).then(|| f.fix())
+    }
+
+    /// Whether a-b is still a subsegment (a constraint edge of the mesh).
+    fn is_subsegment(&self, a: u32, b: u32) -> bool {
+        let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
+        self.cdt.get_edge_from_neighbors(va, vb).is_some_and(|e| e.as_undirected().is_constraint_edge())
+    }
+
+    /// Whether subsegment a-b is encroached: the apex of a domain triangle on either side lies
+    /// strictly inside its diametral circle.
+    fn is_encroached(&self, a: u32, b: u32) -> bool {
+        let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
+        let Some(e) = self.cdt.get_edge_from_neighbors(va, vb) else { return false };
+        if !e.as_undirected().is_constraint_edge() {
+            return false;
+        }
+        let (pa, pb) = (self.position(a), self.position(b));
+        for side in [e, e.rev()] {
+            if let Some(f) = side.face().as_inner() {
+                if *f.data() == OUTSIDE {
+                    continue;
+                }
+                if let Some(apex) = side.opposite_vertex() {
+                    if dot_sign(pa, pb, pt(apex.position())) < 0 {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// The input segment a subsegment belongs to.
+    fn parent(&self, a: u32, b: u32) -> Option<usize> {
+        let (ia, ib) = (self.info[a as usize], self.info[b as usize]);
+        if ia.input == u32::MAX && ia.segment != u32::MAX {
+            return Some(ia.segment as usize);
+        }
+        if ib.input == u32::MAX && ib.segment != u32::MAX {
+            return Some(ib.segment as usize);
+        }
+        // Both input vertices: the input segment joining them.
+        self.segment_of.get(&(a.min(b), a.max(b))).map(|&k| k as usize)
+    }
+
+    /// The split point of subsegment a-b: the midpoint, or a concentric-shell point next to an
+    /// input vertex where segments meet.
+    fn split_point(&self, a: u32, b: u32) -> ([f64; 2], bool) {
+        let (pa, pb) = (self.position(a), self.position(b));
+        let corner = |v: u32| {
+            let i = self.info[v as usize];
+            i.input != u32::MAX && self.small_corner.get(v as usize).copied().unwrap_or(false)
+        };
+        let mid = [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])];
+        let (apex, other) = match (corner(a), corner(b)) {
+            (true, false) => (pa, pb),
+            (false, true) => (pb, pa),
+            _ => return (mid, false),
+        };
+        let len = (other[0] - apex[0]).hypot(other[1] - apex[1]);
+        // The power of two in [len / 3, 2 len / 3] (Triangle's choice): splits next to the corner
+        // land on the same circles around it, whatever the segment.
+        let mut d = 2f64.powf((len / 3.0).log2().ceil());
+        if d > 2.0 * len / 3.0 {
+            d *= 0.5;
+        }
+        if d < len / 3.0 * (1.0 - 1e-12) {
+            d *= 2.0;
+        }
+        let s = d / len;
+        ([apex[0] + s * (other[0] - apex[0]), apex[1] + s * (other[1] - apex[1])], d != 0.5 * len)
+    }
+
+    fn budget_left(&self) -> bool {
+        self.stats.steiner_points < self.options.max_steiner
+    }
+
+    /// One operation (see the [module docs](self)). Vertex ids in the event are those of
+    /// [`Refiner::mesh`]: input ids, then Steiner points in the order they were added.
+    pub fn step(&mut self) -> Event {
+        let id = |r: &Refiner, v: u32| r.out_id(v);
+        match self.advance() {
+            Event::SplitSegment { segment, point, shell } => {
+                Event::SplitSegment { segment: segment.map(|v| id(self, v)), point, shell }
+            }
+            Event::InsertCircumcenter { triangle, point } => {
+                Event::InsertCircumcenter { triangle: triangle.map(|v| id(self, v)), point }
+            }
+            Event::InsertOffCenter { triangle, point } => {
+                Event::InsertOffCenter { triangle: triangle.map(|v| id(self, v)), point }
+            }
+            Event::RejectCandidate { triangle, candidate, encroached } => Event::RejectCandidate {
+                triangle: triangle.map(|v| id(self, v)),
+                candidate,
+                encroached: encroached.into_iter().map(|s| s.map(|v| id(self, v))).collect(),
+            },
+            Event::SkipTriangle { triangle, reason } => {
+                Event::SkipTriangle { triangle: triangle.map(|v| id(self, v)), reason }
+            }
+            done @ Event::Done { .. } => done,
+        }
+    }
+
+    /// The number of distinct input vertices (mesh vertices below it are input vertices).
+    fn unique_inputs(&self) -> usize {
+        self.unique
+    }
+
+    /// The id [`Refiner::mesh`] gives a mesh vertex.
+    fn out_id(&self, v: u32) -> u32 {
+        let unique = self.unique_inputs();
+        if (v as usize) < unique {
+            self.info[v as usize].input
+        } else {
+            (self.input_vertices.len() / 2 + v as usize - unique) as u32
+        }
+    }
+
+    /// Whether the refiner has finished (no more work, or the budget ran out).
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// The statistics so far (Steiner points, splits, rejections; angles once [`Refiner::mesh`]
+    /// measures them).
+    pub fn stats(&self) -> &MeshStats {
+        &self.stats
+    }
+
+    fn advance(&mut self) -> Event {
+        if self.done {
+            return Event::Done { complete: self.stats.complete };
+        }
+        while let Some([a, b]) = self.forced.pop_front() {
+            if !self.is_subsegment(a, b) {
+                continue;
+            }
+            if !self.budget_left() {
+                return self.finish(false);
+            }
+            return self.split(a, b);
+        }
+        while let Some([a, b]) = self.encroached.pop_front() {
+            if !self.is_encroached(a, b) {
+                continue;
+            }
+            if !self.budget_left() {
+                return self.finish(false);
+            }
+            return self.split(a, b);
+        }
+        while let Some(bad) = self.bad.pop() {
+            let Some(f) = self.find_face(bad.tri) else { continue };
+            if *self.cdt.face(f).data() == OUTSIDE {
+                continue;
+            }
+            // Still bad? (Its neighbourhood may have changed its status.)
+            let [a, b, c] = bad.tri.map(|v| self.position(v));
+            let angle = min_angle(a, b, c);
+            let skinny = angle < self.options.min_angle;
+            if !skinny
+                && crate::mesh::area(a, b, c)
+                    <= self.area_bound(f, [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0])
+            {
+                continue;
+            }
+            if skinny && self.at_small_angle(bad.tri) {
+                return Event::SkipTriangle { triangle: bad.tri, reason: Unfixed::SmallInputAngle };
+            }
+            if !self.budget_left() {
+                self.bad.push(bad);
+                return self.finish(false);
+            }
+            return self.insert_for(f, bad, skinny);
+        }
+        self.finish(true)
+    }
+
+    fn finish(&mut self, complete: bool) -> Event {
+        self.done = true;
+        self.stats.complete = complete;
+        Event::Done { complete }
+    }
+
+    /// Whether a skinny triangle sits at a small input angle: its shortest edge joins two points on
+    /// two segments that meet at a small input corner (or it has such a corner as a vertex).
+    fn at_small_angle(&self, tri: [u32; 3]) -> bool {
+        let p = tri.map(|v| self.position(v));
+        let len2 = |i: usize, j: usize| (p[i][0] - p[j][0]).powi(2) + (p[i][1] - p[j][1]).powi(2);
+        let (i, j) = [(0, 1), (1, 2), (2, 0)]
+            .into_iter()
+            .min_by(|x, y| len2(x.0, x.1).total_cmp(&len2(y.0, y.1)))
+            .unwrap_or((0, 1));
+        let (u, v) = (tri[i], tri[j]);
+        let seg_u = self.segment_ends(u);
+        let seg_v = self.segment_ends(v);
+        // A shared small corner between the segments of u and v.
+        for &x in &seg_u {
+            for &y in &seg_v {
+                if x == y && self.small_corner.get(x as usize).copied().unwrap_or(false) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+
+    /// The input segment ends (mesh ids) relevant to a vertex: for a split point, its segment's two
+    /// ends; for an input vertex, itself.
+    fn segment_ends(&self, v: u32) -> Vec<u32> {
+        let i = self.info[v as usize];
+        if i.input != u32::MAX {
+            return vec![v];
+        }
+        if i.segment == u32::MAX {
+            return Vec::new();
+        }
+        let s = self.input_segments[i.segment as usize];
+        vec![self.input_to_mesh[s[0] as usize], self.input_to_mesh[s[1] as usize]]
+    }
+
+    /// Splits subsegment a-b.
+    fn split(&mut self, a: u32, b: u32) -> Event {
+        let (point, shell) = self.split_point(a, b);
+        let parent = self.parent(a, b).map_or(u32::MAX, |s| s as u32);
+        let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
+        let (pa, pb) = (self.position(a), self.position(b));
+        // The labels on either side.
+        let e = self.cdt.get_edge_from_neighbors(va, vb).map(|e| e.fix());
+        let label_of = |cdt: &Cdt, e: Option<spade::handles::FixedDirectedEdgeHandle>, rev: bool| {
+            e.and_then(|e| {
+                let d = cdt.directed_edge(e);
+                let d = if rev { d.rev() } else { d };
+                d.face().as_inner().map(|f| *f.data())
+            })
+            .unwrap_or(OUTSIDE)
+        };
+        let (left, right) = (label_of(&self.cdt, e, false), label_of(&self.cdt, e, true));
+        if let Some(e) = e {
+            let u = self.cdt.directed_edge(e).as_undirected().fix();
+            self.cdt.remove_constraint_edge(u);
+        }
+        let Ok(m) = self.cdt.insert_with_hint(Point2::new(point[0], point[1]), va) else {
+            // Cannot happen for a point between two valid vertices; keep the segment and stop.
+            return self.finish(false);
+        };
+        let mi = m.index() as u32;
+        if mi as usize >= self.info.len() {
+            self.info.push(VertexInfo { input: u32::MAX, segment: parent });
+        }
+        self.cdt.try_add_constraint(va, m);
+        self.cdt.try_add_constraint(m, vb);
+        self.hint = m;
+        self.stats.steiner_points += 1;
+        self.stats.segment_splits += 1;
+        // Faces around m: those swept turning counter-clockwise from m -> b to m -> a lie on the left
+        // of the chain a -> m -> b (and take the left label), the rest on its right.
+        let mut faces = Vec::new();
+        let out: Vec<_> = self.cdt.vertex(m).out_edges().map(|e| e.fix()).collect();
+        let start = out.iter().position(|&e| self.cdt.directed_edge(e).to().fix() == vb);
+        match start {
+            Some(k) => {
+                let mut side = left;
+                let mut e = self.cdt.directed_edge(out[k]);
+                for _ in 0..out.len() {
+                    if e.to().fix() == va {
+                        side = right;
+                    }
+                    if let Some(f) = e.face().as_inner() {
+                        faces.push((f.fix(), side));
+                    }
+                    e = e.ccw();
+                }
+            }
+            None => {
+                for &e in &out {
+                    if let Some(f) = self.cdt.directed_edge(e).face().as_inner() {
+                        let [x, y, z] = self.triangle(f.fix()).map(|v| self.position(v));
+                        let centroid = [(x[0] + y[0] + z[0]) / 3.0, (x[1] + y[1] + z[1]) / 3.0];
+                        faces.push((f.fix(), if orient2d(pa, pb, centroid) > 0.0 { left } else { right }));
+                    }
+                }
+            }
+        }
+        for &(f, label) in &faces {
+            *self.cdt.face_data_mut(f) = label;
+        }
+        let faces: Vec<FixedFaceHandle<InnerTag>> = faces.into_iter().map(|(f, _)| f).collect();
+        self.after_insert(m, &faces);
+        Event::SplitSegment { segment: [a, b], point, shell }
+    }
+
+    /// After a vertex was inserted: queue the subsegments it may encroach and the new faces.
+    fn after_insert(&mut self, v: FixedVertexHandle, faces: &[FixedFaceHandle<InnerTag>]) {
+        let mut check = Vec::new();
+        for e in self.cdt.vertex(v).out_edges() {
+            // The edge opposite v in each face, and the edges at v.
+            let next = e.next();
+            for d in [e, next] {
+                if d.as_undirected().is_constraint_edge() {
+                    let [x, y] = d.vertices().map(|w| w.fix().index() as u32);
+                    check.push([x, y]);
+                }
+            }
+        }
+        self.encroached.extend(check);
+        for &f in faces {
+            self.consider(f);
+        }
+    }
+
+    /// Inserts the Steiner point of a bad triangle, or rejects it and queues the segments to split.
+    fn insert_for(&mut self, f: FixedFaceHandle<InnerTag>, bad: Bad, skinny: bool) -> Event {
+        let tri = bad.tri;
+        let [a, b, c] = tri.map(|v| self.position(v));
+        let alpha = if skinny { self.options.min_angle } else { 60.0 };
+        let (candidate, off) = steiner_point(a, b, c, alpha.max(1.0), self.options.off_centers && skinny);
+        let point = candidate;
+        let label = *self.cdt.face(f).data();
+        // A candidate beyond a segment (or outside the hull) splits the segment it is behind.
+        let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
+        let behind: Vec<[u32; 2]> = self
+            .cdt
+            .get_conflicting_edges_between_points(
+                Point2::new(centroid[0], centroid[1]),
+                Point2::new(point[0], point[1]),
+            )
+            .take(1)
+            .map(|e| e.vertices().map(|w| w.fix().index() as u32))
+            .collect();
+        let located =
+            if behind.is_empty() { self.face_at(point).filter(|&g| *self.cdt.face(g).data() == label) } else { None };
+        let encroached = match located {
+            Some(g) => self.cavity_encroachment(g, point),
+            None if !behind.is_empty() => behind.clone(),
+            // Beyond the domain without a segment crossed (the line passed exactly through a
+            // vertex): the segments of the triangle's own cavity the point encroaches.
+            None => self.cavity_encroachment(f, point),
+        };
+        if located.is_none() && encroached.is_empty() {
+            // Beyond the domain with nothing to split (the point passed exactly through a vertex
+            // on the boundary): leave the triangle and report it.
+            self.skipped.push(tri);
+            return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
+        }
+        if !encroached.is_empty() {
+            self.stats.rejected += 1;
+            self.forced.extend(encroached.iter().copied());
+            self.bad.push(bad);
+            return Event::RejectCandidate { triangle: tri, candidate: point, encroached };
+        }
+        let Ok(v) =
+            self.cdt.insert_with_hint(Point2::new(point[0], point[1]), FixedVertexHandle::from_index(tri[0] as usize))
+        else {
+            return self.finish(false);
+        };
+        if v.index() >= self.info.len() {
+            self.info.push(VertexInfo { input: u32::MAX, segment: u32::MAX });
+            self.stats.steiner_points += 1;
+        } else {
+            // The point coincided with an existing vertex: nothing was added; leave this triangle.
+            self.skipped.push(tri);
+            return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
+        }
+        self.hint = v;
+        let faces: Vec<FixedFaceHandle<InnerTag>> =
+            self.cdt.vertex(v).out_edges().filter_map(|e| e.face().as_inner()).map(|f| f.fix()).collect();
+        for &g in &faces {
+            *self.cdt.face_data_mut(g) = label;
+        }
+        self.after_insert(v, &faces);
+        if off && point == candidate {
+            Event::InsertOffCenter { triangle: tri, point }
+        } else {
+            Event::InsertCircumcenter { triangle: tri, point }
+        }
+    }
+
+    /// The subsegments on the boundary of the point's cavity (the faces whose circumcircle contains
+    /// it, reached without crossing a segment) that it encroaches.
+    fn cavity_encroachment(&self, start: FixedFaceHandle<InnerTag>, point: [f64; 2]) -> Vec<[u32; 2]> {
+        let mut seen = vec![start];
+        let mut stack = vec![start];
+        let mut out = Vec::new();
+        while let Some(f) = stack.pop() {
+            for e in self.cdt.face(f).adjacent_edges() {
+                let [x, y] = e.vertices().map(|w| pt(w.position()));
+                if e.as_undirected().is_constraint_edge() {
+                    if dot_sign(x, y, point) < 0 {
+                        let ids = e.vertices().map(|w| w.fix().index() as u32);
+                        if !out.contains(&ids) {
+                            out.push(ids);
+                        }
+                    }
+                    continue;
+                }
+                if let Some(g) = e.rev().face().as_inner() {
+                    if seen.contains(&g.fix()) {
+                        continue;
+                    }
+                    let [p, q, r] = g.vertices().map(|w| pt(w.position()));
+                    if incircle(p, q, r, point) > 0.0 {
+                        seen.push(g.fix());
+                        stack.push(g.fix());
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Runs until done (or the budget ends).
+    pub fn run(&mut self) {
+        loop {
+            if let Event::Done { .. } = self.advance() {
+                return;
+            }
+        }
+    }
+
+    /// The mesh as it is now: the domain's triangles, counter-clockwise, with input vertex ids kept.
+    pub fn mesh(&self) -> Mesh2D {
+        let n_input = self.input_vertices.len() / 2;
+        let unique = self.unique_inputs();
+        // Mesh vertex k -> output id: unique input vertices keep the id of their first copy, Steiner
+        // points follow the input.
+        let mut out_id = vec![0u32; self.info.len()];
+        for (k, info) in self.info.iter().enumerate() {
+            out_id[k] = if k < unique { info.input } else { (n_input + k - unique) as u32 };
+        }
+        let mut vertices = self.input_vertices.clone();
+        for k in unique..self.info.len() {
+            vertices.extend_from_slice(&self.position(k as u32));
+        }
+        let mut triangles = Vec::new();
+        let mut attributes = Vec::new();
+        let mut skipped: Vec<[u32; 3]> = self.skipped.iter().map(|t| canonical(*t)).collect();
+        skipped.sort_unstable();
+        let mut unfixed = Vec::new();
+        for f in self.cdt.inner_faces() {
+            let label = *f.data();
+            if label == OUTSIDE {
+                continue;
+            }
+            let tri = f.vertices().map(|v| v.fix().index() as u32);
+            let [a, b, c] = tri.map(|v| self.position(v));
+            if min_angle(a, b, c) < self.options.min_angle {
+                let reason = if !self.stats.complete {
+                    Unfixed::Budget
+                } else if skipped.binary_search(&canonical(tri)).is_ok() {
+                    Unfixed::NoPlace
+                } else {
+                    Unfixed::SmallInputAngle
+                };
+                unfixed.push(((triangles.len() / 3) as u32, reason));
+            }
+            for v in tri {
+                triangles.push(out_id[v as usize]);
+            }
+            attributes.push(if label >= 2 { self.regions.get(label as usize - 2).map_or(0.0, |r| r.0) } else { 0.0 });
+        }
+        let mut segments = Vec::new();
+        for e in self.cdt.undirected_edges() {
+            if e.is_constraint_edge() {
+                let [a, b] = e.vertices().map(|v| out_id[v.fix().index()]);
+                segments.extend_from_slice(&[a.min(b), a.max(b)]);
+            }
+        }
+        let mut mesh =
+            Mesh2D { vertices, triangles, segments, triangle_attributes: attributes, stats: self.stats.clone() };
+        mesh.measure();
+        mesh.stats.unfixed = unfixed;
+        mesh
+    }
+}
+
+/// A triangle's vertex ids rotated so the smallest comes first (orientation kept).
+fn canonical(t: [u32; 3]) -> [u32; 3] {
+    let k = (0..3).min_by_key(|&i| t[i]).unwrap_or(0);
+    [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+}
+
+/// Refines a PSLG (see the [module docs](self)) and returns the mesh with its statistics.
+pub fn refine(pslg: &Pslg, options: &RefineOptions) -> Result<Mesh2D> {
+    let options = RefineOptions {
+        min_angle: options.min_angle,
+        max_area: options.max_area,
+        off_centers: options.off_centers,
+        max_steiner: options.max_steiner,
+        size: None,
+    };
+    let mut r = Refiner::new(pslg, options)?;
+    r.run();
+    Ok(r.mesh())
+}
+
+/// The constrained Delaunay triangulation of the domain: holes and the outside removed, no new
+/// points.
+pub fn constrained(pslg: &Pslg) -> Result<Mesh2D> {
+    let r = Refiner::new(
+        pslg,
+        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner: 0, size: None },
+    )?;
+    let mut mesh = r.mesh();
+    mesh.stats.complete = true;
+    mesh.stats.unfixed.clear();
+    Ok(mesh)
+}
+
+/// A conforming Delaunay triangulation: segments split (midpoints and shells) until none is
+/// encroached, so every triangle is Delaunay (Triangle's `-D`), no quality refinement.
+pub fn conforming(pslg: &Pslg, max_steiner: usize) -> Result<Mesh2D> {
+    let mut r = Refiner::new(
+        pslg,
+        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner, size: None },
+    )?;
+    r.bad.clear();
+    loop {
+        match r.advance() {
+            Event::Done { .. } => break,
+            _ => r.bad.clear(),
+        }
+    }
+    let mut mesh = r.mesh();
+    mesh.stats.unfixed.clear();
+    Ok(mesh)
+}
