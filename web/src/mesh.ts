@@ -68,6 +68,13 @@ export interface RefineOptions {
   maxSteiner?: number;
   /** The largest area wanted at a point; smaller bounds win. */
   size?: (x: number, y: number) => number;
+  /** Where a vertex encroaches a segment: inside its diametral `'lens'` (default, as Triangle: the
+   * angle it sees the segment at exceeds 180 - 2 minAngle degrees) or inside its diametral
+   * `'circle'` (above 90 degrees: every subsegment also ends up a Delaunay edge). */
+  encroachment?: 'lens' | 'circle';
+  /** The order bad triangles are split in: `'shortestEdge'` first (default, as Triangle; fewer
+   * points) or `'worstFirst'` (smallest angle first). */
+  order?: 'shortestEdge' | 'worstFirst';
 }
 
 /** One step of the refiner (vertex ids are those of `mesh()`; triangles in Delaunator's order). */

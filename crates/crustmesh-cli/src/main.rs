@@ -8,6 +8,7 @@
 //! (a temporary file renamed into place), so a failed run never leaves half a file behind.
 
 mod output;
+mod refine;
 
 use crustmesh::formats::triangle::{read_ele, read_node, read_xy, write_ele, write_node, NodeFile};
 use crustmesh::{Error, Orientation};
@@ -32,6 +33,20 @@ usage:
       --nn) and writes POINTS.1.edge (Triangle's .edge format) and POINTS.1.curves: one component
       per line, `closed` or `open`, then its sample ids in order (numbered like the input), with a
       `# not manifold` comment where a sample has more than two edges.
+  crustmesh refine FILE.poly [-q [ANGLE]] [-a [AREA]] [--circumcenters] [-D] [-S N]
+                   [--png OUT.png [--size WxH]] [--quiet]
+      Meshes the planar straight-line graph of a .poly file (its vertices may be in FILE.node)
+      and writes FILE.1.node, FILE.1.ele and FILE.1.poly in Triangle's formats. Without -q, -a
+      or -D: the constrained Delaunay triangulation of the domain (holes and the outside removed).
+      -q [ANGLE]       Ruppert refinement: no angle below ANGLE degrees (default 20; -q30 works too),
+                       except next to input angles below 60 degrees (reported).
+      -a [AREA]        no triangle larger than AREA; alone, the .poly's regional area bounds.
+      --circumcenters  insert circumcentres, not off-centres.
+      -D               conforming Delaunay: split segments until every triangle is Delaunay.
+      -S N             at most N Steiner points (the report says whether that was enough).
+      Prints a report: Steiner points, angles reached, an angle histogram, the triangles that
+      miss the bound and why. Region attributes are written to FILE.1.ele when the .poly has
+      regions.
   crustmesh check FILE.node FILE.ele
       Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and
       checks it exactly: halfedge symmetry, orientation, a convex hull, the empty-circumcircle
@@ -40,7 +55,7 @@ usage:
 ";
 
 /// What went wrong, and the exit code it deserves.
-enum Failure {
+pub(crate) enum Failure {
     Usage(String),
     Input(String),
 }
@@ -74,6 +89,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         Some("triangulate") => triangulate(&args[1..]),
         Some("check") => check(&args[1..]),
         Some("crust") => crust(&args[1..]),
+        Some("refine") => refine::run(&args[1..]),
         Some(other) => Err(Failure::Usage(format!("unknown command {other:?}"))),
     }
 }
@@ -88,7 +104,7 @@ struct TriangulateArgs {
 }
 
 /// Parses `WxH` (for example `800x600`).
-fn parse_size(text: &str) -> Result<(u32, u32), Failure> {
+pub(crate) fn parse_size(text: &str) -> Result<(u32, u32), Failure> {
     let bad = || Failure::Usage(format!("--size {text:?}: expected WIDTHxHEIGHT in pixels, for example 800x600"));
     let (w, h) = text.split_once(['x', 'X']).ok_or_else(bad)?;
     let (w, h): (u32, u32) = (w.parse().map_err(|_| bad())?, h.parse().map_err(|_| bad())?);

@@ -57,3 +57,29 @@ pub fn reconstruction_png(coords: &[f64], edges: &[u32], width: u32, height: u32
     scene.render();
     scene.png()
 }
+
+/// A 2D mesh: its triangles' edges, the edges on input segments drawn thicker, and the vertices,
+/// fitted to the canvas.
+pub fn mesh_png(mesh: &crustmesh::Mesh2D, width: u32, height: u32, y_up: bool) -> Result<Vec<u8>> {
+    let mut scene = Scene::new(width, height)?;
+    scene.set_view(View::fit(bounds(&mesh.vertices), width as f64, height as f64, 12.0, y_up, 1.0));
+    let mut edges: Vec<u32> = Vec::with_capacity(3 * mesh.triangles.len());
+    for t in mesh.triangles.chunks_exact(3) {
+        for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+            // Each interior edge appears twice, once each way: keep one (boundary edges are
+            // segments, drawn below).
+            if a < b {
+                edges.extend_from_slice(&[a, b]);
+            }
+        }
+    }
+    let e = scene.layer("edges");
+    scene.segments(e, &mesh.vertices, &edges, Style { width: 1.0, ..Style::EDGES })?;
+    let s = scene.layer("segments");
+    scene.segments(s, &mesh.vertices, &mesh.segments, Style { width: 2.5, ..Style::EDGES })?;
+    let p = scene.layer("points");
+    let radius = if mesh.vertices.len() > 20_000 { 0.8 } else { 1.8 };
+    scene.points(p, &mesh.vertices, Style { radius, ..Style::POINTS })?;
+    scene.render();
+    scene.png()
+}

@@ -7,7 +7,7 @@ use crate::js_error;
 use crate::reconstruct::{check_fields, options};
 use crustmesh::mesh::{Mesh2D, Unfixed};
 use crustmesh::pslg::Pslg;
-use crustmesh::ruppert::{Event, RefineOptions, Refiner};
+use crustmesh::ruppert::{Encroachment, Event, Order, RefineOptions, Refiner};
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -150,6 +150,24 @@ struct JsRefineOptions {
     max_area: f64,
     off_centers: bool,
     max_steiner: f64,
+    encroachment: JsEncroachment,
+    order: JsOrder,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+enum JsOrder {
+    #[default]
+    ShortestEdge,
+    WorstFirst,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+enum JsEncroachment {
+    #[default]
+    Lens,
+    Circle,
 }
 
 impl Default for JsRefineOptions {
@@ -160,11 +178,13 @@ impl Default for JsRefineOptions {
             max_area: d.max_area,
             off_centers: d.off_centers,
             max_steiner: d.max_steiner as f64,
+            encroachment: JsEncroachment::Lens,
+            order: JsOrder::ShortestEdge,
         }
     }
 }
 
-const REFINE_FIELDS: &[&str] = &["minAngle", "maxArea", "offCenters", "maxSteiner", "size"];
+const REFINE_FIELDS: &[&str] = &["minAngle", "maxArea", "offCenters", "maxSteiner", "size", "encroachment", "order"];
 
 /// Reads refinement options; `size` (a function (x, y) -> largest area) is taken apart from serde.
 /// A size function that throws or returns a non-number records the error in `failure`.
@@ -187,8 +207,8 @@ fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Resul
     };
     let o: JsRefineOptions = options(value, "options", REFINE_FIELDS)?;
     let max_steiner = budget(o.max_steiner)?;
-    let size: Option<Box<dyn Fn([f64; 2]) -> f64>> = size.map(|f| {
-        Box::new(move |p: [f64; 2]| match f.call2(&JsValue::NULL, &JsValue::from_f64(p[0]), &JsValue::from_f64(p[1])) {
+    let size: Option<Rc<dyn Fn([f64; 2]) -> f64>> = size.map(|f| {
+        Rc::new(move |p: [f64; 2]| match f.call2(&JsValue::NULL, &JsValue::from_f64(p[0]), &JsValue::from_f64(p[1])) {
             Ok(v) => match v.as_f64() {
                 Some(a) if !a.is_nan() => a,
                 _ => {
@@ -207,9 +227,17 @@ fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Resul
                 failure.borrow_mut().get_or_insert_with(|| format!("options.size threw: {e:?}"));
                 f64::INFINITY
             }
-        }) as Box<dyn Fn([f64; 2]) -> f64>
+        }) as Rc<dyn Fn([f64; 2]) -> f64>
     });
-    Ok(RefineOptions { min_angle: o.min_angle, max_area: o.max_area, off_centers: o.off_centers, max_steiner, size })
+    let encroachment = match o.encroachment {
+        JsEncroachment::Lens => Encroachment::Lens,
+        JsEncroachment::Circle => Encroachment::Circle,
+    };
+    let order = match o.order {
+        JsOrder::ShortestEdge => Order::ShortestEdgeFirst,
+        JsOrder::WorstFirst => Order::WorstFirst,
+    };
+    Ok(RefineOptions { min_angle: o.min_angle, max_area: o.max_area, off_centers: o.off_centers, max_steiner, size, encroachment, order })
 }
 
 /// A Steiner budget from JS: a non-negative number (Infinity: none).

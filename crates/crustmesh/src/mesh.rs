@@ -10,6 +10,8 @@ pub struct Mesh2D {
     pub triangles: Vec<u32>,
     /// Mesh edges lying on input segments, pairs of vertex ids.
     pub segments: Vec<u32>,
+    /// For each mesh segment, the input segment (its index in the input) it lies on.
+    pub segment_sources: Vec<u32>,
     /// The region attribute of each triangle (0 where no region seed reached).
     pub triangle_attributes: Vec<f64>,
     /// What the meshing did and the quality reached.
@@ -84,6 +86,22 @@ pub fn angles(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 3] {
 pub fn min_angle(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     let [x, y, z] = angles(a, b, c);
     x.min(y).min(z)
+}
+
+/// The squared sine of a triangle's smallest angle, without square roots or inverse cosines:
+/// sin(theta_min) = 2 K / (l2 l3), twice the area over the two longer edges. Increasing in the
+/// smallest angle (which is at most 60 degrees), so it orders triangles by quality.
+pub fn sin2_min_angle(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    let d = (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]);
+    let l2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]);
+    let (x, y, z) = (l2(a, b), l2(b, c), l2(c, a));
+    let shortest = x.min(y).min(z);
+    let product = x * y * z;
+    if product == 0.0 {
+        return 0.0;
+    }
+    // The two longer edges: the product divided by the shortest.
+    d * d * shortest / product
 }
 
 /// Signed area (positive counter-clockwise).

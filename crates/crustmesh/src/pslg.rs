@@ -19,7 +19,7 @@
 //! - zero-length segments (both ends the same vertex, or at the same position) are errors naming them;
 //! - duplicate vertices (same position) are merged into the first, and segments renumbered
 //!   (documented: the result's vertex list keeps every input vertex, the copies simply unused);
-//! - repeated segments are kept once;
+//! - repeated segments are kept once (the first), the others keep their input order;
 //! - two segments that cross, or a vertex lying inside a segment it is not an end of, are errors naming
 //!   both (crustmesh does not silently split input segments);
 //! - holes and regions are checked against the domain by the meshing functions (a hole seed outside
@@ -100,6 +100,12 @@ impl Pslg {
     /// Checks and normalizes the graph (see the [module docs](self)): returns a PSLG whose segments
     /// name distinct, existing, non-duplicate vertices and do not cross.
     pub fn validated(&self) -> Result<Pslg> {
+        Ok(self.validated_with_sources()?.0)
+    }
+
+    /// [`Pslg::validated`], and for each segment of the result the index of the input segment it
+    /// came from.
+    pub fn validated_with_sources(&self) -> Result<(Pslg, Vec<u32>)> {
         check_coords("vertices", &self.vertices, 2)?;
         check_coords("holes", &self.holes, 2)?;
         if self.segments.len() % 2 != 0 {
@@ -132,6 +138,8 @@ impl Pslg {
             }
         }
         let mut segments: Vec<[u32; 2]> = Vec::with_capacity(self.segments.len() / 2);
+        let mut sources: Vec<u32> = Vec::with_capacity(self.segments.len() / 2);
+        let mut seen = std::collections::HashSet::with_capacity(self.segments.len() / 2);
         for (k, s) in self.segments.chunks_exact(2).enumerate() {
             let (a, b) = (rep[s[0] as usize], rep[s[1] as usize]);
             if a == b {
@@ -140,23 +148,25 @@ impl Pslg {
                     message: format!("segment {k} ({} - {}) has length zero", s[0], s[1]),
                 });
             }
-            segments.push([a.min(b), a.max(b)]);
+            if seen.insert((a.min(b), a.max(b))) {
+                segments.push([a, b]);
+                sources.push(k as u32);
+            }
         }
-        segments.sort_unstable();
-        segments.dedup();
-        check_crossings(&self.vertices, &segments)?;
-        Ok(Pslg {
+        check_crossings(&self.vertices, &segments, &sources)?;
+        let pslg = Pslg {
             vertices: self.vertices.clone(),
             segments: segments.iter().flat_map(|s| [s[0], s[1]]).collect(),
             holes: self.holes.clone(),
             regions: self.regions.clone(),
-        })
+        };
+        Ok((pslg, sources))
     }
 }
 
 /// Rejects crossing segments, and vertices lying inside a segment, naming them. A sweep over x with
 /// exact orientation tests.
-fn check_crossings(vertices: &[f64], segments: &[[u32; 2]]) -> Result<()> {
+fn check_crossings(vertices: &[f64], segments: &[[u32; 2]], sources: &[u32]) -> Result<()> {
     let p = |i: u32| [vertices[2 * i as usize], vertices[2 * i as usize + 1]];
     let left = |s: &[u32; 2]| p(s[0])[0].min(p(s[1])[0]);
     let right = |s: &[u32; 2]| p(s[0])[0].max(p(s[1])[0]);
@@ -170,7 +180,7 @@ fn check_crossings(vertices: &[f64], segments: &[[u32; 2]]) -> Result<()> {
         for &j in &active {
             let t = segments[j];
             if let Some(message) = conflict(p(s[0]), p(s[1]), p(t[0]), p(t[1]), s, t) {
-                let (a, b) = (i.min(j), i.max(j));
+                let (a, b) = (sources[i].min(sources[j]), sources[i].max(sources[j]));
                 return Err(Error::InvalidArgument {
                     argument: "segments",
                     message: format!("segments {a} and {b} {message}"),
@@ -229,12 +239,12 @@ mod tests {
         // Duplicates merge; repeated segments are kept once.
         let dup =
             Pslg::new(vec![0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0], vec![0, 1, 2, 1, 1, 3, 3, 2]).validated().unwrap();
-        assert_eq!(dup.segments, vec![0, 1, 0, 3, 1, 3]);
+        assert_eq!(dup.segments, vec![0, 1, 1, 3, 3, 0]);
         // -0 and 0 are one coordinate.
         let zeros = Pslg::new(vec![0.0, 0.0, 1.0, 0.0, -0.0, 5.0, 1.0, 1.0, 0.0, 5.0], vec![0, 1, 1, 3, 3, 2, 4, 0])
             .validated()
             .unwrap();
-        assert_eq!(zeros.segments, vec![0, 1, 0, 2, 1, 3, 2, 3]);
+        assert_eq!(zeros.segments, vec![0, 1, 1, 3, 3, 2, 2, 0]);
     }
 
     #[test]

@@ -44,14 +44,15 @@
 //! ([`crate::pslg::Pslg::validated`]).
 
 use crate::error::{Error, Result};
-use crate::mesh::{min_angle, Mesh2D, MeshStats, Unfixed};
+use crate::mesh::{min_angle, sin2_min_angle, Mesh2D, MeshStats, Unfixed};
 use crate::off_center::steiner_point;
 use crate::predicates::{dot_sign, incircle, orient2d};
 use crate::pslg::Pslg;
 use spade::handles::{FixedFaceHandle, FixedVertexHandle, InnerTag};
 use spade::{ConstrainedDelaunayTriangulation, Point2, PositionInTriangulation, Triangulation as _};
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap, VecDeque};
+use std::collections::{BinaryHeap, HashMap, HashSet, VecDeque};
+use std::rc::Rc;
 
 type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>, (), (), u32>;
 
@@ -65,6 +66,7 @@ const DOMAIN: u32 = 1;
 pub const SMALL_INPUT_ANGLE: f64 = 60.0;
 
 /// Options of [`refine`] and [`Refiner`].
+#[derive(Clone)]
 pub struct RefineOptions {
     /// The angle bound alpha, degrees (0: no angle refinement). Above 34 refinement may not end
     /// before the budget.
@@ -76,12 +78,50 @@ pub struct RefineOptions {
     /// At most this many Steiner points (segment splits included).
     pub max_steiner: usize,
     /// An optional size function: the largest area wanted at a point.
-    pub size: Option<Box<dyn Fn([f64; 2]) -> f64>>,
+    pub size: Option<Rc<dyn Fn([f64; 2]) -> f64>>,
+    /// Which points encroach a segment: inside its diametral circle, or only inside its smaller
+    /// diametral lens (Triangle's default).
+    pub encroachment: Encroachment,
+    /// The order in which bad triangles are split.
+    pub order: Order,
+}
+
+/// The order of the bad-triangle queue.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Order {
+    /// Smallest angle first (skinny before too large, largest area ratio first among those).
+    WorstFirst,
+    /// Shortest edge first, skinny and too large alike (Triangle's order): small features are
+    /// resolved before the large triangles around them, which grades the mesh with fewer points.
+    #[default]
+    ShortestEdgeFirst,
+}
+
+/// The region around a segment in which a vertex encroaches it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Encroachment {
+    /// The diametral circle: p encroaches ab when the angle apb exceeds 90 degrees (decided
+    /// exactly). Every subsegment ends up Delaunay (the mesh is conforming).
+    Circle,
+    /// The diametral lens (Shewchuk; Triangle's default): p encroaches ab when the angle apb
+    /// exceeds 180 - 2 alpha degrees (for alpha at most 45; the lens of 30 degrees when there is no
+    /// angle bound). Fewer segment splits, the same angle guarantees; the mesh stays constrained
+    /// Delaunay but a subsegment need not be a Delaunay edge.
+    #[default]
+    Lens,
 }
 
 impl Default for RefineOptions {
     fn default() -> Self {
-        RefineOptions { min_angle: 20.0, max_area: 0.0, off_centers: true, max_steiner: 1_000_000, size: None }
+        RefineOptions {
+            min_angle: 20.0,
+            max_area: 0.0,
+            off_centers: true,
+            max_steiner: 1_000_000,
+            size: None,
+            encroachment: Encroachment::Lens,
+            order: Order::ShortestEdgeFirst,
+        }
     }
 }
 
@@ -146,13 +186,29 @@ struct VertexInfo {
     segment: u32,
 }
 
-/// A bad triangle in the queue: worst first.
+/// Where a walk towards a point ends.
+enum Walk {
+    /// In this face.
+    Inside(FixedFaceHandle<InnerTag>),
+    /// At this segment (the point is beyond it).
+    Behind([u32; 2]),
+    /// Outside the triangulation (cannot happen from a domain face).
+    Lost,
+}
+
+/// A bad triangle in the queue: smallest (class, key) first, first in first out among equals.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Bad {
-    /// 0 for skinny, 1 for too large; then the minimum angle (skinny) or minus the area ratio.
+    /// Worst first: 0 for skinny, 1 for too large; then sin^2 of the minimum angle (skinny) or
+    /// minus the area ratio. Shortest edge first: class 0 and the bucket of the shortest edge
+    /// (lengths within a factor 2^(1/4) share one).
     class: u8,
     key: f64,
+    /// Arrival order.
+    seq: u64,
     tri: [u32; 3],
+    /// Below the angle bound (else only too large).
+    skinny: bool,
 }
 
 impl Eq for Bad {}
@@ -162,7 +218,7 @@ impl Ord for Bad {
         (other.class, other.key)
             .partial_cmp(&(self.class, self.key))
             .unwrap_or(Ordering::Equal)
-            .then_with(|| other.tri.cmp(&self.tri))
+            .then_with(|| other.seq.cmp(&self.seq))
     }
 }
 impl PartialOrd for Bad {
@@ -180,8 +236,10 @@ pub struct Refiner {
     input_to_mesh: Vec<u32>,
     /// The number of distinct input vertices: mesh vertices below it are input vertices.
     unique: usize,
-    /// Input segments as input vertex pairs.
+    /// Input segments as input vertex pairs (validated: repeats removed).
     input_segments: Vec<[u32; 2]>,
+    /// For each of them, its index in the caller's input.
+    segment_sources: Vec<u32>,
     /// Input segment by its mesh vertex pair (smaller first).
     segment_of: HashMap<(u32, u32), u32>,
     /// For each input vertex that is a segment end: the angles it is the apex of are small.
@@ -189,12 +247,20 @@ pub struct Refiner {
     /// Region seeds: attribute and max area per region label - 2.
     regions: Vec<(f64, f64)>,
     options: RefineOptions,
+    /// sin^2 of the angle bound.
+    sin2_alpha: f64,
+    /// cos^2(2 theta) of the diametral lens (None: diametral circles).
+    lens_cos2: Option<f64>,
     encroached: VecDeque<[u32; 2]>,
     /// Subsegments a rejected candidate encroached: split without re-checking.
     forced: VecDeque<[u32; 2]>,
     bad: BinaryHeap<Bad>,
+    /// Queue arrivals so far.
+    seq: u64,
     /// Bad triangles left because their Steiner point had nowhere to go.
     skipped: Vec<[u32; 3]>,
+    /// Subsegments too short to split in floating point.
+    unsplittable: HashSet<(u32, u32)>,
     stats: MeshStats,
     done: bool,
     hint: FixedVertexHandle,
@@ -223,7 +289,7 @@ impl Refiner {
                 message: format!("{}: expected a finite number (0 or less: none)", options.max_area),
             });
         }
-        let pslg = pslg.validated()?;
+        let (pslg, sources) = pslg.validated_with_sources()?;
         let n = pslg.vertex_count();
         // The distinct vertices that segments or the input use, in input order.
         let p = |i: usize| [pslg.vertices[2 * i], pslg.vertices[2 * i + 1]];
@@ -308,14 +374,25 @@ impl Refiner {
             unique: input_to_mesh.iter().copied().max().map_or(0, |m| m as usize + 1),
             input_to_mesh,
             input_segments,
+            segment_sources: sources,
             segment_of,
             small_corner,
             regions,
+            sin2_alpha: options.min_angle.to_radians().sin().powi(2),
+            lens_cos2: match options.encroachment {
+                Encroachment::Circle => None,
+                Encroachment::Lens => {
+                    let theta = if options.min_angle > 0.0 { options.min_angle.min(45.0) } else { 30.0 };
+                    Some((2.0 * theta.to_radians()).cos().powi(2))
+                }
+            },
             options,
             encroached: VecDeque::new(),
             forced: VecDeque::new(),
             bad: BinaryHeap::new(),
+            seq: 0,
             skipped: Vec::new(),
+            unsplittable: HashSet::new(),
             stats: MeshStats::default(),
             done: false,
             hint: FixedVertexHandle::from_index(0),
@@ -471,16 +548,30 @@ impl Refiner {
         }
         let tri = self.triangle(f);
         let [a, b, c] = tri.map(|v| self.position(v));
-        let angle = min_angle(a, b, c);
-        if angle < self.options.min_angle {
-            self.bad.push(Bad { class: 0, key: angle, tri });
+        let quality = sin2_min_angle(a, b, c);
+        let shortest = || {
+            let l2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+            (2.0 * l2(a, b).min(l2(b, c)).min(l2(c, a)).log2()).floor()
+        };
+        self.seq += 1;
+        let seq = self.seq;
+        if quality < self.sin2_alpha {
+            let bad = match self.options.order {
+                Order::WorstFirst => Bad { class: 0, key: quality, seq, tri, skinny: true },
+                Order::ShortestEdgeFirst => Bad { class: 0, key: shortest(), seq, tri, skinny: true },
+            };
+            self.bad.push(bad);
             return;
         }
         let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
         let bound = self.area_bound(f, centroid);
         let area = crate::mesh::area(a, b, c);
         if area > bound {
-            self.bad.push(Bad { class: 1, key: -area / bound, tri });
+            let bad = match self.options.order {
+                Order::WorstFirst => Bad { class: 1, key: -area / bound, seq, tri, skinny: false },
+                Order::ShortestEdgeFirst => Bad { class: 0, key: shortest(), seq, tri, skinny: false },
+            };
+            self.bad.push(bad);
         }
     }
 
@@ -503,7 +594,7 @@ impl Refiner {
     fn is_encroached(&self, a: u32, b: u32) -> bool {
         let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
         let Some(e) = self.cdt.get_edge_from_neighbors(va, vb) else { return false };
-        if !e.as_undirected().is_constraint_edge() {
+        if !e.as_undirected().is_constraint_edge() || self.unsplittable.contains(&(a.min(b), a.max(b))) {
             return false;
         }
         let (pa, pb) = (self.position(a), self.position(b));
@@ -513,13 +604,30 @@ impl Refiner {
                     continue;
                 }
                 if let Some(apex) = side.opposite_vertex() {
-                    if dot_sign(pa, pb, pt(apex.position())) < 0 {
+                    if self.encroaches(pa, pb, pt(apex.position())) {
                         return true;
                     }
                 }
             }
         }
         false
+    }
+
+    /// Whether the point p encroaches the segment ab (strictly inside its diametral circle or lens).
+    fn encroaches(&self, a: [f64; 2], b: [f64; 2], p: [f64; 2]) -> bool {
+        if dot_sign(a, b, p) >= 0 {
+            return false;
+        }
+        match self.lens_cos2 {
+            None => true,
+            // The angle apb above 180 - 2 theta: cos(apb) below -cos(2 theta), so with the dot
+            // product negative, dot^2 >= cos^2(2 theta) |a - p|^2 |b - p|^2.
+            Some(c2) => {
+                let (u, v) = ([a[0] - p[0], a[1] - p[1]], [b[0] - p[0], b[1] - p[1]]);
+                let dot = u[0] * v[0] + u[1] * v[1];
+                dot * dot >= c2 * (u[0] * u[0] + u[1] * u[1]) * (v[0] * v[0] + v[1] * v[1])
+            }
+        }
     }
 
     /// The input segment a subsegment belongs to.
@@ -646,16 +754,8 @@ impl Refiner {
             if *self.cdt.face(f).data() == OUTSIDE {
                 continue;
             }
-            // Still bad? (Its neighbourhood may have changed its status.)
-            let [a, b, c] = bad.tri.map(|v| self.position(v));
-            let angle = min_angle(a, b, c);
-            let skinny = angle < self.options.min_angle;
-            if !skinny
-                && crate::mesh::area(a, b, c)
-                    <= self.area_bound(f, [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0])
-            {
-                continue;
-            }
+            // The same three vertices: the same triangle, still bad.
+            let skinny = bad.skinny;
             if skinny && self.at_small_angle(bad.tri) {
                 return Event::SkipTriangle { triangle: bad.tri, reason: Unfixed::SmallInputAngle };
             }
@@ -714,6 +814,11 @@ impl Refiner {
     /// Splits subsegment a-b.
     fn split(&mut self, a: u32, b: u32) -> Event {
         let (point, shell) = self.split_point(a, b);
+        if point == self.position(a) || point == self.position(b) {
+            // Too short to split in floating point: leave it (and what it encroaches) alone.
+            self.unsplittable.insert((a.min(b), a.max(b)));
+            return self.advance();
+        }
         let parent = self.parent(a, b).map_or(u32::MAX, |s| s as u32);
         let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
         let (pa, pb) = (self.position(a), self.position(b));
@@ -809,19 +914,13 @@ impl Refiner {
         let (candidate, off) = steiner_point(a, b, c, alpha.max(1.0), self.options.off_centers && skinny);
         let point = candidate;
         let label = *self.cdt.face(f).data();
-        // A candidate beyond a segment (or outside the hull) splits the segment it is behind.
+        // A candidate beyond a segment splits the segment it is behind.
         let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
-        let behind: Vec<[u32; 2]> = self
-            .cdt
-            .get_conflicting_edges_between_points(
-                Point2::new(centroid[0], centroid[1]),
-                Point2::new(point[0], point[1]),
-            )
-            .take(1)
-            .map(|e| e.vertices().map(|w| w.fix().index() as u32))
-            .collect();
-        let located =
-            if behind.is_empty() { self.face_at(point).filter(|&g| *self.cdt.face(g).data() == label) } else { None };
+        let (located, behind) = match self.walk(f, centroid, point) {
+            Walk::Inside(g) => (Some(g).filter(|&g| *self.cdt.face(g).data() == label), Vec::new()),
+            Walk::Behind(s) => (None, vec![s]),
+            Walk::Lost => (None, Vec::new()),
+        };
         let encroached = match located {
             Some(g) => self.cavity_encroachment(g, point),
             None if !behind.is_empty() => behind.clone(),
@@ -835,10 +934,18 @@ impl Refiner {
             self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }
+        let encroached: Vec<[u32; 2]> =
+            encroached.into_iter().filter(|s| !self.unsplittable.contains(&(s[0].min(s[1]), s[0].max(s[1])))).collect();
+        if located.is_none() && encroached.is_empty() {
+            self.skipped.push(tri);
+            return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
+        }
         if !encroached.is_empty() {
             self.stats.rejected += 1;
             self.forced.extend(encroached.iter().copied());
-            self.bad.push(bad);
+            // Back in the queue, behind its equals (it is tried again after the splits).
+            self.seq += 1;
+            self.bad.push(Bad { seq: self.seq, ..bad });
             return Event::RejectCandidate { triangle: tri, candidate: point, encroached };
         }
         let Ok(v) =
@@ -868,6 +975,41 @@ impl Refiner {
         }
     }
 
+    /// Walks from face `f` (which contains `from`) along the straight line to `to`, without crossing
+    /// a segment: the face containing `to`, or the first segment in the way. Exact orientation
+    /// tests; where the line passes exactly through a vertex, a half-open rule picks one side.
+    fn walk(&self, f: FixedFaceHandle<InnerTag>, from: [f64; 2], to: [f64; 2]) -> Walk {
+        let mut face = self.cdt.face(f);
+        let limit = 4 * self.cdt.num_inner_faces() + 16;
+        for _ in 0..limit {
+            let mut exit = None;
+            for e in face.adjacent_edges() {
+                let [x, y] = e.vertices().map(|w| pt(w.position()));
+                if orient2d(x, y, to) < 0.0 && orient2d(from, to, x) <= 0.0 && orient2d(from, to, y) > 0.0 {
+                    exit = Some(e);
+                    break;
+                }
+            }
+            let Some(e) = exit else {
+                // No edge has `to` beyond it with the line leaving through it: `to` is in this
+                // face, or (rounding aside, never with exact tests) the walk is lost.
+                let inside = face.adjacent_edges().into_iter().all(|e| {
+                    let [x, y] = e.vertices().map(|w| pt(w.position()));
+                    orient2d(x, y, to) >= 0.0
+                });
+                return if inside { Walk::Inside(face.fix()) } else { Walk::Lost };
+            };
+            if e.as_undirected().is_constraint_edge() {
+                return Walk::Behind(e.vertices().map(|w| w.fix().index() as u32));
+            }
+            match e.rev().face().as_inner() {
+                Some(g) => face = g,
+                None => return Walk::Lost,
+            }
+        }
+        Walk::Lost
+    }
+
     /// The subsegments on the boundary of the point's cavity (the faces whose circumcircle contains
     /// it, reached without crossing a segment) that it encroaches.
     fn cavity_encroachment(&self, start: FixedFaceHandle<InnerTag>, point: [f64; 2]) -> Vec<[u32; 2]> {
@@ -878,7 +1020,7 @@ impl Refiner {
             for e in self.cdt.face(f).adjacent_edges() {
                 let [x, y] = e.vertices().map(|w| pt(w.position()));
                 if e.as_undirected().is_constraint_edge() {
-                    if dot_sign(x, y, point) < 0 {
+                    if self.encroaches(x, y, point) {
                         let ids = e.vertices().map(|w| w.fix().index() as u32);
                         if !out.contains(&ids) {
                             out.push(ids);
@@ -952,14 +1094,23 @@ impl Refiner {
             attributes.push(if label >= 2 { self.regions.get(label as usize - 2).map_or(0.0, |r| r.0) } else { 0.0 });
         }
         let mut segments = Vec::new();
+        let mut segment_sources = Vec::new();
         for e in self.cdt.undirected_edges() {
             if e.is_constraint_edge() {
-                let [a, b] = e.vertices().map(|v| out_id[v.fix().index()]);
+                let [u, v] = e.vertices().map(|v| v.fix().index() as u32);
+                let [a, b] = [out_id[u as usize], out_id[v as usize]];
                 segments.extend_from_slice(&[a.min(b), a.max(b)]);
+                segment_sources.push(self.parent(u, v).map_or(u32::MAX, |k| self.segment_sources[k]));
             }
         }
-        let mut mesh =
-            Mesh2D { vertices, triangles, segments, triangle_attributes: attributes, stats: self.stats.clone() };
+        let mut mesh = Mesh2D {
+            vertices,
+            triangles,
+            segments,
+            segment_sources,
+            triangle_attributes: attributes,
+            stats: self.stats.clone(),
+        };
         mesh.measure();
         mesh.stats.unfixed = unfixed;
         mesh
@@ -974,14 +1125,7 @@ fn canonical(t: [u32; 3]) -> [u32; 3] {
 
 /// Refines a PSLG (see the [module docs](self)) and returns the mesh with its statistics.
 pub fn refine(pslg: &Pslg, options: &RefineOptions) -> Result<Mesh2D> {
-    let options = RefineOptions {
-        min_angle: options.min_angle,
-        max_area: options.max_area,
-        off_centers: options.off_centers,
-        max_steiner: options.max_steiner,
-        size: None,
-    };
-    let mut r = Refiner::new(pslg, options)?;
+    let mut r = Refiner::new(pslg, options.clone())?;
     r.run();
     Ok(r.mesh())
 }
@@ -991,7 +1135,7 @@ pub fn refine(pslg: &Pslg, options: &RefineOptions) -> Result<Mesh2D> {
 pub fn constrained(pslg: &Pslg) -> Result<Mesh2D> {
     let r = Refiner::new(
         pslg,
-        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner: 0, size: None },
+        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner: 0, size: None, encroachment: Encroachment::Circle, order: Order::WorstFirst },
     )?;
     let mut mesh = r.mesh();
     mesh.stats.complete = true;
@@ -1004,7 +1148,7 @@ pub fn constrained(pslg: &Pslg) -> Result<Mesh2D> {
 pub fn conforming(pslg: &Pslg, max_steiner: usize) -> Result<Mesh2D> {
     let mut r = Refiner::new(
         pslg,
-        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner, size: None },
+        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner, size: None, encroachment: Encroachment::Circle, order: Order::WorstFirst },
     )?;
     r.bad.clear();
     loop {

@@ -6,7 +6,8 @@ mod common;
 use common::Rng;
 use crustmesh::check::check_mesh;
 use crustmesh::mesh::min_angle;
-use crustmesh::ruppert::{conforming, constrained, refine, Event, RefineOptions, Refiner};
+use crustmesh::predicates::dot_sign;
+use crustmesh::ruppert::{conforming, constrained, refine, Encroachment, Event, Order, RefineOptions, Refiner};
 use crustmesh::{Mesh2D, Pslg};
 use std::f64::consts::TAU;
 
@@ -236,6 +237,48 @@ fn small_input_angles_terminate_and_report_what_they_cannot_fix() {
                     a >= alpha || reported.contains(&(t as u32)),
                     "{name}: triangle {t} ({a:.2} degrees) is neither good nor reported"
                 );
+            }
+        }
+    }
+}
+
+/// For every subsegment and every triangle apex beside it: the angle at the apex, degrees.
+fn apex_angles(mesh: &Mesh2D) -> Vec<f64> {
+    let segments: std::collections::HashSet<(u32, u32)> =
+        mesh.segments.chunks_exact(2).map(|s| (s[0].min(s[1]), s[0].max(s[1]))).collect();
+    let mut out = Vec::new();
+    for t in mesh.triangles.chunks_exact(3) {
+        for k in 0..3 {
+            let (a, b, c) = (t[k], t[(k + 1) % 3], t[(k + 2) % 3]);
+            if segments.contains(&(a.min(b), a.max(b))) {
+                let (pa, pb, pc) = (mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
+                // Exact: is the apex strictly inside the diametral circle?
+                let inside = dot_sign(pa, pb, pc) < 0;
+                let (u, v) = ([pa[0] - pc[0], pa[1] - pc[1]], [pb[0] - pc[0], pb[1] - pc[1]]);
+                let angle = (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]).abs().to_degrees();
+                out.push(if inside { angle.max(90.0 + 1e-9) } else { angle.min(90.0) });
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn diametral_circles_and_lenses_leave_no_segment_encroached() {
+    let mut rng = Rng(77);
+    for k in 0..8 {
+        let d = random_domain(&mut rng);
+        for order in [Order::ShortestEdgeFirst, Order::WorstFirst] {
+            for (encroachment, alpha) in [(Encroachment::Circle, 25.0), (Encroachment::Lens, 25.0), (Encroachment::Lens, 30.0)] {
+                let options = RefineOptions { min_angle: alpha, encroachment, order, ..Default::default() };
+                let mesh = refine(&d.pslg, &options).unwrap();
+                let name = format!("domain {k} {order:?} {encroachment:?} alpha {alpha}");
+                assert_good(&name, &d, &mesh, alpha);
+                // No apex sees a subsegment at an angle the rule calls encroaching: 90 degrees for
+                // circles (decided exactly), 180 - 2 alpha for lenses.
+                let limit = if encroachment == Encroachment::Circle { 90.0 } else { 180.0 - 2.0 * alpha + 1e-9 };
+                let worst = apex_angles(&mesh).into_iter().fold(0.0, f64::max);
+                assert!(worst <= limit, "{name}: a subsegment seen at {worst} degrees");
             }
         }
     }

@@ -11,6 +11,14 @@ import { delaunayNeighboursLesson } from './delaunay-neighbours.js';
 import { oneSampleLesson } from './one-sample.js';
 import { crustLesson } from './crust.js';
 import { nnCrustLesson } from './nn-crust.js';
+import { whyMeshesLesson } from './why-meshes.js';
+import { pslgEditorLesson } from './pslg-editor.js';
+import { encroachmentLesson } from './encroachment.js';
+import { ruppertStepsLesson } from './ruppert-steps.js';
+import { doublingAngleLesson } from './doubling-angle.js';
+import { pslgLfsLesson } from './pslg-lfs.js';
+import { smallAnglesLesson } from './small-angles.js';
+import { offCentersLesson } from './off-centers.js';
 
 export const chapters: { id: Chapter; title: string; intro: string }[] = [
   {
@@ -35,4 +43,12 @@ export const lessons: Lesson[] = [
   oneSampleLesson,
   crustLesson,
   nnCrustLesson,
+  whyMeshesLesson,
+  pslgEditorLesson,
+  encroachmentLesson,
+  ruppertStepsLesson,
+  doublingAngleLesson,
+  pslgLfsLesson,
+  smallAnglesLesson,
+  offCentersLesson,
 ];

@@ -1,4 +1,4 @@
-//! Triangle's file formats (`.node`, `.ele`) and plain "x y" point files.
+//! Triangle's file formats (`.node`, `.ele`, `.poly`) and plain "x y" point files.
 //!
 //! Read as Triangle reads them: `#` starts a comment, blank lines are skipped, fields are
 //! separated by spaces, tabs or commas, missing header fields take Triangle's defaults, and the
@@ -282,6 +282,208 @@ pub fn write_ele(triangles: &[u32], first_index: usize) -> String {
     out
 }
 
+/// A `.poly` file: a planar straight-line graph with Triangle's extras (markers, regions).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct PolyFile {
+    /// The vertices: those the file lists, or (when it lists none) those of the `.node` file given
+    /// to [`read_poly`].
+    pub nodes: NodeFile,
+    /// Pairs of 0-based vertex ids.
+    pub segments: Vec<u32>,
+    /// One boundary marker per segment, if the file has them.
+    pub segment_markers: Option<Vec<i64>>,
+    /// x, y per hole seed.
+    pub holes: Vec<f64>,
+    /// x, y, attribute, maximum area per region (a negative or zero area: no bound).
+    pub regions: Vec<f64>,
+    /// Whether the vertices came from a separate `.node` file (the `.poly` said 0 vertices).
+    pub nodes_elsewhere: bool,
+}
+
+impl PolyFile {
+    /// The PSLG it describes.
+    pub fn pslg(&self) -> crate::pslg::Pslg {
+        crate::pslg::Pslg {
+            vertices: self.nodes.coords.clone(),
+            segments: self.segments.clone(),
+            holes: self.holes.clone(),
+            regions: self.regions.clone(),
+        }
+    }
+}
+
+/// Reads a `.poly` file. When its vertex section says 0 vertices, they are taken from `nodes` (the
+/// companion `.node` file; an error names the problem if it is missing). Segment ids are checked
+/// against the vertices and converted to 0-based; the hole and region sections may be absent.
+pub fn read_poly(text: &str, nodes: Option<NodeFile>) -> Result<PolyFile> {
+    let mut lines = data_lines(text);
+    let (hl, header) = lines
+        .next()
+        .ok_or_else(|| parse_error(1, "empty file: expected a header `<#vertices> 2 <#attributes> <#markers>`"))?;
+    let listed = read_node_body(hl, &header, &mut lines, "vertices")?;
+    let nodes_elsewhere = listed.is_empty();
+    let nodes = if nodes_elsewhere {
+        nodes.ok_or_else(|| {
+            parse_error(hl, "the .poly file lists 0 vertices, so they must come from a .node file, and none was given")
+        })?
+    } else {
+        listed
+    };
+    let n = nodes.len();
+    let mut poly = PolyFile { nodes, nodes_elsewhere, ..Default::default() };
+    let Some((sl, header)) = lines.next() else {
+        return Err(parse_error(hl + n + 1, "the file ends before the segments: expected `<#segments> <#markers>`"));
+    };
+    let n_segments = count(sl, header[0], "the number of segments")?;
+    let has_markers = match header.get(1) {
+        Some(f) => count(sl, f, "the number of segment markers (0 or 1)")? != 0,
+        None => false,
+    };
+    if has_markers {
+        poly.segment_markers = Some(Vec::with_capacity(n_segments.min(1 << 24)));
+    }
+    let first = poly.nodes.first_index;
+    let mut last = sl;
+    for k in 0..n_segments {
+        let (line, fields) = lines.next().ok_or_else(|| {
+            parse_error(
+                last + 1,
+                format!("the file ends after {k} of {n_segments} segments: expected `<index> <a> <b>`"),
+            )
+        })?;
+        last = line;
+        if fields.len() < 3 {
+            return Err(parse_error(
+                line,
+                format!("expected `<index> <a> <b> [marker]` (3 fields), found {}", fields.len()),
+            ));
+        }
+        for f in &fields[1..3] {
+            let id = count(line, f, "a vertex id")?;
+            if id < first || id - first >= n {
+                return Err(parse_error(
+                    line,
+                    format!("vertex {id} does not exist (the vertices are numbered {first} to {})", n + first - 1),
+                ));
+            }
+            poly.segments.push((id - first) as u32);
+        }
+        if let Some(markers) = poly.segment_markers.as_mut() {
+            markers.push(match fields.get(3) {
+                Some(f) => integer(line, f, "the boundary marker")?,
+                None => 0,
+            });
+        }
+    }
+    // Holes (optional at the end of the file).
+    let Some((hl, header)) = lines.next() else { return Ok(poly) };
+    let n_holes = count(hl, header[0], "the number of holes")?;
+    let mut last = hl;
+    for k in 0..n_holes {
+        let (line, fields) = lines.next().ok_or_else(|| {
+            parse_error(last + 1, format!("the file ends after {k} of {n_holes} holes: expected `<index> <x> <y>`"))
+        })?;
+        last = line;
+        if fields.len() < 3 {
+            return Err(parse_error(line, format!("expected `<index> <x> <y>` (3 fields), found {}", fields.len())));
+        }
+        poly.holes.push(number(line, fields[1], "x")?);
+        poly.holes.push(number(line, fields[2], "y")?);
+    }
+    // Regional attributes and area constraints (optional).
+    let Some((rl, header)) = lines.next() else { return Ok(poly) };
+    let n_regions = count(rl, header[0], "the number of regions")?;
+    let mut last = rl;
+    for k in 0..n_regions {
+        let (line, fields) = lines.next().ok_or_else(|| {
+            parse_error(
+                last + 1,
+                format!(
+                    "the file ends after {k} of {n_regions} regions: expected `<index> <x> <y> <attribute> <max area>`"
+                ),
+            )
+        })?;
+        last = line;
+        if fields.len() < 3 {
+            return Err(parse_error(
+                line,
+                format!("expected `<index> <x> <y> <attribute> <max area>` (5 fields), found {}", fields.len()),
+            ));
+        }
+        poly.regions.push(number(line, fields[1], "x")?);
+        poly.regions.push(number(line, fields[2], "y")?);
+        poly.regions.push(match fields.get(3) {
+            Some(f) => number(line, f, "the regional attribute")?,
+            None => 0.0,
+        });
+        poly.regions.push(match fields.get(4) {
+            Some(f) => number(line, f, "the maximum area")?,
+            None => -1.0,
+        });
+    }
+    Ok(poly)
+}
+
+/// Writes a `.poly` file as Triangle does. With `nodes_elsewhere` the vertex section says 0
+/// vertices (they are in the companion `.node` file, as Triangle's `FILE.1.poly` does).
+pub fn write_poly(file: &PolyFile) -> String {
+    let mut out = String::new();
+    let first = file.nodes.first_index;
+    if file.nodes_elsewhere {
+        let _ = writeln!(out, "0  2  {}  {}", file.nodes.attributes_per_point, u8::from(file.nodes.markers.is_some()));
+    } else {
+        let node = write_node(&file.nodes);
+        out.push_str(node.trim_end_matches("# Generated by crustmesh\n"));
+    }
+    let n = file.segments.len() / 2;
+    let _ = writeln!(out, "{n}  {}", u8::from(file.segment_markers.is_some()));
+    for (k, s) in file.segments.chunks_exact(2).enumerate() {
+        let _ = write!(out, "{}  {}  {}", k + first, s[0] as usize + first, s[1] as usize + first);
+        if let Some(m) = &file.segment_markers {
+            let _ = write!(out, "  {}", m[k]);
+        }
+        out.push('\n');
+    }
+    let _ = writeln!(out, "{}", file.holes.len() / 2);
+    for (k, h) in file.holes.chunks_exact(2).enumerate() {
+        let _ = writeln!(out, "{}  {}  {}", k + first, h[0], h[1]);
+    }
+    if !file.regions.is_empty() {
+        let _ = writeln!(out, "{}", file.regions.len() / 4);
+        for (k, r) in file.regions.chunks_exact(4).enumerate() {
+            let _ = writeln!(out, "{}  {}  {}  {}  {}", k + first, r[0], r[1], r[2], r[3]);
+        }
+    }
+    out.push_str("# Generated by crustmesh\n");
+    out
+}
+
+/// Writes an `.ele` file with `attributes_per_triangle` attributes per triangle (Triangle's
+/// regional attributes).
+pub fn write_ele_with_attributes(
+    triangles: &[u32],
+    attributes: &[f64],
+    attributes_per_triangle: usize,
+    first_index: usize,
+) -> String {
+    if attributes_per_triangle == 0 {
+        return write_ele(triangles, first_index);
+    }
+    let n = triangles.len() / 3;
+    let mut out = String::with_capacity(40 * n + 32);
+    let _ = writeln!(out, "{n}  3  {attributes_per_triangle}");
+    let b = first_index as u64;
+    for (t, tri) in triangles.chunks_exact(3).enumerate() {
+        let _ = write!(out, "{}  {}  {}  {}", t + first_index, tri[0] as u64 + b, tri[1] as u64 + b, tri[2] as u64 + b);
+        for a in &attributes[t * attributes_per_triangle..(t + 1) * attributes_per_triangle] {
+            let _ = write!(out, "  {a}");
+        }
+        out.push('\n');
+    }
+    out.push_str("# Generated by crustmesh\n");
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -323,5 +525,29 @@ mod tests {
         assert_eq!(file.coords, vec![0.0, 0.0, 1.0, 0.0, 0.0, 1.0]);
         assert_eq!(file.first_index, 0);
         assert!(file.markers.is_none());
+    }
+
+    #[test]
+    fn poly_round_trip_and_errors() {
+        let text = "# a square with a hole\n8 2 0 1\n1 0 0 1\n2 4 0 1\n3 4 4 1\n4 0 4 1\n5 1 1 0\n6 3 1 0\n7 3 3 0\n8 1 3 0\n\
+                    8 1\n1 1 2 5\n2 2 3 5\n3 3 4 5\n4 4 1 5\n5 5 6\n6 6 7\n7 7 8\n8 8 5\n1\n1 2 2\n1\n1 0.5 0.5 7 0.1\n";
+        let poly = read_poly(text, None).unwrap();
+        assert_eq!(poly.nodes.len(), 8);
+        assert_eq!(poly.segments[..4], [0, 1, 1, 2]);
+        assert_eq!(poly.segment_markers.as_ref().unwrap()[..5], [5, 5, 5, 5, 0]);
+        assert_eq!(poly.holes, vec![2.0, 2.0]);
+        assert_eq!(poly.regions, vec![0.5, 0.5, 7.0, 0.1]);
+        assert_eq!(read_poly(&write_poly(&poly), None).unwrap(), poly);
+        // Vertices in a separate .node file.
+        let split = PolyFile { nodes_elsewhere: true, ..poly.clone() };
+        let written = write_poly(&split);
+        assert!(written.starts_with("0  2  0  1\n"));
+        assert_eq!(read_poly(&written, Some(poly.nodes.clone())).unwrap(), split);
+        let e = read_poly(&written, None).unwrap_err();
+        assert!(e.to_string().contains("must come from a .node file"), "{e}");
+        let e = read_poly("3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n1 0\n0 0 3\n", None).unwrap_err();
+        assert!(e.to_string().contains("vertex 3 does not exist"), "{e}");
+        let e = read_poly("3 2 0 0\n0 0 0\n1 1 0\n2 0 1\n2 0\n0 0 1\n", None).unwrap_err();
+        assert!(e.to_string().contains("ends after 1 of 2 segments"), "{e}");
     }
 }

@@ -1,0 +1,164 @@
+// Lesson "A PSLG": the input of Ruppert's algorithm, edited by hand. Points, segments joining them,
+// hole seeds; the constrained Delaunay triangulation of the domain is recomputed at every change,
+// and the library's own message is shown when the graph is not a valid PSLG.
+
+import { constrained, palette, fade, type Mesh2D } from 'crustmesh';
+import { type Lesson, type LessonHost } from '../lesson.js';
+import { drawMesh, lake } from '../pslg.js';
+
+type Mode = 'points' | 'segments' | 'holes';
+
+const HINTS: Record<Mode, string> = {
+  points: 'click to add a vertex',
+  segments: 'click two vertices to join them by a segment (empty space adds a vertex there)',
+  holes: 'click inside a closed loop of segments to make it a hole',
+};
+
+/** Whether segments ab and cd cross at a point inside both (the conflict the library rejects). */
+function properlyCross(v: number[], a: number, b: number, c: number, d: number): boolean {
+  const orient = (p: number, q: number, r: number) =>
+    Math.sign((v[2 * q] - v[2 * p]) * (v[2 * r + 1] - v[2 * p + 1]) - (v[2 * q + 1] - v[2 * p + 1]) * (v[2 * r] - v[2 * p]));
+  if (a === c || a === d || b === c || b === d) return false;
+  return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
+}
+
+export const pslgEditorLesson: Lesson = {
+  id: 'pslg-editor',
+  title: 'A PSLG',
+  chapter: 'meshing',
+  idea:
+    'Ruppert\'s algorithm meshes a <b>planar straight-line graph</b> (PSLG): vertices, and <b>segments</b> joining ' +
+    'them that must appear in the mesh and may meet only at their ends. Closed loops of segments bound the ' +
+    '<b>domain</b>; a <b>hole seed</b> removes the region around it up to the segments. Build one: the ' +
+    '<b>constrained Delaunay triangulation</b> of the domain (Delaunay except where a segment forbids it, no new ' +
+    'points) follows every change. Cross two segments to see what the library says.',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    let vertices: number[] = [];
+    let segments: number[] = [];
+    let holes: number[] = [];
+    let mode: Mode = 'points';
+    let pending = -1;
+    let mesh: Mesh2D | null = null;
+    let crossing: number[] = [];
+    const history: string[] = [];
+    const scene = host.scene.order('fill', 'edges', 'segments', 'input', 'crossing', 'vertices', 'holes', 'pending');
+
+    function save() {
+      history.push(JSON.stringify({ vertices, segments, holes }));
+    }
+
+    function update() {
+      pending = Math.min(pending, vertices.length / 2 - 1);
+      host.setStat('vertices', 'vertices', vertices.length / 2);
+      host.setStat('segments', 'segments', segments.length / 2);
+      host.setStat('holes', 'holes', holes.length / 2);
+      crossing = [];
+      for (let i = 0; i < segments.length; i += 2) {
+        for (let j = i + 2; j < segments.length; j += 2) {
+          if (properlyCross(vertices, segments[i], segments[i + 1], segments[j], segments[j + 1])) {
+            crossing.push(segments[i], segments[i + 1], segments[j], segments[j + 1]);
+          }
+        }
+      }
+      try {
+        // No segment, no domain: nothing to ask the library yet.
+        mesh = segments.length ? constrained({ vertices, segments, holes }) : null;
+        host.message(segments.length ? HINTS[mode] : `${HINTS[mode]}; join vertices by segments into a closed loop to bound a domain`);
+      } catch (e) {
+        // The library names the problem (crossing segments, a seed outside the domain, no area...).
+        mesh = null;
+        host.message(e instanceof Error ? e.message : String(e));
+      }
+      host.setStat('triangles', 'triangles', mesh ? mesh.triangles.length / 3 : 0);
+      host.redraw();
+    }
+
+    host.onFrame = () => {
+      if (mesh) drawMesh(scene, { fill: 'fill', edges: 'edges', segments: 'segments' }, mesh, fade(colors.accent, 0.3));
+      else scene.clear('fill').clear('edges').clear('segments');
+      scene.clear('input').clear('crossing').clear('vertices').clear('holes').clear('pending');
+      scene.segments('input', vertices, segments, { color: colors.ink, width: 2 });
+      scene.segments('crossing', vertices, crossing, { color: colors.highlight, width: 3.5 });
+      scene.points('vertices', vertices, { color: colors.ink, radius: 4 });
+      const r = 7;
+      const marks: number[] = [];
+      for (let h = 0; h < holes.length; h += 2) {
+        const [x, y] = [holes[h], holes[h + 1]];
+        marks.push(x - r, y - r, x + r, y + r, x - r, y + r, x + r, y - r);
+      }
+      scene.segments('holes', marks, Array.from({ length: marks.length / 2 }, (_, i) => i), { color: colors.point, width: 2.5 });
+      if (pending >= 0) scene.points('pending', [vertices[2 * pending], vertices[2 * pending + 1]], { color: colors.highlight, radius: 5, state: 'selected' });
+    };
+
+    /** The vertex within a few pixels of (x, y), or -1. */
+    function vertexAt(x: number, y: number): number {
+      const reach = 12 * host.worldPerPixel;
+      let [best, bestD] = [-1, reach];
+      for (let i = 0; i < vertices.length; i += 2) {
+        const d = Math.hypot(vertices[i] - x, vertices[i + 1] - y);
+        if (d <= bestD) [best, bestD] = [i / 2, d];
+      }
+      return best;
+    }
+
+    host.listen(host.canvas, 'pointerdown', (e) => {
+      if (e.button !== 0) return;
+      const [x, y] = host.worldOf(e);
+      if (mode === 'holes') {
+        save();
+        holes.push(x, y);
+      } else if (mode === 'points') {
+        if (vertexAt(x, y) >= 0) return;
+        save();
+        vertices.push(x, y);
+      } else {
+        let v = vertexAt(x, y);
+        if (v < 0) {
+          save();
+          vertices.push(x, y);
+          v = vertices.length / 2 - 1;
+        }
+        if (pending < 0) pending = v;
+        else if (pending === v) pending = -1;
+        else {
+          const [a, b] = [Math.min(pending, v), Math.max(pending, v)];
+          const known = segments.some((_, s) => s % 2 === 0 && Math.min(segments[s], segments[s + 1]) === a && Math.max(segments[s], segments[s + 1]) === b);
+          if (!known) {
+            save();
+            segments.push(pending, v);
+          }
+          pending = -1;
+        }
+      }
+      update();
+    });
+
+    host.select('mode', 'click adds', [['points', 'points'], ['segments', 'segments'], ['holes', 'hole seeds']], mode, (v) => {
+      mode = v as Mode;
+      pending = -1;
+      update();
+    });
+    host.button('undo', 'undo', () => {
+      const last = history.pop();
+      if (!last) return;
+      ({ vertices, segments, holes } = JSON.parse(last) as { vertices: number[]; segments: number[]; holes: number[] });
+      pending = -1;
+      update();
+    });
+    host.button('clear', 'clear', () => {
+      save();
+      [vertices, segments, holes, pending] = [[], [], [], -1];
+      update();
+    });
+    host.button('example', 'example', () => {
+      save();
+      const p = lake();
+      [vertices, segments, holes, pending] = [Array.from(p.vertices), Array.from(p.segments), Array.from(p.holes ?? []), -1];
+      update();
+    });
+    update();
+    return { unmount: () => {} };
+  },
+};

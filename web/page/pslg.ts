@@ -1,0 +1,259 @@
+// What the Meshing lessons share: example PSLGs drawn in the lessons' world (900 x 600, y down),
+// triangle angles, a colour map for "how good is this triangle", drawing a mesh into the scene, and
+// the local feature size of a PSLG by brute force over its features.
+
+import { fade, palette, type Mesh2D, type Pslg, type Scene } from 'crustmesh';
+
+/** Every refine call of the lessons stops after this many Steiner points, so nothing can hang. */
+export const STEINER_BUDGET = 20000;
+
+/** A PSLG being put together from loops and chains of points (flat x, y lists). */
+export class PslgBuilder {
+  readonly vertices: number[] = [];
+  readonly segments: number[] = [];
+  readonly holes: number[] = [];
+
+  /** Adds a closed loop: each point joined to the next, the last to the first. */
+  ring(coords: number[]): this {
+    const first = this.vertices.length / 2;
+    const n = coords.length / 2;
+    this.vertices.push(...coords);
+    for (let i = 0; i < n; i++) this.segments.push(first + i, first + ((i + 1) % n));
+    return this;
+  }
+
+  /** Adds an open chain: each point joined to the next. */
+  chain(coords: number[]): this {
+    const first = this.vertices.length / 2;
+    this.vertices.push(...coords);
+    for (let i = 0; i + 1 < coords.length / 2; i++) this.segments.push(first + i, first + i + 1);
+    return this;
+  }
+
+  /** A hole seed: the region around (x, y) bounded by segments is left out. */
+  hole(x: number, y: number): this {
+    this.holes.push(x, y);
+    return this;
+  }
+
+  build(): Pslg {
+    return { vertices: Float64Array.from(this.vertices), segments: Uint32Array.from(this.segments), holes: Float64Array.from(this.holes) };
+  }
+}
+
+/** n points on a circle (a polygon standing for it). */
+export function circlePoints(cx: number, cy: number, r: number, n: number, from = 0, to = 2 * Math.PI, closed = true): number[] {
+  const out: number[] = [];
+  const count = closed ? n : n + 1;
+  for (let i = 0; i < count; i++) {
+    const t = from + ((to - from) * i) / n;
+    out.push(cx + r * Math.cos(t), cy + r * Math.sin(t));
+  }
+  return out;
+}
+
+/** A plate with two round holes and a slot, shifted by (dx, dy) and scaled by s about the origin. */
+export function plate(s = 1, dx = 0, dy = 0): Pslg {
+  const f = (c: number[]) => c.map((v, i) => v * s + (i % 2 ? dy : dx));
+  return new PslgBuilder()
+    .ring(f([100, 100, 800, 100, 800, 500, 470, 500, 470, 430, 400, 430, 400, 500, 100, 500]))
+    .ring(f(circlePoints(270, 290, 90, 20)))
+    .hole(...(f([270, 290]) as [number, number]))
+    .ring(f(circlePoints(640, 230, 55, 14)))
+    .hole(...(f([640, 230]) as [number, number]))
+    .ring(f([560, 350, 730, 350, 730, 400, 560, 400]))
+    .hole(...(f([645, 375]) as [number, number]))
+    .build();
+}
+
+/** A key: a round bow with a hole, a shaft with teeth. */
+export function key(): Pslg {
+  const [cx, cy, r, half] = [220, 300, 120, 25];
+  const t0 = Math.asin(half / r);
+  // The bow's arc from the shaft's lower edge round the back to its upper edge (y down).
+  const bow = circlePoints(cx, cy, r, 28, t0, 2 * Math.PI - t0, false);
+  const shaft = [
+    800, cy - half, 830, cy, 800, cy + half,
+    // Teeth hanging below the shaft, from the tip back to the bow.
+    760, cy + half, 760, cy + 70, 720, cy + 70, 700, cy + half,
+    650, cy + half, 650, cy + 55, 610, cy + 55, 590, cy + half,
+    540, cy + half, 540, cy + 80, 500, cy + 80, 480, cy + half,
+  ];
+  // The arc ends on the shaft's upper edge, which runs to the tip; the ring closes along the lower
+  // edge with its teeth back to where the arc starts.
+  return new PslgBuilder().ring([...bow, ...shaft]).ring(circlePoints(cx - 30, cy, 45, 16)).hole(cx - 30, cy).build();
+}
+
+/** Triangle's classic "lake": an irregular shoreline with an island and a pier. */
+export function lake(): Pslg {
+  return new PslgBuilder()
+    .ring([120, 180, 260, 90, 420, 130, 560, 80, 760, 150, 800, 300, 720, 420, 760, 510, 520, 520, 380, 470, 220, 520, 110, 390])
+    .ring([380, 260, 470, 230, 520, 300, 440, 350])
+    .hole(450, 290)
+    .chain([640, 330, 720, 300])
+    .build();
+}
+
+/** A bracket with a slot, a small round hole and a crack inside: the step-by-step example. */
+export function bracket(): Pslg {
+  return new PslgBuilder()
+    .ring([100, 120, 820, 80, 800, 520, 520, 520, 500, 300, 470, 300, 450, 520, 120, 480])
+    .ring(circlePoints(280, 280, 30, 8))
+    .hole(280, 280)
+    .chain([620, 260, 700, 330])
+    .build();
+}
+
+/** Angles of triangle abc at a, b and c, degrees. */
+export function angles(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): [number, number, number] {
+  const at = (px: number, py: number, qx: number, qy: number, rx: number, ry: number) => {
+    const [ux, uy, vx, vy] = [qx - px, qy - py, rx - px, ry - py];
+    return (Math.atan2(Math.abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180) / Math.PI;
+  };
+  return [at(ax, ay, bx, by, cx, cy), at(bx, by, cx, cy, ax, ay), at(cx, cy, ax, ay, bx, by)];
+}
+
+/** The smallest angle of each triangle of a mesh, degrees. */
+export function minAngles(vertices: ArrayLike<number>, triangles: ArrayLike<number>): Float64Array {
+  const out = new Float64Array(triangles.length / 3);
+  const v = vertices;
+  for (let t = 0; t < out.length; t++) {
+    const [a, b, c] = [triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]];
+    out[t] = Math.min(...angles(v[2 * a], v[2 * a + 1], v[2 * b], v[2 * b + 1], v[2 * c], v[2 * c + 1]));
+  }
+  return out;
+}
+
+const VIRIDIS: [number, number, number][] = [
+  [68, 1, 84], [71, 44, 122], [59, 81, 139], [44, 113, 142], [33, 144, 141], [39, 173, 129], [92, 200, 99], [170, 220, 50], [253, 231, 37],
+];
+
+/** The viridis colour map (as crustmesh-render samples it) at t in [0, 1], as 0xRRGGBBAA. */
+export function viridis(t: number, alpha = 1): number {
+  const u = Number.isFinite(t) ? Math.min(1, Math.max(0, t)) : 0;
+  const x = u * (VIRIDIS.length - 1);
+  const i = Math.min(Math.floor(x), VIRIDIS.length - 2);
+  const f = x - i;
+  const [a, b] = [VIRIDIS[i], VIRIDIS[i + 1]];
+  const [r, g, bl] = [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * f));
+  return ((r << 24) | (g << 16) | (bl << 8) | Math.round(255 * alpha)) >>> 0;
+}
+
+/** Colours by smallest angle: dark for slivers, bright for angles near 60 degrees. */
+export function angleColors(mins: Float64Array, alpha = 0.85): number[] {
+  return Array.from(mins, (a) => viridis(a / 60, alpha));
+}
+
+/** Every edge of a triangle list once, as pairs of vertex ids. */
+export function meshEdges(triangles: ArrayLike<number>): number[] {
+  const seen = new Set<number>();
+  const out: number[] = [];
+  for (let t = 0; t < triangles.length; t += 3) {
+    for (let k = 0; k < 3; k++) {
+      const [a, b] = [triangles[t + k], triangles[t + ((k + 1) % 3)]];
+      const key = Math.min(a, b) * 0x100000 + Math.max(a, b);
+      if (!seen.has(key)) {
+        seen.add(key);
+        out.push(a, b);
+      }
+    }
+  }
+  return out;
+}
+
+/** Draws a mesh: triangles filled (one colour each, or none), their edges, its segments thick. */
+export function drawMesh(scene: Scene, layers: { fill: string; edges: string; segments: string }, mesh: Mesh2D, fills: number | number[] | null): void {
+  const colors = palette();
+  scene.clear(layers.fill).clear(layers.edges).clear(layers.segments);
+  if (mesh.triangles.length === 0) return;
+  if (fills !== null) scene.triangles(layers.fill, mesh.vertices, mesh.triangles, fills);
+  scene.segments(layers.edges, mesh.vertices, meshEdges(mesh.triangles), { color: fade(colors.ink, 0.55), width: 0.75 });
+  scene.segments(layers.segments, mesh.vertices, mesh.segments, { color: colors.ink, width: 2 });
+}
+
+/** Draws the input PSLG itself: its segments and vertices. */
+export function drawPslg(scene: Scene, layer: string, pslg: Pslg, color?: number): void {
+  const colors = palette();
+  scene.clear(layer);
+  scene.segments(layer, pslg.vertices, pslg.segments, { color: color ?? colors.ink, width: 2 });
+  scene.points(layer, pslg.vertices, { color: color ?? colors.ink, radius: 2.5 });
+}
+
+/** The distance from p to segment ab. */
+export function segmentDistance(px: number, py: number, ax: number, ay: number, bx: number, by: number): number {
+  const [dx, dy] = [bx - ax, by - ay];
+  const len2 = dx * dx + dy * dy;
+  const t = len2 > 0 ? Math.min(1, Math.max(0, ((px - ax) * dx + (py - ay) * dy) / len2)) : 0;
+  return Math.hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+/** A feature of a PSLG: a vertex (b = -1) or a segment a-b. */
+export interface Feature {
+  a: number;
+  b: number;
+}
+
+/**
+ * The local feature size of a PSLG: lfs(x) is the radius of the smallest disk centred at x that
+ * meets two non-incident features (two vertices; a vertex and a segment not ending at it; two
+ * segments without a common end). Brute force over the features, for inputs of a few hundred.
+ */
+export class PslgFeatures {
+  readonly features: Feature[] = [];
+  private readonly v: ArrayLike<number>;
+
+  constructor(pslg: Pslg) {
+    this.v = pslg.vertices;
+    for (let i = 0; i < pslg.vertices.length / 2; i++) this.features.push({ a: i, b: -1 });
+    for (let s = 0; s < pslg.segments.length; s += 2) this.features.push({ a: pslg.segments[s], b: pslg.segments[s + 1] });
+  }
+
+  private distance(f: Feature, x: number, y: number): number {
+    const v = this.v;
+    if (f.b < 0) return Math.hypot(x - v[2 * f.a], y - v[2 * f.a + 1]);
+    return segmentDistance(x, y, v[2 * f.a], v[2 * f.a + 1], v[2 * f.b], v[2 * f.b + 1]);
+  }
+
+  /** Whether two features touch by construction: the same, a segment and its end, two segments with a common end. */
+  static incident(f: Feature, g: Feature): boolean {
+    const ends = (h: Feature) => (h.b < 0 ? [h.a] : [h.a, h.b]);
+    if (f.a === g.a && f.b === g.b) return true;
+    if (f.b < 0 && g.b < 0) return false;
+    return ends(f).some((e) => ends(g).includes(e));
+  }
+
+  /** lfs at (x, y), and the two features the disk meets. Grows the disk feature by feature (nearest
+   * first) until a feature not incident to an earlier one is reached. */
+  at(x: number, y: number): { lfs: number; features: [Feature, Feature] } {
+    const order = this.features.map((f) => ({ f, d: this.distance(f, x, y) })).sort((p, q) => p.d - q.d);
+    for (let j = 1; j < order.length; j++) {
+      for (let i = 0; i < j; i++) {
+        if (!PslgFeatures.incident(order[i].f, order[j].f)) return { lfs: order[j].d, features: [order[i].f, order[j].f] };
+      }
+    }
+    return { lfs: Infinity, features: [order[0]?.f, order[0]?.f] as [Feature, Feature] };
+  }
+}
+
+/** Whether (x, y) is inside the domain a PSLG of closed loops bounds (even-odd rule over all its
+ * segments: holes are loops inside loops). */
+export function insideLoops(pslg: Pslg, x: number, y: number): boolean {
+  const v = pslg.vertices;
+  let inside = false;
+  for (let s = 0; s < pslg.segments.length; s += 2) {
+    const [a, b] = [pslg.segments[s], pslg.segments[s + 1]];
+    const [ax, ay, bx, by] = [v[2 * a], v[2 * a + 1], v[2 * b], v[2 * b + 1]];
+    if (ay > y !== by > y && x < ax + ((y - ay) * (bx - ax)) / (by - ay)) inside = !inside;
+  }
+  return inside;
+}
+
+/** The corners of triangle t of a mesh, as a flat list (for a closed polyline). */
+export function triangleCorners(vertices: ArrayLike<number>, tri: ArrayLike<number>): number[] {
+  return Array.from(tri, (v) => [vertices[2 * v], vertices[2 * v + 1]]).flat();
+}
+
+/** Degrees with a fixed number of decimals, for the statistics line. */
+export function deg(value: number, digits = 2): string {
+  return Number.isFinite(value) ? value.toFixed(digits) : '-';
+}
