@@ -1,15 +1,20 @@
 #!/usr/bin/env bash
 # `npm run bench`: the JS benchmarks (crustmesh against its peers, one Node process), then the
-# native ones (cargo bench). Numbers go to BENCHMARKS.md with the command that produced them.
+# native ones (cargo bench; the refinement one runs beside bench/refine.mjs, which reads the inputs
+# it writes). Numbers go to BENCHMARKS.md with the command that produced them.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh --browser
+bash scripts/setup.sh --browser --triangle
 bash scripts/build.sh
 echo "## npm: crustmesh vs delaunator (node bench/triangulate.mjs)"
 node bench/triangulate.mjs
 echo
 echo "## rendering: crustmesh-render in wasm vs Canvas2D in Chromium (node bench/render.mjs)"
 node bench/render.mjs
+echo
+echo "## quality meshing: crustmesh natively vs Triangle and spade, then in wasm vs cdt2d and earcut (cargo bench -p crustmesh --bench refine, which writes the inputs; node bench/refine.mjs)"
+cargo bench -q -p crustmesh --bench refine
+node bench/refine.mjs
 echo
 echo "## native (cargo bench -p crustmesh --bench triangulate; cargo bench -p crustmesh-render --bench frame)"
 cargo bench -q -p crustmesh --bench triangulate

@@ -1,67 +1,9 @@
 // The Reconstruction lessons in a real browser: each one's main interactions change the numbers the
 // page reports and the canvas, consistently with the theorems they illustrate; no console errors.
 
-import { test, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
-import { join } from 'node:path';
-import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
-import { repoRoot } from './helpers.mjs';
-
-const { serve } = await import(pathToFileURL(join(repoRoot, 'scripts/serve.mjs')).href);
-const server = await serve(0);
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
-after(async () => {
-  await browser.close();
-  server.close();
-});
-const shots = join(repoRoot, 'test-output');
-mkdirSync(shots, { recursive: true });
-
-async function open(id) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 } });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${base}#${id}`);
-  await page.waitForFunction(() => document.getElementById('status')?.textContent === 'ready');
-  await frame(page);
-  const canvas = await (await page.$('canvas')).boundingBox();
-  /** Page coordinates of a world point (the lessons' world is 900 units wide). */
-  const at = (x, y) => [canvas.x + (x * canvas.width) / 900, canvas.y + (y * canvas.width) / 900];
-  return { page, errors, context, at };
-}
-
-const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
-const stat = async (page, name) => (await page.textContent(`#stat-${name}`)).trim();
-const num = async (page, name) => Number(await stat(page, name));
-
-/** A hash of the canvas pixels, to tell whether the picture changed. */
-const picture = (page) => page.evaluate(() => {
-  const c = document.querySelector('canvas');
-  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-  let h = 2166136261;
-  for (let i = 0; i < d.length; i += 4) h = Math.imul(h ^ (d[i] + 7 * d[i + 1] + 13 * d[i + 2]), 16777619);
-  return h;
-});
-
-async function setSlider(page, id, value) {
-  await page.fill(`#${id}`, String(value));
-  await frame(page);
-}
-
-async function finish(page, id, errors, context) {
-  await page.screenshot({ path: join(shots, `${id}.png`) });
-  assert.deepEqual(errors, []);
-  await context.close();
-}
+import { open, frame, stat, num, picture, setSlider, finish } from './lesson-harness.mjs';
 
 test('lesson "Medial axis": the bitangent disk follows the pointer; another curve, another axis', async () => {
   const { page, errors, context, at } = await open('medial-axis');

@@ -104,7 +104,7 @@ test('bad input throws an Error naming the problem; the module keeps working; in
   const cases = [
     [[0, 0, 1, 0, 0], /length 5 is not a multiple of 2/],
     [[0, 0, NaN, 1], /coords\[2\] is NaN/],
-    [[0, 0, 1, Infinity], /coords\[3\] is inf/],
+    [[0, 0, 1, Infinity], /coords\[3\] is Infinity/],
     [[0, 0, 1, 1e300], /coords\[3\] = 1e300 is outside the range/],
     [[0, 1e-300, 1, 1], /coords\[1\] = 1e-300 is outside the range/],
     [[0, 0, 'a', 1], /coords\[2\] is the string "a"/],

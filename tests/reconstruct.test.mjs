@@ -94,7 +94,7 @@ test('several components, a freehand stroke, and bad input', () => {
   assert.equal(r.curves.length, 2);
   assert.ok(r.closed.every((c) => c) && r.manifold.every((m) => m));
   assert.throws(() => crust([0, 0, NaN, 1]), /coords\[2\] is NaN/);
-  assert.throws(() => crust([0, 0, 1, 1], { stages: 'yes' }), /options: invalid type/);
+  assert.throws(() => crust([0, 0, 1, 1], { stages: 'yes' }), /options\.stages: invalid type/);
   assert.throws(() => crust([0, 0, 1, 1], { stage: true }), /unknown field `stage`/);
   assert.throws(() => nnCrust([0, 0, 1, 1], { k: 2 }), /unknown field `k`/);
   assert.throws(() => epsilonSample(ellipse, 0), /epsilon: 0 is not in \(0, 10\]/);

@@ -213,18 +213,28 @@ fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Resul
                 Some(a) if !a.is_nan() => a,
                 _ => {
                     failure.borrow_mut().get_or_insert_with(|| {
-                        format!(
-                            "options.size returned {}: expected a number",
+                        let shown = if v.as_f64().is_some() {
+                            "NaN".to_string()
+                        } else {
                             js_sys::JSON::stringify(&v)
-                                .map(String::from)
-                                .unwrap_or_else(|_| "a value that is not a number".into())
-                        )
+                                .ok()
+                                .and_then(|s| s.as_string())
+                                .unwrap_or_else(|| "a value that is not a number".into())
+                        };
+                        format!("options.size returned {shown}: expected a number")
                     });
                     f64::INFINITY
                 }
             },
             Err(e) => {
-                failure.borrow_mut().get_or_insert_with(|| format!("options.size threw: {e:?}"));
+                failure.borrow_mut().get_or_insert_with(|| {
+                    let message = e
+                        .dyn_ref::<js_sys::Error>()
+                        .map(|x| String::from(x.message()))
+                        .or_else(|| e.as_string())
+                        .unwrap_or_else(|| "a value that is not an Error".into());
+                    format!("options.size threw: {message}")
+                });
                 f64::INFINITY
             }
         }) as Rc<dyn Fn([f64; 2]) -> f64>
@@ -237,7 +247,15 @@ fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Resul
         JsOrder::ShortestEdge => Order::ShortestEdgeFirst,
         JsOrder::WorstFirst => Order::WorstFirst,
     };
-    Ok(RefineOptions { min_angle: o.min_angle, max_area: o.max_area, off_centers: o.off_centers, max_steiner, size, encroachment, order })
+    Ok(RefineOptions {
+        min_angle: o.min_angle,
+        max_area: o.max_area,
+        off_centers: o.off_centers,
+        max_steiner,
+        size,
+        encroachment,
+        order,
+    })
 }
 
 /// A Steiner budget from JS: a non-negative number (Infinity: none).
@@ -304,8 +322,7 @@ pub fn conforming(
 /// indices), constrained Delaunay, Delaunator's order.
 #[wasm_bindgen(js_name = triangulatePolygon)]
 pub fn triangulate_polygon(coords: &[f64], hole_indices: &[u32]) -> Result<RawMesh, JsError> {
-    let p = Pslg::polygon(coords, hole_indices).map_err(js_error)?;
-    Ok(RawMesh::new(crustmesh::ruppert::constrained(&p).map_err(js_error)?))
+    Ok(RawMesh::new(crustmesh::ruppert::triangulate_polygon(coords, hole_indices).map_err(js_error)?))
 }
 
 /// One refinement step, for JS.

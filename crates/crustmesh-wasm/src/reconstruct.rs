@@ -22,7 +22,19 @@ pub(crate) fn options<T: for<'de> Deserialize<'de> + Default>(
         return Ok(T::default());
     }
     check_fields(&value, what, allowed)?;
-    serde_wasm_bindgen::from_value(value).map_err(|e| serde_error(what, e))
+    serde_wasm_bindgen::from_value(value.clone()).map_err(|e| {
+        // Name the field: read each one alone until one fails.
+        for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
+            let single = js_sys::Object::new();
+            let field = js_sys::Reflect::get(&value, &key).unwrap_or(JsValue::UNDEFINED);
+            if js_sys::Reflect::set(&single, &key, &field).is_ok() {
+                if let Err(e) = serde_wasm_bindgen::from_value::<T>(single.into()) {
+                    return serde_error(&format!("{what}.{}", key.as_string().unwrap_or_default()), e);
+                }
+            }
+        }
+        serde_error(what, e)
+    })
 }
 
 /// Rejects an object with a field outside `allowed` (serde reads only the fields it knows, so an

@@ -45,7 +45,7 @@ fn errors_are_js_errors_and_the_module_keeps_working() {
     for (coords, expected) in [
         (vec![0.0, 0.0, 1.0], "length 3 is not a multiple of 2"),
         (vec![0.0, 0.0, f64::NAN, 1.0], "coords[2] is NaN"),
-        (vec![0.0, 0.0, 1.0, f64::INFINITY], "coords[3] is inf"),
+        (vec![0.0, 0.0, 1.0, f64::INFINITY], "coords[3] is Infinity"),
         (vec![0.0, 0.0, 1e300, 1.0], "coords[2] = 1e300 is outside the range"),
     ] {
         let e = raw::triangulate(&coords).err().expect("an error");

@@ -67,7 +67,8 @@ fn lake() -> Pslg {
         }
         10.0 * (1.0 + 0.45 * s)
     };
-    let outline: Vec<[f64; 2]> = (0..n).map(|i| TAU * i as f64 / n as f64).map(|t| [r(t) * t.cos(), r(t) * t.sin()]).collect();
+    let outline: Vec<[f64; 2]> =
+        (0..n).map(|i| TAU * i as f64 / n as f64).map(|t| [r(t) * t.cos(), r(t) * t.sin()]).collect();
     let mut rs = vec![outline];
     let mut holes = Vec::new();
     for (k, &(a, d, s)) in [(0.3, 0.35, 0.8), (2.4, 0.3, 0.6), (4.2, 0.4, 1.0)].iter().enumerate() {
@@ -98,7 +99,8 @@ fn gear() -> Pslg {
     }
     // The bore: a circle from angle a to 2 pi - a, then the key slot (a 1.2 wide, 0.8 deep notch).
     let a = (0.6f64 / 3.0).asin();
-    let mut bore: Vec<[f64; 2]> = (0..=46).map(|i| a + (TAU - 2.0 * a) * i as f64 / 46.0).map(|t| [3.0 * t.cos(), 3.0 * t.sin()]).collect();
+    let mut bore: Vec<[f64; 2]> =
+        (0..=46).map(|i| a + (TAU - 2.0 * a) * i as f64 / 46.0).map(|t| [3.0 * t.cos(), 3.0 * t.sin()]).collect();
     bore.push([3.0 * a.cos() + 0.8, -0.6]);
     bore.push([3.0 * a.cos() + 0.8, 0.6]);
     rings(&[outer, bore], vec![0.0, 0.0])
@@ -112,9 +114,9 @@ fn sharp() -> Pslg {
 }
 
 fn triangle_bin() -> Option<PathBuf> {
-    let path = std::env::var_os("TRIANGLE_BIN").map(PathBuf::from).unwrap_or_else(|| {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../.cache/triangle/triangle")
-    });
+    let path = std::env::var_os("TRIANGLE_BIN")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../.cache/triangle/triangle"));
     path.is_file().then_some(path)
 }
 
@@ -211,20 +213,30 @@ fn main() {
         let n = p.vertex_count();
         for alpha in [20.0, 30.0, 33.0] {
             let off = refine(p, &RefineOptions { min_angle: alpha, ..Default::default() }).unwrap();
-            let circ = refine(p, &RefineOptions { min_angle: alpha, off_centers: false, ..Default::default() }).unwrap();
+            let circ =
+                refine(p, &RefineOptions { min_angle: alpha, off_centers: false, ..Default::default() }).unwrap();
             let tri = triangle.as_ref().and_then(|b| run_triangle(b, file, &format!("pq{alpha}"), n));
             let sp = if alpha <= 30.0 { Some(run_spade(p, alpha, None)) } else { None };
             let cell = |m: &crustmesh::Mesh2D| {
-                format!("{} ({:.1}{})", m.stats.steiner_points, m.stats.min_angle, if m.stats.complete { "" } else { ", budget" })
+                format!(
+                    "{} ({:.1}{})",
+                    m.stats.steiner_points,
+                    m.stats.min_angle,
+                    if m.stats.complete { "" } else { ", budget" }
+                )
             };
             println!(
                 "| {name} ({n}) | {alpha} | {} | {} | {} | {} | {:.2} | {} |",
                 cell(&off),
                 cell(&circ),
                 tri.as_ref().map_or_else(dash, |t| format!("{} ({:.1})", t.steiner, t.min_angle)),
-                sp.map_or_else(|| "(no end above 30)".to_string(), |s| format!("{} ({:.1}{})", s.0, s.1, if s.2 { "" } else { ", budget" })),
+                sp.map_or_else(
+                    || "(no end above 30)".to_string(),
+                    |s| format!("{} ({:.1}{})", s.0, s.1, if s.2 { "" } else { ", budget" })
+                ),
                 off.stats.steiner_points as f64 / circ.stats.steiner_points.max(1) as f64,
-                tri.as_ref().map_or_else(dash, |t| format!("{:.2}", off.stats.steiner_points as f64 / t.steiner.max(1) as f64)),
+                tri.as_ref()
+                    .map_or_else(dash, |t| format!("{:.2}", off.stats.steiner_points as f64 / t.steiner.max(1) as f64)),
             );
         }
     }

@@ -123,6 +123,10 @@ pub fn check_mesh(pslg: &crate::Pslg, mesh: &crate::Mesh2D) -> Result<(), String
     }
     // Constrained Delaunay across non-segment interior edges.
     for (&(a, b), &(t, k)) in &edges {
+        // The domain's boundary is made of segments (else a triangle is missing or extra).
+        if !edges.contains_key(&(b, a)) && !is_segment.contains_key(&(a.min(b), a.max(b))) {
+            return Err(format!("boundary edge {a}-{b} (triangle {t}) is not a segment"));
+        }
         if a > b || is_segment.contains_key(&(a, b)) {
             continue;
         }

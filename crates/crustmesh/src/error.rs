@@ -67,12 +67,25 @@ pub enum Error {
 impl fmt::Display for Error {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Error::OddLength { argument, len, dim } => write!(
-                f,
-                "{argument}: length {len} is not a multiple of {dim} (expected x, y{} per point)",
-                if *dim == 3 { ", z" } else { "" }
-            ),
+            Error::OddLength { argument, len, dim } => {
+                let each = match (*argument, *dim) {
+                    ("segments", _) => "two vertex ids per segment",
+                    ("regions", _) => "x, y, attribute, maxArea per region",
+                    ("triangles", _) => "three vertex ids per triangle",
+                    (_, 3) => "x, y, z per point",
+                    _ => "x, y per point",
+                };
+                write!(f, "{argument}: length {len} is not a multiple of {dim} (expected {each})")
+            }
             Error::NonFinite { argument, index, value } => {
+                // Spelt as JavaScript does, for the npm package's users.
+                let value = if value.is_nan() {
+                    "NaN"
+                } else if *value > 0.0 {
+                    "Infinity"
+                } else {
+                    "-Infinity"
+                };
                 write!(f, "{argument}[{index}] is {value}: every coordinate must be a finite number")
             }
             Error::OutOfRange { argument, index, value } => write!(

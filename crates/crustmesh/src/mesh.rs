@@ -69,16 +69,16 @@ impl Default for MeshStats {
 
 /// The three angles of a triangle, degrees (NaN-free: a degenerate triangle gives 0, 0, 180).
 pub fn angles(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 3] {
-    let len = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).hypot(p[1] - q[1]);
-    let (la, lb, lc) = (len(b, c), len(c, a), len(a, b)); // opposite a, b, c
-    let angle = |opp: f64, s1: f64, s2: f64| {
-        if s1 == 0.0 || s2 == 0.0 {
+    // atan2(|cross|, dot) at each corner: accurate for small angles too (the law of cosines loses
+    // them to cancellation), and without square roots.
+    let corner = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        let (u, v) = ([q[0] - p[0], q[1] - p[1]], [r[0] - p[0], r[1] - p[1]]);
+        if (u[0] == 0.0 && u[1] == 0.0) || (v[0] == 0.0 && v[1] == 0.0) {
             return 0.0;
         }
-        // The law of cosines, clamped (rounding can step outside [-1, 1]).
-        ((s1 * s1 + s2 * s2 - opp * opp) / (2.0 * s1 * s2)).clamp(-1.0, 1.0).acos().to_degrees()
+        (u[0] * v[1] - u[1] * v[0]).abs().atan2(u[0] * v[0] + u[1] * v[1]).to_degrees()
     };
-    let (x, y) = (angle(la, lb, lc), angle(lb, lc, la));
+    let (x, y) = (corner(a, b, c), corner(b, c, a));
     [x, y, (180.0 - x - y).max(0.0)]
 }
 

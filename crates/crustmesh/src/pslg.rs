@@ -65,6 +65,9 @@ impl Pslg {
     pub fn polygon(coords: &[f64], hole_starts: &[u32]) -> Result<Pslg> {
         check_coords("coords", coords, 2)?;
         let n = (coords.len() / 2) as u32;
+        if n == 0 && hole_starts.is_empty() {
+            return Ok(Pslg::new(Vec::new(), Vec::new()));
+        }
         let mut starts = vec![0u32];
         for (k, &h) in hole_starts.iter().enumerate() {
             if h <= *starts.last().unwrap_or(&0) || h >= n {

@@ -15,12 +15,13 @@
 //! The constrained Delaunay triangulation of the PSLG (spade's) is carved: triangles reachable from
 //! the outside or from a hole seed without crossing a segment are left out; region seeds label the
 //! triangles they reach. Then, one operation at a time ([`Refiner::step`]):
-//! 1. a segment **encroached** (a vertex strictly inside its diametral circle, decided exactly) is
+//! 1. a segment **encroached** (a vertex strictly inside its diametral lens, Triangle's default, or
+//!    its diametral circle, decided exactly; [`Encroachment`]) is
 //!    split: at its midpoint, or, next to an input vertex where segments meet, at the power-of-two
 //!    distance from that vertex nearest to the middle (Ruppert's and Shewchuk's **concentric
 //!    shells**), so that splits around a small angle meet on circles and do not cascade;
-//! 2. else the worst **bad triangle** (smallest minimum angle first; too large for the size bound
-//!    after the skinny ones) gets a Steiner point: Ungor's **off-centre** (by default) or the
+//! 2. else the next **bad triangle** (skinny or too large; shortest edge first as in Triangle, or
+//!    worst angle first, [`Order`]) gets a Steiner point: Ungor's **off-centre** (by default) or the
 //!    circumcentre ([`crate::off_center`]). A candidate that would encroach a segment, or that lies
 //!    beyond one, is **rejected** and the segment is split instead.
 //!
@@ -44,7 +45,7 @@
 //! ([`crate::pslg::Pslg::validated`]).
 
 use crate::error::{Error, Result};
-use crate::mesh::{min_angle, sin2_min_angle, Mesh2D, MeshStats, Unfixed};
+use crate::mesh::{sin2_min_angle, Mesh2D, MeshStats, Unfixed};
 use crate::off_center::steiner_point;
 use crate::predicates::{dot_sign, incircle, orient2d};
 use crate::pslg::Pslg;
@@ -201,7 +202,7 @@ enum Walk {
 struct Bad {
     /// Worst first: 0 for skinny, 1 for too large; then sin^2 of the minimum angle (skinny) or
     /// minus the area ratio. Shortest edge first: class 0 and the bucket of the shortest edge
-    /// (lengths within a factor 2^(1/4) share one).
+    /// (squared lengths within a factor 2^(1/2) share one).
     class: u8,
     key: f64,
     /// Arrival order.
@@ -227,6 +228,79 @@ impl PartialOrd for Bad {
     }
 }
 
+/// Buckets of the shortest-edge order: `key` (an integer, 2 log2 of the squared length) offset.
+const BUCKET_OFFSET: i64 = 2200;
+const BUCKETS: usize = 4400;
+
+/// The bad-triangle queue: a binary heap (worst first), or Triangle's array of first-in-first-out
+/// buckets by shortest edge (constant time per operation).
+#[derive(Debug)]
+enum Queue {
+    Heap(BinaryHeap<Bad>),
+    Buckets {
+        buckets: Vec<VecDeque<Bad>>,
+        /// No bucket below this one holds anything.
+        first: usize,
+    },
+}
+
+impl Queue {
+    fn new(order: Order) -> Queue {
+        match order {
+            Order::WorstFirst => Queue::Heap(BinaryHeap::new()),
+            Order::ShortestEdgeFirst => Queue::Buckets { buckets: vec![VecDeque::new(); BUCKETS], first: BUCKETS },
+        }
+    }
+
+    fn push(&mut self, bad: Bad) {
+        match self {
+            Queue::Heap(h) => h.push(bad),
+            Queue::Buckets { buckets, first } => {
+                let k = (bad.key as i64 + BUCKET_OFFSET).clamp(0, BUCKETS as i64 - 1) as usize;
+                buckets[k].push_back(bad);
+                *first = (*first).min(k);
+            }
+        }
+    }
+
+    fn clear(&mut self) {
+        match self {
+            Queue::Heap(h) => h.clear(),
+            Queue::Buckets { buckets, first } => {
+                buckets.iter_mut().for_each(VecDeque::clear);
+                *first = BUCKETS;
+            }
+        }
+    }
+
+    fn pop(&mut self) -> Option<Bad> {
+        match self {
+            Queue::Heap(h) => h.pop(),
+            Queue::Buckets { buckets, first } => {
+                while *first < BUCKETS {
+                    if let Some(bad) = buckets[*first].pop_front() {
+                        return Some(bad);
+                    }
+                    *first += 1;
+                }
+                None
+            }
+        }
+    }
+}
+
+/// floor(2 log2 x) for a positive x: twice the binary exponent, plus one when the mantissa exceeds
+/// sqrt 2 (Triangle's bucket of a squared length).
+fn half_octave(x: f64) -> f64 {
+    let bits = x.to_bits();
+    let exponent = ((bits >> 52) & 0x7ff) as i64;
+    if exponent == 0 || exponent == 0x7ff {
+        return if x > 0.0 && x.is_finite() { (2.0 * x.log2()).floor() } else { -(BUCKET_OFFSET as f64) };
+    }
+    let mantissa = f64::from_bits((bits & ((1u64 << 52) - 1)) | (1023u64 << 52));
+    (2 * (exponent - 1023) + i64::from(mantissa > std::f64::consts::SQRT_2)) as f64
+}
+
 /// Delaunay refinement, one operation at a time. See the [module docs](self).
 pub struct Refiner {
     cdt: Cdt,
@@ -246,6 +320,10 @@ pub struct Refiner {
     small_corner: Vec<bool>,
     /// Region seeds: attribute and max area per region label - 2.
     regions: Vec<(f64, f64)>,
+    /// The hole and region seeds (a PSLG without vertices or segments) and the carving rule, to
+    /// label the faces again.
+    seeds: Pslg,
+    parity: bool,
     options: RefineOptions,
     /// sin^2 of the angle bound.
     sin2_alpha: f64,
@@ -254,7 +332,7 @@ pub struct Refiner {
     encroached: VecDeque<[u32; 2]>,
     /// Subsegments a rejected candidate encroached: split without re-checking.
     forced: VecDeque<[u32; 2]>,
-    bad: BinaryHeap<Bad>,
+    bad: Queue,
     /// Queue arrivals so far.
     seq: u64,
     /// Bad triangles left because their Steiner point had nowhere to go.
@@ -277,6 +355,13 @@ impl Refiner {
     /// Those of [`Pslg::validated`]; a hole or region seed outside the domain; a domain of zero
     /// area; an angle bound outside [0, 60) or a negative area bound.
     pub fn new(pslg: &Pslg, options: RefineOptions) -> Result<Refiner> {
+        Refiner::with_carving(pslg, options, false)
+    }
+
+    /// `parity`: the domain is what lies inside an odd number of segment loops (earcut's rule for
+    /// polygons with holes; hole seeds are then not needed).
+    fn with_carving(pslg: &Pslg, options: RefineOptions, parity: bool) -> Result<Refiner> {
+        let order = options.order;
         if !(options.min_angle >= 0.0 && options.min_angle < 60.0) {
             return Err(Error::InvalidArgument {
                 argument: "minAngle",
@@ -378,6 +463,8 @@ impl Refiner {
             segment_of,
             small_corner,
             regions,
+            seeds: Pslg::new(Vec::new(), Vec::new()),
+            parity,
             sin2_alpha: options.min_angle.to_radians().sin().powi(2),
             lens_cos2: match options.encroachment {
                 Encroachment::Circle => None,
@@ -389,7 +476,7 @@ impl Refiner {
             options,
             encroached: VecDeque::new(),
             forced: VecDeque::new(),
-            bad: BinaryHeap::new(),
+            bad: Queue::new(order),
             seq: 0,
             skipped: Vec::new(),
             unsplittable: HashSet::new(),
@@ -397,7 +484,10 @@ impl Refiner {
             done: false,
             hint: FixedVertexHandle::from_index(0),
         };
-        refiner.carve(&pslg)?;
+        refiner.carve(&pslg, parity)?;
+        refiner.seeds =
+            Pslg::new(Vec::new(), Vec::new()).with_holes(pslg.holes.clone()).with_regions(pslg.regions.clone());
+        refiner.parity = parity;
         // Initial queues: every segment, every domain triangle.
         let segments: Vec<[u32; 2]> = refiner
             .input_segments
@@ -413,8 +503,12 @@ impl Refiner {
     }
 
     /// Labels the faces: outside and holes OUTSIDE, regions by their seed, the rest DOMAIN.
-    fn carve(&mut self, pslg: &Pslg) -> Result<()> {
+    fn carve(&mut self, pslg: &Pslg, parity: bool) -> Result<()> {
         let faces: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
+        if self.cdt.num_vertices() == 0 {
+            // Empty input, an empty mesh (as Delaunator).
+            return Ok(());
+        }
         if faces.is_empty() {
             return Err(Error::InvalidArgument {
                 argument: "pslg",
@@ -434,7 +528,44 @@ impl Refiner {
                 }
             }
         }
-        self.flood(seeds, OUTSIDE, UNSET);
+        let layer = self.flood(seeds, OUTSIDE, UNSET);
+        if parity {
+            // Layer by layer across the segments: odd layers are the domain, even ones holes.
+            // The first layer: across a segment from the outside, or at a segment on the hull.
+            let across = |r: &Refiner, from: &[FixedFaceHandle<InnerTag>]| -> Vec<FixedFaceHandle<InnerTag>> {
+                let mut out = Vec::new();
+                for &f in from {
+                    for e in r.cdt.face(f).adjacent_edges() {
+                        if e.as_undirected().is_constraint_edge() {
+                            if let Some(g) = e.rev().face().as_inner() {
+                                if *g.data() == UNSET {
+                                    out.push(g.fix());
+                                }
+                            }
+                        }
+                    }
+                }
+                out
+            };
+            let mut frontier = across(self, &layer);
+            for e in self.cdt.convex_hull() {
+                if e.as_undirected().is_constraint_edge() {
+                    if let Some(f) = e.face().as_inner().or_else(|| e.rev().face().as_inner()) {
+                        frontier.push(f.fix());
+                    }
+                }
+            }
+            let mut depth = 1;
+            while !frontier.is_empty() {
+                let label = if depth % 2 == 1 { DOMAIN } else { OUTSIDE };
+                let mut reached = Vec::new();
+                for g in frontier {
+                    reached.extend(self.flood(vec![g], label, UNSET));
+                }
+                frontier = across(self, &reached);
+                depth += 1;
+            }
+        }
         // Holes.
         for (k, h) in pslg.holes.chunks_exact(2).enumerate() {
             let f = self.face_at([h[0], h[1]]).filter(|&f| *self.cdt.face(f).data() != OUTSIDE).ok_or_else(|| {
@@ -447,8 +578,9 @@ impl Refiner {
                 self.flood(vec![f], OUTSIDE, UNSET);
             }
         }
-        // Regions.
-        for (k, r) in pslg.regions.chunks_exact(4).enumerate() {
+        // Regions, the last seed first: where two seeds share a region the last one wins (as in
+        // Triangle).
+        for (k, r) in pslg.regions.chunks_exact(4).enumerate().rev() {
             let f = self.face_at([r[0], r[1]]).filter(|&f| *self.cdt.face(f).data() != OUTSIDE).ok_or_else(|| {
                 Error::InvalidArgument {
                     argument: "regions",
@@ -477,14 +609,21 @@ impl Refiner {
     }
 
     /// Sets `label` on faces reachable from `seeds` without crossing a constraint, over faces still
-    /// `unset`.
-    fn flood(&mut self, seeds: Vec<FixedFaceHandle<InnerTag>>, label: u32, unset: u32) {
+    /// `unset`; returns them.
+    fn flood(
+        &mut self,
+        seeds: Vec<FixedFaceHandle<InnerTag>>,
+        label: u32,
+        unset: u32,
+    ) -> Vec<FixedFaceHandle<InnerTag>> {
         let mut stack = seeds;
+        let mut reached = Vec::new();
         while let Some(f) = stack.pop() {
             if *self.cdt.face(f).data() != unset {
                 continue;
             }
             *self.cdt.face_data_mut(f) = label;
+            reached.push(f);
             for e in self.cdt.face(f).adjacent_edges() {
                 if e.as_undirected().is_constraint_edge() {
                     continue;
@@ -496,6 +635,7 @@ impl Refiner {
                 }
             }
         }
+        reached
     }
 
     /// The inner face containing a point (None outside the convex hull).
@@ -541,6 +681,13 @@ impl Refiner {
         bound
     }
 
+    /// Whether a face is larger than its area bound.
+    fn too_large(&self, f: FixedFaceHandle<InnerTag>) -> bool {
+        let [a, b, c] = self.triangle(f).map(|v| self.position(v));
+        let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
+        crate::mesh::area(a, b, c) > self.area_bound(f, centroid)
+    }
+
     /// Queues a domain face if it is bad.
     fn consider(&mut self, f: FixedFaceHandle<InnerTag>) {
         if *self.cdt.face(f).data() == OUTSIDE {
@@ -551,7 +698,7 @@ impl Refiner {
         let quality = sin2_min_angle(a, b, c);
         let shortest = || {
             let l2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
-            (2.0 * l2(a, b).min(l2(b, c)).min(l2(c, a)).log2()).floor()
+            half_octave(l2(a, b).min(l2(b, c)).min(l2(c, a)))
         };
         self.seq += 1;
         let seq = self.seq;
@@ -756,8 +903,14 @@ impl Refiner {
             }
             // The same three vertices: the same triangle, still bad.
             let skinny = bad.skinny;
+            let mut skinny = skinny;
             if skinny && self.at_small_angle(bad.tri) {
-                return Event::SkipTriangle { triangle: bad.tri, reason: Unfixed::SmallInputAngle };
+                // Its angle is left alone, but not a size bound (as Triangle): split it as too
+                // large, at its circumcentre.
+                if !self.too_large(f) {
+                    return Event::SkipTriangle { triangle: bad.tri, reason: Unfixed::SmallInputAngle };
+                }
+                skinny = false;
             }
             if !self.budget_left() {
                 self.bad.push(bad);
@@ -845,6 +998,10 @@ impl Refiner {
         if mi as usize >= self.info.len() {
             self.info.push(VertexInfo { input: u32::MAX, segment: parent });
         }
+        // Rounding can leave m just off the line a-b, and then an edge a-m or m-b may be missing:
+        // adding it as a constraint retriangulates faces away from m, whose labels are then stale.
+        let retriangulated =
+            self.cdt.get_edge_from_neighbors(va, m).is_none() || self.cdt.get_edge_from_neighbors(m, vb).is_none();
         self.cdt.try_add_constraint(va, m);
         self.cdt.try_add_constraint(m, vb);
         self.hint = m;
@@ -881,6 +1038,12 @@ impl Refiner {
         }
         for &(f, label) in &faces {
             *self.cdt.face_data_mut(f) = label;
+        }
+        if retriangulated {
+            // Label again from the seeds (they were valid at the start and stay so).
+            let seeds = self.seeds.clone();
+            let parity = self.parity;
+            let _ = self.carve(&seeds, parity);
         }
         let faces: Vec<FixedFaceHandle<InnerTag>> = faces.into_iter().map(|(f, _)| f).collect();
         self.after_insert(m, &faces);
@@ -1078,7 +1241,8 @@ impl Refiner {
             }
             let tri = f.vertices().map(|v| v.fix().index() as u32);
             let [a, b, c] = tri.map(|v| self.position(v));
-            if min_angle(a, b, c) < self.options.min_angle {
+            // The refiner's own test (a triangle it calls good is good here too).
+            if sin2_min_angle(a, b, c) < self.sin2_alpha {
                 let reason = if !self.stats.complete {
                     Unfixed::Budget
                 } else if skipped.binary_search(&canonical(tri)).is_ok() {
@@ -1130,12 +1294,43 @@ pub fn refine(pslg: &Pslg, options: &RefineOptions) -> Result<Mesh2D> {
     Ok(r.mesh())
 }
 
+/// The constrained Delaunay triangulation of a polygon with holes in earcut's input style (see
+/// [`Pslg::polygon`]): the domain is what lies inside an odd number of rings, no seeds needed.
+pub fn triangulate_polygon(coords: &[f64], hole_starts: &[u32]) -> Result<Mesh2D> {
+    let pslg = Pslg::polygon(coords, hole_starts)?;
+    let r = Refiner::with_carving(
+        &pslg,
+        RefineOptions {
+            min_angle: 0.0,
+            max_area: 0.0,
+            off_centers: false,
+            max_steiner: 0,
+            size: None,
+            encroachment: Encroachment::Circle,
+            order: Order::WorstFirst,
+        },
+        true,
+    )?;
+    let mut mesh = r.mesh();
+    mesh.stats.complete = true;
+    mesh.stats.unfixed.clear();
+    Ok(mesh)
+}
+
 /// The constrained Delaunay triangulation of the domain: holes and the outside removed, no new
 /// points.
 pub fn constrained(pslg: &Pslg) -> Result<Mesh2D> {
     let r = Refiner::new(
         pslg,
-        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner: 0, size: None, encroachment: Encroachment::Circle, order: Order::WorstFirst },
+        RefineOptions {
+            min_angle: 0.0,
+            max_area: 0.0,
+            off_centers: false,
+            max_steiner: 0,
+            size: None,
+            encroachment: Encroachment::Circle,
+            order: Order::WorstFirst,
+        },
     )?;
     let mut mesh = r.mesh();
     mesh.stats.complete = true;
@@ -1148,7 +1343,15 @@ pub fn constrained(pslg: &Pslg) -> Result<Mesh2D> {
 pub fn conforming(pslg: &Pslg, max_steiner: usize) -> Result<Mesh2D> {
     let mut r = Refiner::new(
         pslg,
-        RefineOptions { min_angle: 0.0, max_area: 0.0, off_centers: false, max_steiner, size: None, encroachment: Encroachment::Circle, order: Order::WorstFirst },
+        RefineOptions {
+            min_angle: 0.0,
+            max_area: 0.0,
+            off_centers: false,
+            max_steiner,
+            size: None,
+            encroachment: Encroachment::Circle,
+            order: Order::WorstFirst,
+        },
     )?;
     r.bad.clear();
     loop {

@@ -269,7 +269,9 @@ fn diametral_circles_and_lenses_leave_no_segment_encroached() {
     for k in 0..8 {
         let d = random_domain(&mut rng);
         for order in [Order::ShortestEdgeFirst, Order::WorstFirst] {
-            for (encroachment, alpha) in [(Encroachment::Circle, 25.0), (Encroachment::Lens, 25.0), (Encroachment::Lens, 30.0)] {
+            for (encroachment, alpha) in
+                [(Encroachment::Circle, 25.0), (Encroachment::Lens, 25.0), (Encroachment::Lens, 30.0)]
+            {
                 let options = RefineOptions { min_angle: alpha, encroachment, order, ..Default::default() };
                 let mesh = refine(&d.pslg, &options).unwrap();
                 let name = format!("domain {k} {order:?} {encroachment:?} alpha {alpha}");
@@ -409,4 +411,24 @@ fn bad_input_is_an_error() {
         .err()
         .unwrap();
     assert!(e.to_string().contains("no area"), "{e}");
+}
+
+#[test]
+fn every_intermediate_mesh_is_valid() {
+    let mut rng = Rng(9);
+    let mut cases: Vec<(Pslg, RefineOptions)> =
+        vec![(comb(4), RefineOptions { min_angle: 25.0, max_area: 0.5, ..Default::default() })];
+    for _ in 0..4 {
+        cases.push((random_domain(&mut rng).pslg, RefineOptions { min_angle: 30.0, ..Default::default() }));
+    }
+    for (k, (pslg, options)) in cases.into_iter().enumerate() {
+        let valid = pslg.validated().unwrap();
+        let mut r = Refiner::new(&pslg, options).unwrap();
+        for step in 0.. {
+            check_mesh(&valid, &r.mesh()).unwrap_or_else(|e| panic!("case {k} after {step} steps: {e}"));
+            if let Event::Done { .. } = r.step() {
+                break;
+            }
+        }
+    }
 }
