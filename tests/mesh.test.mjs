@@ -540,11 +540,15 @@ test('errors are Errors naming the problem, and the next call still works', () =
     assert.match(error.message, message, what);
     good();
   }
-  // A size function failing in the middle of step(): that step throws, the refiner goes on.
-  const r = new Refiner(square, { minAngle: 30, maxArea: 0.5, size: (x) => { if (x > 3.5) throw new Error('east'); return 1; } });
-  assert.throws(() => r.run(), /options\.size threw: .*east/);
-  assert.equal(typeof r.step().type, 'string');
+  // A size function failing in the middle of step(): that step throws, and so does every later one
+  // (the bound asked can no longer be honoured); the module itself goes on.
+  let calls = 0;
+  const r = new Refiner(square, { minAngle: 30, maxArea: 0.5, size: () => { if (++calls > 5) throw new Error('east'); return 1; } });
+  assert.throws(() => r.run(), /options\.size threw: east/);
+  assert.throws(() => r.step(), /options\.size threw: east/);
   r.free();
+  // Failing already while the first queue is built: the constructor throws.
+  assert.throws(() => new Refiner(square, { minAngle: 30, size: () => { throw new Error('at once'); } }), /options\.size threw: at once/);
   good();
 });
 

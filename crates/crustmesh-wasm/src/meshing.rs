@@ -414,13 +414,21 @@ impl RawRefiner {
         let failure = Rc::new(RefCell::new(None));
         let o = refine_options(options_value, failure.clone())?;
         let refiner = Refiner::new(&pslg(vertices, segments, holes, regions), o).map_err(js_error)?;
+        // The initial queue already asked the size function.
+        if let Some(message) = failure.borrow().clone() {
+            return Err(JsError::new(&message));
+        }
         Ok(RawRefiner { refiner, failure })
     }
 
-    /// One operation; the event as an object `{ type, ... }`.
+    /// One operation; the event as an object `{ type, ... }`. Once the size function has failed,
+    /// every later step throws the same error (the mesh is no longer refined to the bound asked).
     pub fn step(&mut self) -> Result<JsValue, JsError> {
+        if let Some(message) = self.failure.borrow().clone() {
+            return Err(JsError::new(&message));
+        }
         let e = self.refiner.step();
-        if let Some(message) = self.failure.borrow_mut().take() {
+        if let Some(message) = self.failure.borrow().clone() {
             return Err(JsError::new(&message));
         }
         serde_wasm_bindgen::to_value(&js_event(e)).map_err(|e| JsError::new(&e.to_string()))

@@ -128,17 +128,30 @@ fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
     d
 }
 
-/// Inserts the points one by one in the order of a Hilbert curve over their bounding box, each
-/// insertion starting its walk at the previous point, and returns the triangulation with the input
-/// index of every vertex.
-///
-/// Why not spade's `bulk_load` (a circle sweep): it is as fast on spread-out points but degrades
-/// towards quadratic time when many points are collinear (points along segments, a polygon's
-/// densified edges, medial-axis samples): 3.5 s against 0.3 s here for 128k such points, natively.
-/// Along the curve consecutive points are close, so each walk is short and each insertion is local:
-/// O(n log n) for the sort, and about linear for the insertions on all inputs tried.
-fn insert_in_hilbert_order(coords: &[f64]) -> Result<(DelaunayTriangulation<Point2<f64>>, Vec<u32>)> {
-    let n = coords.len() / 2;
+/// A biased randomized insertion order (Amenta, Choi and Rote): points in rounds (the last round
+/// half of them, the one before a quarter, ...; a fixed hash decides, so the order is
+/// deterministic), each round along the Hilbert curve. Random enough that points dense along curves
+/// do not build long fans that later flip, local enough that walks stay short.
+pub(crate) fn brio_order(coords: &[f64]) -> Vec<u32> {
+    let hilbert = hilbert_order(coords);
+    let n = hilbert.len();
+    let rounds = (usize::BITS - n.leading_zeros()).saturating_sub(6).clamp(1, 4);
+    let round = |i: u32| {
+        // A 64-bit mix of the index: its trailing zeros are geometrically distributed.
+        let mut h = u64::from(i).wrapping_add(0x9e37_79b9_7f4a_7c15);
+        h = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        h = (h ^ (h >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        h ^= h >> 31;
+        rounds - 1 - h.trailing_zeros().min(rounds - 1)
+    };
+    let mut keyed: Vec<(u32, u32, u32)> = hilbert.iter().enumerate().map(|(k, &i)| (round(i), k as u32, i)).collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, _, i)| i).collect()
+}
+
+/// The point indices in the order of a Hilbert curve over the points' bounding box (each axis
+/// scaled by its own extent, 2^16 cells per axis).
+pub(crate) fn hilbert_order(coords: &[f64]) -> Vec<u32> {
     let (mut x0, mut y0, mut x1, mut y1) = (f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
     for p in coords.chunks_exact(2) {
         x0 = x0.min(p[0]);
@@ -162,12 +175,29 @@ fn insert_in_hilbert_order(coords: &[f64]) -> Result<(DelaunayTriangulation<Poin
         .map(|(i, p)| (hilbert_index(cell(p[0], x0, sx), cell(p[1], y0, sy)), i as u32))
         .collect();
     order.sort_unstable();
+    order.into_iter().map(|(_, i)| i).collect()
+}
+
+/// Inserts the points one by one in [`hilbert_order`], each insertion starting its walk at the
+/// previous point, and returns the triangulation with the input index of every vertex. (The
+/// constrained triangulation of the meshing module uses [`brio_order`], much faster on points
+/// dense along curves; here the Hilbert order is kept, measured against Delaunator in
+/// BENCHMARKS.md.)
+///
+/// Why not spade's `bulk_load` (a circle sweep): it is as fast on spread-out points but degrades
+/// towards quadratic time when many points are collinear (points along segments, a polygon's
+/// densified edges, medial-axis samples): 3.5 s against 0.3 s here for 128k such points, natively.
+/// Along the curve consecutive points are close, so each walk is short and each insertion is local:
+/// O(n log n) for the sort, and about linear for the insertions on all inputs tried.
+fn insert_in_order(coords: &[f64]) -> Result<(DelaunayTriangulation<Point2<f64>>, Vec<u32>)> {
+    let n = coords.len() / 2;
+    let order = hilbert_order(coords);
     let mut dt: DelaunayTriangulation<Point2<f64>> = DelaunayTriangulation::with_capacity(n, 3 * n, 2 * n);
     let mut ids = Vec::with_capacity(n);
     let mut hint = None;
     let spade_error =
         |e: spade::InsertionError| Error::InvalidArgument { argument: "coords", message: format!("{e:?}") };
-    for (_, i) in order {
+    for i in order {
         let p = Point2::new(coords[2 * i as usize], coords[2 * i as usize + 1]);
         let before = dt.num_vertices();
         let handle = match hint {
@@ -200,7 +230,7 @@ pub fn triangulate_oriented(coords: &[f64], orientation: Orientation) -> Result<
     if n > MAX_POINTS {
         return Err(Error::TooManyPoints { count: n, limit: MAX_POINTS });
     }
-    let (dt, mut ids) = insert_in_hilbert_order(coords)?;
+    let (dt, mut ids) = insert_in_order(coords)?;
     if ids.len() < n {
         smallest_duplicate_ids(coords, &mut ids);
     }

@@ -208,6 +208,8 @@ struct Bad {
     /// Arrival order.
     seq: u64,
     tri: [u32; 3],
+    /// The face it was when queued: still these three vertices means still this triangle.
+    face: FixedFaceHandle<InnerTag>,
     /// Below the angle bound (else only too large).
     skinny: bool,
 }
@@ -335,6 +337,9 @@ pub struct Refiner {
     bad: Queue,
     /// Queue arrivals so far.
     seq: u64,
+    /// Scratch lists of the cavity walk.
+    scratch_seen: Vec<FixedFaceHandle<InnerTag>>,
+    scratch_stack: Vec<FixedFaceHandle<InnerTag>>,
     /// Bad triangles left because their Steiner point had nowhere to go.
     skipped: Vec<[u32; 3]>,
     /// Subsegments too short to split in floating point.
@@ -391,6 +396,18 @@ impl Refiner {
             });
             *slot = id;
         }
+        // Mesh vertex ids in the order of a Hilbert curve: inserted one by one along it, each walk
+        // is short (spade's bulk load slows down badly on points along curves, which PSLGs are).
+        let flat: Vec<f64> = unique.iter().flat_map(|p| [p.x, p.y]).collect();
+        let hilbert = crate::delaunay::brio_order(&flat);
+        let mut new_id = vec![0u32; unique.len()];
+        for (j, &o) in hilbert.iter().enumerate() {
+            new_id[o as usize] = j as u32;
+        }
+        let mut info: Vec<VertexInfo> = hilbert.iter().map(|&o| info[o as usize]).collect();
+        for slot in input_to_mesh.iter_mut() {
+            *slot = new_id[*slot as usize];
+        }
         let input_segments: Vec<[u32; 2]> = pslg.segments.chunks_exact(2).map(|s| [s[0], s[1]]).collect();
         let edges: Vec<[usize; 2]> = input_segments
             .iter()
@@ -403,9 +420,29 @@ impl Refiner {
                 }
             }
         }
+        let spade_error =
+            |e: spade::InsertionError| Error::InvalidArgument { argument: "vertices", message: format!("{e:?}") };
+        let mut cdt = Cdt::new();
+        let mut last: Option<FixedVertexHandle> = None;
+        for &o in &hilbert {
+            let p = unique[o as usize];
+            last = Some(
+                match last {
+                    None => cdt.insert(p),
+                    Some(h) => cdt.insert_with_hint(p, h),
+                }
+                .map_err(spade_error)?,
+            );
+        }
         let mut conflicts = 0usize;
-        let cdt: Cdt = ConstrainedDelaunayTriangulation::try_bulk_load_cdt(unique, edges, |_| conflicts += 1)
-            .map_err(|e| Error::InvalidArgument { argument: "vertices", message: format!("{e:?}") })?;
+        for e in &edges {
+            let (a, b) = (FixedVertexHandle::from_index(e[0]), FixedVertexHandle::from_index(e[1]));
+            if cdt.try_add_constraint(a, b).is_empty()
+                && !cdt.get_edge_from_neighbors(a, b).is_some_and(|x| x.as_undirected().is_constraint_edge())
+            {
+                conflicts += 1;
+            }
+        }
         if conflicts > 0 {
             return Err(Error::InvalidArgument {
                 argument: "segments",
@@ -478,6 +515,8 @@ impl Refiner {
             forced: VecDeque::new(),
             bad: Queue::new(order),
             seq: 0,
+            scratch_seen: Vec::new(),
+            scratch_stack: Vec::new(),
             skipped: Vec::new(),
             unsplittable: HashSet::new(),
             stats: MeshStats::default(),
@@ -704,8 +743,8 @@ impl Refiner {
         let seq = self.seq;
         if quality < self.sin2_alpha {
             let bad = match self.options.order {
-                Order::WorstFirst => Bad { class: 0, key: quality, seq, tri, skinny: true },
-                Order::ShortestEdgeFirst => Bad { class: 0, key: shortest(), seq, tri, skinny: true },
+                Order::WorstFirst => Bad { class: 0, key: quality, seq, tri, face: f, skinny: true },
+                Order::ShortestEdgeFirst => Bad { class: 0, key: shortest(), seq, tri, face: f, skinny: true },
             };
             self.bad.push(bad);
             return;
@@ -715,19 +754,11 @@ impl Refiner {
         let area = crate::mesh::area(a, b, c);
         if area > bound {
             let bad = match self.options.order {
-                Order::WorstFirst => Bad { class: 1, key: -area / bound, seq, tri, skinny: false },
-                Order::ShortestEdgeFirst => Bad { class: 0, key: shortest(), seq, tri, skinny: false },
+                Order::WorstFirst => Bad { class: 1, key: -area / bound, seq, tri, face: f, skinny: false },
+                Order::ShortestEdgeFirst => Bad { class: 0, key: shortest(), seq, tri, face: f, skinny: false },
             };
             self.bad.push(bad);
         }
-    }
-
-    /// The face with these three vertices (in any rotation), if it still exists.
-    fn find_face(&self, tri: [u32; 3]) -> Option<FixedFaceHandle<InnerTag>> {
-        let (a, b) = (FixedVertexHandle::from_index(tri[0] as usize), FixedVertexHandle::from_index(tri[1] as usize));
-        let e = self.cdt.get_edge_from_neighbors(a, b)?;
-        let f = e.face().as_inner()?;
-        (f.vertices().map(|v| v.fix().index() as u32).contains(&tri[2])).then(|| f.fix())
     }
 
     /// Whether a-b is still a subsegment (a constraint edge of the mesh).
@@ -897,7 +928,12 @@ impl Refiner {
             return self.split(a, b);
         }
         while let Some(bad) = self.bad.pop() {
-            let Some(f) = self.find_face(bad.tri) else { continue };
+            // Faces are only ever reused (flips, splits), never removed: a triangle that no longer
+            // has its slot is gone (a triangle made again elsewhere was queued again).
+            if bad.face.index() >= self.cdt.num_all_faces() || self.triangle(bad.face) != bad.tri {
+                continue;
+            }
+            let f = bad.face;
             if *self.cdt.face(f).data() == OUTSIDE {
                 continue;
             }
@@ -1044,6 +1080,11 @@ impl Refiner {
             let seeds = self.seeds.clone();
             let parity = self.parity;
             let _ = self.carve(&seeds, parity);
+            // The faces made away from m are queued with the rest.
+            let all: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
+            for f in all {
+                self.consider(f);
+            }
         }
         let faces: Vec<FixedFaceHandle<InnerTag>> = faces.into_iter().map(|(f, _)| f).collect();
         self.after_insert(m, &faces);
@@ -1111,9 +1152,10 @@ impl Refiner {
             self.bad.push(Bad { seq: self.seq, ..bad });
             return Event::RejectCandidate { triangle: tri, candidate: point, encroached };
         }
-        let Ok(v) =
-            self.cdt.insert_with_hint(Point2::new(point[0], point[1]), FixedVertexHandle::from_index(tri[0] as usize))
-        else {
+        // Start spade's own walk at a corner of the face the point lies in.
+        let hint =
+            located.map_or(FixedVertexHandle::from_index(tri[0] as usize), |g| self.cdt.face(g).vertices()[0].fix());
+        let Ok(v) = self.cdt.insert_with_hint(Point2::new(point[0], point[1]), hint) else {
             return self.finish(false);
         };
         if v.index() >= self.info.len() {
@@ -1175,34 +1217,43 @@ impl Refiner {
 
     /// The subsegments on the boundary of the point's cavity (the faces whose circumcircle contains
     /// it, reached without crossing a segment) that it encroaches.
-    fn cavity_encroachment(&self, start: FixedFaceHandle<InnerTag>, point: [f64; 2]) -> Vec<[u32; 2]> {
-        let mut seen = vec![start];
-        let mut stack = vec![start];
+    fn cavity_encroachment(&mut self, start: FixedFaceHandle<InnerTag>, point: [f64; 2]) -> Vec<[u32; 2]> {
+        // Scratch lists kept between calls (this runs once per candidate).
+        let mut seen = std::mem::take(&mut self.scratch_seen);
+        let mut stack = std::mem::take(&mut self.scratch_stack);
+        seen.clear();
+        stack.clear();
+        seen.push(start);
+        stack.push(start);
         let mut out = Vec::new();
         while let Some(f) = stack.pop() {
             for e in self.cdt.face(f).adjacent_edges() {
-                let [x, y] = e.vertices().map(|w| pt(w.position()));
+                let (from, to) = (e.from(), e.to());
+                let (x, y) = (pt(from.position()), pt(to.position()));
                 if e.as_undirected().is_constraint_edge() {
                     if self.encroaches(x, y, point) {
-                        let ids = e.vertices().map(|w| w.fix().index() as u32);
+                        let ids = [from.fix().index() as u32, to.fix().index() as u32];
                         if !out.contains(&ids) {
                             out.push(ids);
                         }
                     }
                     continue;
                 }
-                if let Some(g) = e.rev().face().as_inner() {
+                let back = e.rev();
+                if let (Some(g), Some(w)) = (back.face().as_inner(), back.opposite_vertex()) {
                     if seen.contains(&g.fix()) {
                         continue;
                     }
-                    let [p, q, r] = g.vertices().map(|w| pt(w.position()));
-                    if incircle(p, q, r, point) > 0.0 {
+                    // g is y, x, w counter-clockwise.
+                    if incircle(y, x, pt(w.position()), point) > 0.0 {
                         seen.push(g.fix());
                         stack.push(g.fix());
                     }
                 }
             }
         }
+        self.scratch_seen = seen;
+        self.scratch_stack = stack;
         out
     }
 
