@@ -547,8 +547,10 @@ test('errors are Errors naming the problem, and the next call still works', () =
   assert.throws(() => r.run(), /options\.size threw: east/);
   assert.throws(() => r.step(), /options\.size threw: east/);
   r.free();
-  // Failing already while the first queue is built: the constructor throws.
-  assert.throws(() => new Refiner(square, { minAngle: 30, size: () => { throw new Error('at once'); } }), /options\.size threw: at once/);
+  // Failing already while the first queue is built (a plain square: two good triangles, whose size
+  // is asked at once): the constructor throws.
+  const plain = { vertices: [0, 0, 4, 0, 4, 4, 0, 4], segments: [0, 1, 1, 2, 2, 3, 3, 0] };
+  assert.throws(() => new Refiner(plain, { minAngle: 30, size: () => { throw new Error('at once'); } }), /options\.size threw: at once/);
   good();
 });
 
