@@ -230,3 +230,44 @@ pub fn crust_stages(coords: &[f64]) -> Result<CrustStages> {
         result,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::delaunay::Orientation;
+
+    /// The one-step crust depends on the triangulation, not on how it is laid out: the same
+    /// triangles, each listed from another corner and in another order, give the same edges (and
+    /// the two-step crust's).
+    #[test]
+    fn the_crust_does_not_depend_on_the_triangulations_layout() {
+        let text = include_str!("../tests/fixtures/crust-flat-triangle.txt");
+        let coords: Vec<f64> = text
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .flat_map(|l| l.split_whitespace().map(|x| x.parse::<f64>().unwrap()))
+            .collect();
+        let sorted = |edges: Vec<[u32; 2]>| {
+            let mut e: Vec<[u32; 2]> = edges.into_iter().map(|[a, b]| [a.min(b), a.max(b)]).collect();
+            e.sort_unstable();
+            e
+        };
+        let staged = crust_stages(&coords).unwrap();
+        let expected = sorted(staged.kept.chunks_exact(2).map(|e| [e[0], e[1]]).collect());
+        let t = triangulate(&coords).unwrap();
+        let n = t.triangles.len() / 3;
+        for rotation in 0..3 {
+            for reversed in [false, true] {
+                let mut triangles = Vec::with_capacity(3 * n);
+                for k in 0..n {
+                    let k = if reversed { n - 1 - k } else { k };
+                    triangles.extend((0..3).map(|i| t.triangles[3 * k + (i + rotation) % 3]));
+                }
+                let laid_out =
+                    Triangulation::from_triangles(coords.len() / 2, triangles, Orientation::CounterClockwise).unwrap();
+                let edges = sorted(one_step_edges(&coords, &laid_out));
+                assert_eq!(edges, expected, "corner {rotation}, reversed {reversed}");
+            }
+        }
+    }
+}

@@ -12,8 +12,11 @@ pub struct Circle {
     pub radius: f64,
 }
 
-/// The circumcentre of the triangle `a, b, c`, computed relative to `a` for accuracy. For a
-/// degenerate (collinear) triangle the coordinates are infinite or NaN.
+/// The circumcentre of the triangle `a, b, c`, computed relative to `a` for accuracy, with the
+/// denominator (twice the signed area) from the adaptive `orient2d`: it is zero only for a truly
+/// collinear triangle, so a nearly flat one gets a large finite centre whichever corner comes
+/// first (the plain floating-point determinant can round to zero in one rotation and not in
+/// another). For a degenerate (collinear) triangle the coordinates are infinite or NaN.
 ///
 /// ```
 /// let c = crustmesh::geometry::circumcenter([0.0, 0.0], [2.0, 0.0], [0.0, 2.0]);
@@ -25,7 +28,14 @@ pub fn circumcenter(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 2] {
     let (cx, cy) = (c[0] - a[0], c[1] - a[1]);
     let bl = bx * bx + by * by;
     let cl = cx * cx + cy * cy;
-    let d = 0.5 / (bx * cy - by * cx);
+    let det = bx * cy - by * cx;
+    // The floating-point determinant is accurate unless it is small against its terms.
+    let det = if det.abs() > 1e-10 * (bx * cy).abs().max((by * cx).abs()) {
+        det
+    } else {
+        crate::predicates::orient2d(a, b, c)
+    };
+    let d = 0.5 / det;
     [a[0] + (cy * bl - by * cl) * d, a[1] + (bx * cl - cx * bl) * d]
 }
 
