@@ -105,3 +105,63 @@ fn scenes_draw_and_reject_bad_input() {
     assert!(message(e).contains("between 1 and"));
     assert!(scene.png().map_err(message).unwrap().starts_with(b"\x89PNG"));
 }
+
+/// A square with a square hole, as flat arrays.
+fn square_with_hole() -> (Vec<f64>, Vec<u32>, Vec<f64>) {
+    (
+        vec![0.0, 0.0, 4.0, 0.0, 4.0, 4.0, 0.0, 4.0, 1.0, 1.0, 3.0, 1.0, 3.0, 3.0, 1.0, 3.0],
+        vec![0, 1, 1, 2, 2, 3, 3, 0, 4, 5, 5, 6, 6, 7, 7, 4],
+        vec![2.0, 2.0],
+    )
+}
+
+#[wasm_bindgen_test]
+fn refine_in_wasm_is_the_native_mesh_in_delaunators_order() {
+    let (v, s, h) = square_with_hole();
+    let options = js_sys::Object::new();
+    js_sys::Reflect::set(&options, &"minAngle".into(), &30.0.into()).unwrap();
+    js_sys::Reflect::set(&options, &"maxArea".into(), &0.1.into()).unwrap();
+    let mut m = raw::refine(&v, &s, &h, &[], options.into()).map_err(message).unwrap();
+    let (vertices, triangles) = (m.take_vertices(), m.take_triangles());
+    let native = crustmesh::ruppert::refine(
+        &crustmesh::Pslg::new(v.clone(), s.clone()).with_holes(h.clone()),
+        &crustmesh::ruppert::RefineOptions { min_angle: 30.0, max_area: 0.1, ..Default::default() },
+    )
+    .unwrap();
+    assert_eq!(vertices, native.vertices);
+    // Each triangle reversed: Delaunator's order is clockwise with y up.
+    let flipped: Vec<u32> = native.triangles.chunks_exact(3).flat_map(|t| [t[0], t[2], t[1]]).collect();
+    assert_eq!(triangles, flipped);
+    assert!(m.min_angle() >= 30.0);
+}
+
+#[wasm_bindgen_test]
+fn meshing_errors_are_js_errors_and_the_refiner_steps() {
+    let (v, s, h) = square_with_hole();
+    // A segment to a missing vertex, a mistyped option, a bad enum value: Errors, no panic.
+    let e = raw::constrained(&v, &[0, 9], &[], &[]).map(|_| ()).map_err(message).unwrap_err();
+    assert!(e.contains("vertex 9"), "{e}");
+    let options = js_sys::Object::new();
+    js_sys::Reflect::set(&options, &"minAngle".into(), &"thirty".into()).unwrap();
+    let e = raw::refine(&v, &s, &h, &[], options.into()).map(|_| ()).map_err(message).unwrap_err();
+    assert!(e.contains("options.minAngle"), "{e}");
+    let options = js_sys::Object::new();
+    js_sys::Reflect::set(&options, &"encroachment".into(), &"ellipse".into()).unwrap();
+    let e = raw::refine(&v, &s, &h, &[], options.into()).map(|_| ()).map_err(message).unwrap_err();
+    assert!(e.contains("ellipse"), "{e}");
+    // The module still works: a refiner steps to the end, each event an object with a type.
+    let mut r = raw::RawRefiner::new(&v, &s, &h, &[], JsValue::UNDEFINED).map_err(message).unwrap();
+    let mut steps = 0;
+    while !r.is_done() {
+        let event = r.step().map_err(message).unwrap();
+        let kind = js_sys::Reflect::get(&event, &"type".into()).unwrap().as_string().unwrap();
+        assert!(
+            ["splitSegment", "insertCircumcenter", "insertOffCenter", "rejectCandidate", "skipTriangle", "done"]
+                .contains(&kind.as_str()),
+            "{kind}"
+        );
+        steps += 1;
+        assert!(steps < 10_000, "the refiner ends");
+    }
+    assert!(r.mesh().min_angle() >= 20.0);
+}
