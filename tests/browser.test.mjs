@@ -1,29 +1,13 @@
 // A real browser (Debian's Chromium driven by playwright-core) against the course page.
 
-import { test, after } from 'node:test';
+import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { pathToFileURL } from 'node:url';
-import { chromium } from 'playwright-core';
 import init, { triangulate } from 'crustmesh';
-import { fixtures, repoRoot } from './helpers.mjs';
+import { fixtures } from './helpers.mjs';
+import { base, browser, shots } from './lesson-harness.mjs';
 
 await init();
-const { serve } = await import(pathToFileURL(join(repoRoot, 'scripts/serve.mjs')).href);
-const server = await serve(0);
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-  args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
-after(async () => {
-  await browser.close();
-  server.close();
-});
-const shots = join(repoRoot, 'test-output');
-mkdirSync(shots, { recursive: true });
 
 /** The world the lessons draw in (web/page/lesson.ts). */
 const WORLD_WIDTH = 900;

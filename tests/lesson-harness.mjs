@@ -1,4 +1,4 @@
-// The browser harness of the lesson tests: the course page served from the repo, Debian's
+// The browser harness of the page tests: the course page served from the repo, Debian's
 // Chromium driven by playwright-core, and helpers to read a lesson's numbers and picture.
 
 import { after } from 'node:test';
@@ -11,8 +11,9 @@ import { repoRoot } from './helpers.mjs';
 
 const { serve } = await import(pathToFileURL(join(repoRoot, 'scripts/serve.mjs')).href);
 const server = await serve(0);
-const base = `http://127.0.0.1:${server.address().port}/`;
-const browser = await chromium.launch({
+/** The course page's address, and the browser (closed after the tests). */
+export const base = `http://127.0.0.1:${server.address().port}/`;
+export const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
   args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--disable-quic', '--no-first-run',
     '--disable-background-networking', '--disable-component-update', '--disable-sync'],
@@ -21,7 +22,8 @@ after(async () => {
   await browser.close();
   server.close();
 });
-const shots = join(repoRoot, 'test-output');
+/** Where screenshots go. */
+export const shots = join(repoRoot, 'test-output');
 mkdirSync(shots, { recursive: true });
 
 /** Opens index.html#id in a fresh context; `at(x, y)` gives the page coordinates of a world point

@@ -66,8 +66,8 @@ test('constrained(pslg): no new vertices, the domain exactly, constrained Delaun
   }
 });
 
-test('conforming(pslg): Steiner points only on segments, and every triangle truly Delaunay (empty circumcircles)', () => {
-  const slot = domain('square with a thin slot', [0, 0, 8, 0, 8, 8, 0, 8], [[0.5, 3.99, 7.5, 3.99, 7.5, 4.01, 0.5, 4.01]], [4, 4]);
+/** A 3 x 3 grid of square holes in the unit square, with narrow corridors between them. */
+function gridOfHoles() {
   const holes = [];
   const seeds = [];
   for (let i = 0; i < 3; i++) {
@@ -77,6 +77,12 @@ test('conforming(pslg): Steiner points only on segments, and every triangle trul
       seeds.push(x + side / 2, y + side / 2);
     }
   }
+  return { holes, seeds };
+}
+
+test('conforming(pslg): Steiner points only on segments, and every triangle truly Delaunay (empty circumcircles)', () => {
+  const slot = domain('square with a thin slot', [0, 0, 8, 0, 8, 8, 0, 8], [[0.5, 3.99, 7.5, 3.99, 7.5, 4.01, 0.5, 4.01]], [4, 4]);
+  const { holes, seeds } = gridOfHoles();
   const grid = domain('a 3x3 grid of square holes with narrow corridors', [0, 0, 1, 0, 1, 1, 0, 1], holes, seeds);
   const r5 = (5 * Math.PI) / 180;
   const inner = domain('two inner segments at 5 degrees', [-1, -1, 1, -1, 1, 1, -1, 1], [], [], { vertices: [0, 0, 0.8, 0, 0.8 * Math.cos(r5), 0.8 * Math.sin(r5)], segments: [0, 1, 0, 2] });
@@ -108,15 +114,7 @@ test('conforming(pslg): Steiner points only on segments, and every triangle trul
 });
 
 test('refine on narrow corridors (a grid of holes), scaled by 1e-6 and 1e6 and moved by 1000: the same guarantees at any scale', () => {
-  const holes = [];
-  const seeds = [];
-  for (let i = 0; i < 3; i++) {
-    for (let j = 0; j < 3; j++) {
-      const [x, y, side] = [0.03 + 0.33 * i, 0.03 + 0.33 * j, 0.28];
-      holes.push([x, y, x + side, y, x + side, y + side, x, y + side]);
-      seeds.push(x + side / 2, y + side / 2);
-    }
-  }
+  const { holes, seeds } = gridOfHoles();
   for (const [scale, shift] of [[1, 0], [1e-6, 0], [1e6, 0], [1, 1000]]) {
     const f = (ring) => ring.map((c) => c * scale + shift);
     const dom = domain(`grid of holes x ${scale} + ${shift}`, f([0, 0, 1, 0, 1, 1, 0, 1]), holes.map(f), f(seeds));

@@ -1348,20 +1348,26 @@ pub fn refine(pslg: &Pslg, options: &RefineOptions) -> Result<Mesh2D> {
 /// The constrained Delaunay triangulation of a polygon with holes in earcut's input style (see
 /// [`Pslg::polygon`]): the domain is what lies inside an odd number of rings, no seeds needed.
 pub fn triangulate_polygon(coords: &[f64], hole_starts: &[u32]) -> Result<Mesh2D> {
-    let pslg = Pslg::polygon(coords, hole_starts)?;
-    let r = Refiner::with_carving(
-        &pslg,
-        RefineOptions {
-            min_angle: 0.0,
-            max_area: 0.0,
-            off_centers: false,
-            max_steiner: 0,
-            size: None,
-            encroachment: Encroachment::Circle,
-            order: Order::WorstFirst,
-        },
-        true,
-    )?;
+    carved(&Pslg::polygon(coords, hole_starts)?, true)
+}
+
+/// No quality refinement: what `constrained`, `conforming` and `triangulate_polygon` build on
+/// (diametral circles, so that `conforming`'s subsegments end up Delaunay edges).
+fn segments_only(max_steiner: usize) -> RefineOptions {
+    RefineOptions {
+        min_angle: 0.0,
+        max_area: 0.0,
+        off_centers: false,
+        max_steiner,
+        size: None,
+        encroachment: Encroachment::Circle,
+        order: Order::WorstFirst,
+    }
+}
+
+/// The carved constrained Delaunay triangulation, no new points.
+fn carved(pslg: &Pslg, parity: bool) -> Result<Mesh2D> {
+    let r = Refiner::with_carving(pslg, segments_only(0), parity)?;
     let mut mesh = r.mesh();
     mesh.stats.complete = true;
     mesh.stats.unfixed.clear();
@@ -1371,39 +1377,13 @@ pub fn triangulate_polygon(coords: &[f64], hole_starts: &[u32]) -> Result<Mesh2D
 /// The constrained Delaunay triangulation of the domain: holes and the outside removed, no new
 /// points.
 pub fn constrained(pslg: &Pslg) -> Result<Mesh2D> {
-    let r = Refiner::new(
-        pslg,
-        RefineOptions {
-            min_angle: 0.0,
-            max_area: 0.0,
-            off_centers: false,
-            max_steiner: 0,
-            size: None,
-            encroachment: Encroachment::Circle,
-            order: Order::WorstFirst,
-        },
-    )?;
-    let mut mesh = r.mesh();
-    mesh.stats.complete = true;
-    mesh.stats.unfixed.clear();
-    Ok(mesh)
+    carved(pslg, false)
 }
 
 /// A conforming Delaunay triangulation: segments split (midpoints and shells) until none is
 /// encroached, so every triangle is Delaunay (Triangle's `-D`), no quality refinement.
 pub fn conforming(pslg: &Pslg, max_steiner: usize) -> Result<Mesh2D> {
-    let mut r = Refiner::new(
-        pslg,
-        RefineOptions {
-            min_angle: 0.0,
-            max_area: 0.0,
-            off_centers: false,
-            max_steiner,
-            size: None,
-            encroachment: Encroachment::Circle,
-            order: Order::WorstFirst,
-        },
-    )?;
+    let mut r = Refiner::new(pslg, segments_only(max_steiner))?;
     r.bad.clear();
     loop {
         match r.advance() {
