@@ -19,3 +19,8 @@ echo
 echo "## native (cargo bench -p crustmesh --bench triangulate; cargo bench -p crustmesh-render --bench frame)"
 cargo bench -q -p crustmesh --bench triangulate
 cargo bench -q -p crustmesh-render --bench frame
+echo
+echo "## mesh optimisation and finite elements: natively, then in wasm beside d3-delaunay's Lloyd step (cargo bench -p crustmesh --bench optimize; cargo bench -p crustmesh --bench fem; node bench/optimize.mjs)"
+cargo bench -q -p crustmesh --bench optimize
+cargo bench -q -p crustmesh --bench fem
+node bench/optimize.mjs

@@ -18,3 +18,15 @@ export {
   refine, constrained, conforming, triangulatePolygon, Refiner,
   type Pslg, type Mesh2D, type MeshStats, type RefineOptions, type RefineEvent, type UnfixedReason,
 } from './mesh.js';
+export {
+  lloyd, odt, optimize, quality, cvtCells,
+  type SmoothOptions, type SmoothHistory, type SmoothedMesh, type OptimizeOptions, type OptimizePhases, type Quality, type Spread, type CvtCells, type MeshInput,
+} from './optimize.js';
+export {
+  solvePoisson,
+  type PoissonProblem, type PoissonSolution, type SolveOptions as PoissonOptions, type Preconditioner, type Field,
+} from './fem.js';
+export {
+  structuredMesh, advancingFront, quadtreeCells,
+  type StructuredKind, type StructuredOptions, type AdvancingFront, type FrontApex,
+} from './structured.js';

@@ -4,6 +4,7 @@
 import * as raw from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
+import { asIds, mesh, parts } from './mesh-raw.js';
 
 /** A planar straight-line graph, Triangle's .poly (API.md). */
 export interface Pslg {
@@ -50,6 +51,9 @@ export interface Mesh2D {
   triangles: Uint32Array;
   /** Mesh edges lying on input segments, pairs of vertex ids. */
   segments: Uint32Array;
+  /** For each mesh segment, the input segment it lies on (2^32 - 1 where unknown): lets the
+   * smoothers slide split points along their own segment. */
+  segmentSources?: Uint32Array;
   /** The region attribute of each triangle (0 where no region seed reached). */
   triangleAttributes: Float64Array;
   stats: MeshStats;
@@ -85,63 +89,6 @@ export type RefineEvent =
   | { type: 'rejectCandidate'; triangle: [number, number, number]; point: [number, number]; encroached: number[] }
   | { type: 'skipTriangle'; triangle: [number, number, number]; reason: UnfixedReason }
   | { type: 'done'; complete: boolean };
-
-const REASONS: UnfixedReason[] = ['smallInputAngle', 'budget', 'noPlace'];
-
-/** Non-negative integer ids as a Uint32Array (a plain array is checked entry by entry: a typed
- * array conversion would silently turn -1 into 4294967295 and 1.5 into 1). */
-function asIds(ids: ArrayLike<number>, argument: string): Uint32Array {
-  if (ids instanceof Uint32Array) return ids;
-  if (ids == null || typeof ids.length !== 'number') throw new Error(`${argument}: expected an array of vertex ids`);
-  const out = new Uint32Array(ids.length);
-  for (let i = 0; i < ids.length; i++) {
-    const v = ids[i];
-    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff) {
-      throw new Error(`${argument}[${i}] is ${JSON.stringify(v)}: expected a vertex id (a non-negative integer)`);
-    }
-    out[i] = v;
-  }
-  return out;
-}
-
-function parts(pslg: Pslg): [Float64Array, Uint32Array, Float64Array, Float64Array] {
-  if (pslg == null || typeof pslg !== 'object') throw new Error('pslg: expected { vertices, segments, holes?, regions? }');
-  for (const key of Object.keys(pslg)) {
-    if (!['vertices', 'segments', 'holes', 'regions'].includes(key)) {
-      throw new Error(`pslg: unknown field \`${key}\`, expected one of vertices, segments, holes, regions`);
-    }
-  }
-  return [
-    asFloat64(pslg.vertices, 'pslg.vertices'),
-    asIds(pslg.segments ?? [], 'pslg.segments'),
-    asFloat64(pslg.holes ?? new Float64Array(0), 'pslg.holes'),
-    asFloat64(pslg.regions ?? new Float64Array(0), 'pslg.regions'),
-  ];
-}
-
-function mesh(m: raw.RawMesh): Mesh2D {
-  try {
-    return {
-      vertices: m.takeVertices(),
-      triangles: m.takeTriangles(),
-      segments: m.takeSegments(),
-      triangleAttributes: m.takeAttributes(),
-      stats: {
-        complete: m.complete(),
-        minAngle: m.minAngle(),
-        maxAngle: m.maxAngle(),
-        angleHistogram: m.takeHistogram(),
-        steinerPoints: m.steinerPoints(),
-        segmentSplits: m.segmentSplits(),
-        rejected: m.rejected(),
-        unfixed: m.takeUnfixed(),
-        unfixedReasons: Array.from(m.takeUnfixedReasons(), (r) => REASONS[r]),
-      },
-    };
-  } finally {
-    m.free();
-  }
-}
 
 /**
  * Ruppert's Delaunay refinement of a PSLG: a constrained Delaunay mesh of the domain (holes and the

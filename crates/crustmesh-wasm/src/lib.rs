@@ -5,16 +5,22 @@
 //!
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
+mod fem;
 mod meshing;
+mod optimize;
 mod reconstruct;
 mod render;
+mod structured;
 
+pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
 pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
+pub use optimize::{cvt_cells_js, lloyd, odt, optimize, quality, RawCells, RawOptimized, RawSmoothed};
 
 pub use reconstruct::{
     crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,
 };
 pub use render::{palette, RawScene};
+pub use structured::{advancing_front_steps, quadtree_cells, structured_mesh, RawFront};
 
 use crustmesh::delaunay::Triangulation;
 use crustmesh::Orientation;

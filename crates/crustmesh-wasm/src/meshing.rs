@@ -19,6 +19,7 @@ pub struct RawMesh {
     vertices: Vec<f64>,
     triangles: Vec<u32>,
     segments: Vec<u32>,
+    segment_sources: Vec<u32>,
     attributes: Vec<f64>,
     histogram: Vec<u32>,
     unfixed: Vec<u32>,
@@ -32,7 +33,7 @@ pub struct RawMesh {
 }
 
 impl RawMesh {
-    fn new(mut m: Mesh2D) -> RawMesh {
+    pub(crate) fn new(mut m: Mesh2D) -> RawMesh {
         for t in m.triangles.chunks_exact_mut(3) {
             t.swap(1, 2);
         }
@@ -41,6 +42,7 @@ impl RawMesh {
             vertices: m.vertices,
             triangles: m.triangles,
             segments: m.segments,
+            segment_sources: m.segment_sources,
             attributes: m.triangle_attributes,
             histogram: s.angle_histogram,
             unfixed: s.unfixed.iter().map(|u| u.0).collect(),
@@ -88,6 +90,11 @@ impl RawMesh {
     #[wasm_bindgen(js_name = takeSegments)]
     pub fn take_segments(&mut self) -> Vec<u32> {
         std::mem::take(&mut self.segments)
+    }
+    /// For each segment edge, the input segment it lies on (2^32 - 1: unknown).
+    #[wasm_bindgen(js_name = takeSegmentSources)]
+    pub fn take_segment_sources(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.segment_sources)
     }
     /// Region attribute per triangle.
     #[wasm_bindgen(js_name = takeAttributes)]
@@ -139,7 +146,7 @@ impl RawMesh {
     }
 }
 
-fn pslg(vertices: &[f64], segments: &[u32], holes: &[f64], regions: &[f64]) -> Pslg {
+pub(crate) fn pslg(vertices: &[f64], segments: &[u32], holes: &[f64], regions: &[f64]) -> Pslg {
     Pslg { vertices: vertices.to_vec(), segments: segments.to_vec(), holes: holes.to_vec(), regions: regions.to_vec() }
 }
 
@@ -188,7 +195,7 @@ const REFINE_FIELDS: &[&str] = &["minAngle", "maxArea", "offCenters", "maxSteine
 
 /// Reads refinement options; `size` (a function (x, y) -> largest area) is taken apart from serde.
 /// A size function that throws or returns a non-number records the error in `failure`.
-fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Result<RefineOptions, JsError> {
+pub(crate) fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Result<RefineOptions, JsError> {
     let mut size = None;
     let value = if value.is_object() && !js_sys::Array::is_array(&value) {
         check_fields(&value, "options", REFINE_FIELDS)?;

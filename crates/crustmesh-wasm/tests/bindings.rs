@@ -165,3 +165,39 @@ fn meshing_errors_are_js_errors_and_the_refiner_steps() {
     }
     assert!(r.mesh().min_angle() >= 20.0);
 }
+
+#[wasm_bindgen_test]
+fn smoothing_in_wasm_is_the_native_smoothing() {
+    let (v, s, h) = square_with_hole();
+    let native = crustmesh::ruppert::refine(
+        &crustmesh::Pslg::new(v.clone(), s.clone()).with_holes(h.clone()),
+        &crustmesh::ruppert::RefineOptions { min_angle: 28.0, max_area: 0.05, ..Default::default() },
+    )
+    .unwrap();
+    let js_triangles: Vec<u32> = native.triangles.chunks_exact(3).flat_map(|t| [t[0], t[2], t[1]]).collect();
+    let options = js_sys::Object::new();
+    js_sys::Reflect::set(&options, &"iterations".into(), &15.0.into()).unwrap();
+    for (name, f) in
+        [("lloyd", raw::lloyd as fn(&[f64], &[u32], &[u32], &[u32], &[f64], JsValue) -> _), ("odt", raw::odt)]
+    {
+        let mut r =
+            f(&native.vertices, &js_triangles, &native.segments, &native.segment_sources, &[], options.clone().into())
+                .map_err(message)
+                .unwrap();
+        let mut m = r.take_mesh().unwrap();
+        let o = crustmesh::smoothing::SmoothOptions { iterations: 15, ..Default::default() };
+        let (expected, history) =
+            if name == "lloyd" { crustmesh::lloyd::lloyd(&native, &o) } else { crustmesh::odt::odt(&native, &o) }
+                .unwrap();
+        assert_eq!(m.take_vertices(), expected.vertices, "{name}: the same positions, bit for bit");
+        let flipped: Vec<u32> = expected.triangles.chunks_exact(3).flat_map(|t| [t[0], t[2], t[1]]).collect();
+        assert_eq!(m.take_triangles(), flipped, "{name}: the same triangles in Delaunator's order");
+        assert_eq!(r.take_energy(), history.energy, "{name}: the same energies");
+    }
+    // Bad input: a clockwise (y up) triangle is not Delaunator's order; the error says so.
+    let e = raw::lloyd(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0], &[0, 1, 2], &[], &[], &[], JsValue::UNDEFINED)
+        .map(|_| ())
+        .map_err(message)
+        .unwrap_err();
+    assert!(e.contains("Delaunator's order"), "{e}");
+}

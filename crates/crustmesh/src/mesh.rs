@@ -1,6 +1,8 @@
 //! The 2D mesh every meshing function returns (API.md's `Mesh2D`), and its quality statistics
 //! (`MeshStats`).
 
+use crate::{Error, Result};
+
 /// A triangle mesh of a planar domain.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Mesh2D {
@@ -110,6 +112,87 @@ pub fn area(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 }
 
 impl Mesh2D {
+    /// A mesh from a user's arrays (vertices, counter-clockwise triangles, segment edges), checked:
+    /// coordinates finite and in the exact range, ids in range, every triangle counter-clockwise
+    /// (exact `orient2d`), no edge shared by more than two triangles, every segment an edge of a
+    /// triangle. The statistics are measured; region attributes are 0; the segments' input sources
+    /// are unknown (`u32::MAX`).
+    pub fn from_parts(vertices: Vec<f64>, triangles: Vec<u32>, segments: Vec<u32>) -> Result<Mesh2D> {
+        Mesh2D::from_parts_in(vertices, triangles, segments, crate::Orientation::CounterClockwise)
+    }
+
+    /// [`Mesh2D::from_parts`] for triangles given in `orientation` (Delaunator's order is
+    /// [`crate::Orientation::Clockwise`]); the mesh keeps them counter-clockwise, and errors name
+    /// the triangles as given.
+    pub fn from_parts_in(
+        vertices: Vec<f64>,
+        mut triangles: Vec<u32>,
+        segments: Vec<u32>,
+        orientation: crate::Orientation,
+    ) -> Result<Mesh2D> {
+        let flip = orientation == crate::Orientation::Clockwise;
+        if flip {
+            for c in triangles.chunks_exact_mut(3) {
+                c.swap(1, 2);
+            }
+        }
+        crate::predicates::check_coords("vertices", &vertices, 2)?;
+        if triangles.len() % 3 != 0 {
+            return Err(Error::OddLength { argument: "triangles", len: triangles.len(), dim: 3 });
+        }
+        if segments.len() % 2 != 0 {
+            return Err(Error::OddLength { argument: "segments", len: segments.len(), dim: 2 });
+        }
+        let n = vertices.len() / 2;
+        let bad = |argument: &'static str, message: String| Err(Error::InvalidArgument { argument, message });
+        for (name, ids) in [("triangles", &triangles), ("segments", &segments)] {
+            if let Some(i) = ids.iter().position(|&v| v as usize >= n) {
+                return bad(name, format!("id {} at index {i} is not a vertex (there are {n})", ids[i]));
+            }
+        }
+        let p = |i: u32| [vertices[2 * i as usize], vertices[2 * i as usize + 1]];
+        for (t, c) in triangles.chunks_exact(3).enumerate() {
+            if crate::predicates::orient2d(p(c[0]), p(c[1]), p(c[2])) <= 0.0 {
+                let (order, ids) = if flip {
+                    ("Delaunator's order (counter-clockwise on a y-down screen)", [c[0], c[2], c[1]])
+                } else {
+                    ("counter-clockwise", [c[0], c[1], c[2]])
+                };
+                return bad(
+                    "triangles",
+                    format!("triangle {t} ({}, {}, {}) is flat or not in {order}", ids[0], ids[1], ids[2]),
+                );
+            }
+        }
+        // Each directed edge once, each undirected edge at most twice: sorted, not hashed.
+        let key = |a: u32, b: u32| ((a as u64) << 32) | b as u64;
+        let mut directed: Vec<u64> =
+            triangles.chunks_exact(3).flat_map(|c| (0..3).map(move |k| key(c[k], c[(k + 1) % 3]))).collect();
+        directed.sort_unstable();
+        if let Some(w) = directed.windows(2).find(|w| w[0] == w[1]) {
+            let (a, b) = ((w[0] >> 32) as u32, w[0] as u32);
+            return bad("triangles", format!("edge ({a}, {b}) is used twice in one direction (triangles overlap)"));
+        }
+        let has_edge =
+            |a: u32, b: u32| directed.binary_search(&key(a, b)).is_ok() || directed.binary_search(&key(b, a)).is_ok();
+        for (s, e) in segments.chunks_exact(2).enumerate() {
+            if !has_edge(e[0], e[1]) {
+                return bad("segments", format!("segment {s} ({}, {}) is not an edge of a triangle", e[0], e[1]));
+            }
+        }
+        let count = segments.len() / 2;
+        let mut mesh = Mesh2D {
+            vertices,
+            triangle_attributes: vec![0.0; triangles.len() / 3],
+            triangles,
+            segments,
+            segment_sources: vec![u32::MAX; count],
+            stats: MeshStats::default(),
+        };
+        mesh.measure();
+        Ok(mesh)
+    }
+
     /// Number of triangles.
     pub fn len(&self) -> usize {
         self.triangles.len() / 3

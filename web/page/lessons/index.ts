@@ -12,6 +12,7 @@ import { oneSampleLesson } from './one-sample.js';
 import { crustLesson } from './crust.js';
 import { nnCrustLesson } from './nn-crust.js';
 import { whyMeshesLesson } from './why-meshes.js';
+import { structuredLesson } from './structured.js';
 import { pslgEditorLesson } from './pslg-editor.js';
 import { encroachmentLesson } from './encroachment.js';
 import { ruppertStepsLesson } from './ruppert-steps.js';
@@ -19,6 +20,10 @@ import { doublingAngleLesson } from './doubling-angle.js';
 import { pslgLfsLesson } from './pslg-lfs.js';
 import { smallAnglesLesson } from './small-angles.js';
 import { offCentersLesson } from './off-centers.js';
+import { lloydLesson } from './lloyd.js';
+import { smoothingCompareLesson } from './smoothing-compare.js';
+import { refineSmoothLesson } from './refine-smooth.js';
+import { poissonLesson } from './poisson.js';
 
 export const chapters: { id: Chapter; title: string; intro: string }[] = [
   {
@@ -44,6 +49,7 @@ export const lessons: Lesson[] = [
   crustLesson,
   nnCrustLesson,
   whyMeshesLesson,
+  structuredLesson,
   pslgEditorLesson,
   encroachmentLesson,
   ruppertStepsLesson,
@@ -51,4 +57,8 @@ export const lessons: Lesson[] = [
   pslgLfsLesson,
   smallAnglesLesson,
   offCentersLesson,
+  lloydLesson,
+  smoothingCompareLesson,
+  refineSmoothLesson,
+  poissonLesson,
 ];

@@ -6,6 +6,8 @@
 
 #![allow(dead_code)]
 
+pub mod domains;
+
 use std::cmp::Ordering;
 use std::path::PathBuf;
 

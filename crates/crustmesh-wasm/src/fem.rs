@@ -1,0 +1,196 @@
+//! Binding of the finite-element lesson: the P1 Poisson solver of `crustmesh::fem` on a mesh given
+//! as flat arrays (triangles in Delaunator's order), `f`, `g` and the exact solution as JS
+//! functions of (x, y).
+//!
+//! The JS functions are called from inside the solver (f once per vertex, g once per boundary
+//! vertex, the exact solution at the vertices and quadrature points). A call that throws or returns
+//! a non-number records the first failure and returns NaN, which stops the core at once; the
+//! recorded message (naming `f`, `g` or `exact` and the point) is then the error.
+
+use crate::js_error;
+use crate::reconstruct::options;
+use crustmesh::fem::{Poisson, PoissonSolution, Preconditioner, SolveOptions};
+use crustmesh::mesh::Mesh2D;
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
+struct JsSolveOptions {
+    tolerance: f64,
+    max_iterations: f64,
+    preconditioner: JsPreconditioner,
+    relaxation: f64,
+    lanczos_steps: f64,
+    lanczos_tolerance: f64,
+}
+
+#[derive(Deserialize, Default, Clone, Copy)]
+#[serde(rename_all = "camelCase")]
+enum JsPreconditioner {
+    #[default]
+    IncompleteCholesky,
+    Jacobi,
+    None,
+}
+
+impl Default for JsSolveOptions {
+    fn default() -> Self {
+        let d = SolveOptions::default();
+        JsSolveOptions {
+            tolerance: d.tolerance,
+            max_iterations: d.max_iterations as f64,
+            preconditioner: JsPreconditioner::IncompleteCholesky,
+            relaxation: d.relaxation,
+            lanczos_steps: d.lanczos_steps as f64,
+            lanczos_tolerance: d.lanczos_tolerance,
+        }
+    }
+}
+
+const SOLVE_FIELDS: &[&str] =
+    &["tolerance", "maxIterations", "preconditioner", "relaxation", "lanczosSteps", "lanczosTolerance"];
+
+/// A count from JS: a non-negative integer (Infinity: as many as fit).
+fn count(v: f64, name: &str) -> Result<usize, JsError> {
+    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
+        return Err(JsError::new(&format!("options.{name}: {v}: expected a non-negative integer")));
+    }
+    Ok(v.min(u32::MAX as f64) as usize)
+}
+
+fn solve_options(value: JsValue) -> Result<SolveOptions, JsError> {
+    let o: JsSolveOptions = options(value, "options", SOLVE_FIELDS)?;
+    Ok(SolveOptions {
+        tolerance: o.tolerance,
+        max_iterations: count(o.max_iterations, "maxIterations")?,
+        preconditioner: match o.preconditioner {
+            JsPreconditioner::IncompleteCholesky => Preconditioner::IncompleteCholesky,
+            JsPreconditioner::Jacobi => Preconditioner::Jacobi,
+            JsPreconditioner::None => Preconditioner::None,
+        },
+        relaxation: o.relaxation,
+        lanczos_steps: count(o.lanczos_steps, "lanczosSteps")?,
+        lanczos_tolerance: o.lanczos_tolerance,
+    })
+}
+
+fn preconditioner_name(p: Preconditioner) -> &'static str {
+    match p {
+        Preconditioner::IncompleteCholesky => "incompleteCholesky",
+        Preconditioner::Jacobi => "jacobi",
+        Preconditioner::None => "none",
+    }
+}
+
+/// The solution of a Poisson problem for JS.
+#[wasm_bindgen]
+pub struct RawPoisson {
+    solution: PoissonSolution,
+}
+
+#[wasm_bindgen]
+impl RawPoisson {
+    /// u_h per vertex.
+    #[wasm_bindgen(js_name = takeU)]
+    pub fn take_u(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.solution.u)
+    }
+    /// CG iterations.
+    pub fn iterations(&self) -> u32 {
+        self.solution.iterations as u32
+    }
+    /// Whether CG reached the tolerance.
+    pub fn converged(&self) -> bool {
+        self.solution.converged
+    }
+    /// Final relative residual.
+    pub fn residual(&self) -> f64 {
+        self.solution.residual
+    }
+    /// L2 error (undefined without an exact solution).
+    #[wasm_bindgen(js_name = l2Error)]
+    pub fn l2_error(&self) -> Option<f64> {
+        self.solution.l2_error
+    }
+    /// Largest error at the vertices.
+    #[wasm_bindgen(js_name = maxError)]
+    pub fn max_error(&self) -> Option<f64> {
+        self.solution.max_error
+    }
+    /// H1 seminorm error.
+    #[wasm_bindgen(js_name = h1Error)]
+    pub fn h1_error(&self) -> Option<f64> {
+        self.solution.h1_error
+    }
+    /// Condition estimate of the stiffness matrix.
+    pub fn condition(&self) -> f64 {
+        self.solution.condition
+    }
+    /// Smallest eigenvalue estimate.
+    #[wasm_bindgen(js_name = lambdaMin)]
+    pub fn lambda_min(&self) -> f64 {
+        self.solution.lambda_min
+    }
+    /// Largest eigenvalue estimate.
+    #[wasm_bindgen(js_name = lambdaMax)]
+    pub fn lambda_max(&self) -> f64 {
+        self.solution.lambda_max
+    }
+    /// Condition estimate of the preconditioned matrix.
+    #[wasm_bindgen(js_name = preconditionedCondition)]
+    pub fn preconditioned_condition(&self) -> f64 {
+        self.solution.preconditioned_condition
+    }
+    /// The preconditioner that ran: 'incompleteCholesky', 'jacobi' or 'none'.
+    pub fn preconditioner(&self) -> String {
+        preconditioner_name(self.solution.preconditioner).to_string()
+    }
+    /// Interior unknowns.
+    pub fn unknowns(&self) -> u32 {
+        self.solution.unknowns as u32
+    }
+    /// Boundary vertices.
+    #[wasm_bindgen(js_name = boundaryVertices)]
+    pub fn boundary_vertices(&self) -> u32 {
+        self.solution.boundary_vertices as u32
+    }
+    /// Stored nonzeros of the matrix.
+    pub fn nonzeros(&self) -> u32 {
+        self.solution.nonzeros as u32
+    }
+}
+
+fn mesh(vertices: &[f64], triangles: &[u32]) -> Result<Mesh2D, JsError> {
+    Mesh2D::from_parts_in(vertices.to_vec(), triangles.to_vec(), Vec::new(), crustmesh::Orientation::Clockwise)
+        .map_err(js_error)
+}
+
+/// P1 finite elements for -lap(u) = f, u = g on the boundary, on a mesh whose triangles are in
+/// Delaunator's order. `f` and `g` hold one value per vertex; `exact` is empty, or the exact
+/// solution at the vertices and then at `poissonErrorPoints` (the TypeScript wrapper evaluates the
+/// user's functions in JS: one call into wasm, not one per point).
+#[wasm_bindgen(js_name = solvePoisson)]
+pub fn solve_poisson(
+    vertices: &[f64],
+    triangles: &[u32],
+    f: &[f64],
+    g: &[f64],
+    exact: &[f64],
+    options_value: JsValue,
+) -> Result<RawPoisson, JsError> {
+    let o = solve_options(options_value)?;
+    let mesh = mesh(vertices, triangles)?;
+    let mut problem = Poisson::tabulated(f, g);
+    if !exact.is_empty() {
+        problem = problem.with_exact_values(exact);
+    }
+    let solution = crustmesh::fem::solve_poisson(&mesh, &problem, &o).map_err(js_error)?;
+    Ok(RawPoisson { solution })
+}
+
+/// Where the errors are measured, after the vertices (x, y flat; see `crustmesh::fem::error_points`).
+#[wasm_bindgen(js_name = poissonErrorPoints)]
+pub fn poisson_error_points(vertices: &[f64], triangles: &[u32]) -> Result<Vec<f64>, JsError> {
+    Ok(crustmesh::fem::error_points(&mesh(vertices, triangles)?))
+}

@@ -1,0 +1,67 @@
+// Internal to the package: the conversions the meshing wrappers share between the raw bindings and
+// the public shapes (never re-exported: the public declarations do not mention the raw bindings).
+
+import * as raw from './wasm/crustmesh.js';
+import { asFloat64 } from './coords.js';
+import type { Mesh2D, Pslg, UnfixedReason } from './mesh.js';
+
+const REASONS: UnfixedReason[] = ['smallInputAngle', 'budget', 'noPlace'];
+
+/** Non-negative integer ids as a Uint32Array (a plain array is checked entry by entry: a typed
+ * array conversion would silently turn -1 into 4294967295 and 1.5 into 1). */
+export function asIds(ids: ArrayLike<number>, argument: string): Uint32Array {
+  if (ids instanceof Uint32Array) return ids;
+  if (ids == null || typeof ids.length !== 'number') throw new Error(`${argument}: expected an array of vertex ids`);
+  const out = new Uint32Array(ids.length);
+  for (let i = 0; i < ids.length; i++) {
+    const v = ids[i];
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff) {
+      throw new Error(`${argument}[${i}] is ${JSON.stringify(v)}: expected a vertex id (a non-negative integer)`);
+    }
+    out[i] = v;
+  }
+  return out;
+}
+
+export function parts(pslg: Pslg): [Float64Array, Uint32Array, Float64Array, Float64Array] {
+  if (pslg == null || typeof pslg !== 'object') throw new Error('pslg: expected { vertices, segments, holes?, regions? }');
+  for (const key of Object.keys(pslg)) {
+    if (!['vertices', 'segments', 'holes', 'regions'].includes(key)) {
+      throw new Error(`pslg: unknown field \`${key}\`, expected one of vertices, segments, holes, regions`);
+    }
+  }
+  return [
+    asFloat64(pslg.vertices, 'pslg.vertices'),
+    asIds(pslg.segments ?? [], 'pslg.segments'),
+    asFloat64(pslg.holes ?? new Float64Array(0), 'pslg.holes'),
+    asFloat64(pslg.regions ?? new Float64Array(0), 'pslg.regions'),
+  ];
+}
+
+export function mesh(m: raw.RawMesh): Mesh2D {
+  try {
+    return {
+      vertices: m.takeVertices(),
+      triangles: m.takeTriangles(),
+      segments: m.takeSegments(),
+      segmentSources: m.takeSegmentSources(),
+      triangleAttributes: m.takeAttributes(),
+      stats: {
+        complete: m.complete(),
+        minAngle: m.minAngle(),
+        maxAngle: m.maxAngle(),
+        angleHistogram: m.takeHistogram(),
+        steinerPoints: m.steinerPoints(),
+        segmentSplits: m.segmentSplits(),
+        rejected: m.rejected(),
+        unfixed: m.takeUnfixed(),
+        unfixedReasons: Array.from(m.takeUnfixedReasons(), (r) => REASONS[r]),
+      },
+    };
+  } finally {
+    m.free();
+  }
+}
+
+
+export { mesh as meshFromRaw, parts as pslgParts };
