@@ -684,7 +684,8 @@ impl Smoother {
         let mut suspects: Vec<usize> = (0..t.len()).filter(|&f| t.inside[f]).collect();
         let mut reverted = 0;
         let mut star = Vec::new();
-        for _ in 0..64 {
+        // Each round takes back at least one move, so this ends.
+        loop {
             let mut back = Vec::new();
             for &f in &suspects {
                 if !ok(f, next) {
@@ -706,10 +707,6 @@ impl Smoother {
             suspects.sort_unstable();
             suspects.dedup();
         }
-        // Not settled (a long chain of dependent moves): no move at all.
-        let all = next.iter().zip(&self.pos).filter(|(a, b)| a != b).count();
-        next.copy_from_slice(&self.pos);
-        reverted + all
     }
 
     /// Runs at most `iterations` of `rule`, which gives the targets of the current state and its

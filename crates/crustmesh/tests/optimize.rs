@@ -325,3 +325,22 @@ fn bad_meshes_and_options_are_errors() {
     assert_eq!(smooth.vertices, mesh.vertices);
     assert!((smooth.area() - 1.0).abs() < 1e-15);
 }
+
+#[test]
+fn the_angle_guard_does_not_freeze_a_coarse_mesh() {
+    // A coarse annulus (about 340 triangles): long chains of dependent moves once made the guard
+    // give up and move nothing at all.
+    let (_, annulus) = suite().swap_remove(2);
+    let o =
+        RefineOptions { min_angle: 25.0, max_area: 0.004, encroachment: Encroachment::Circle, ..Default::default() };
+    let mesh = refine(&annulus, &o).unwrap();
+    let (smooth, h) = lloyd(&mesh, &SmoothOptions { iterations: 100, ..Default::default() }).unwrap();
+    assert!(h.iterations >= 50, "{} iterations", h.iterations);
+    assert!(smooth.stats.min_angle >= mesh.stats.min_angle);
+    assert!(
+        smooth.stats.max_angle <= mesh.stats.max_angle - 5.0,
+        "{} -> {}",
+        mesh.stats.max_angle,
+        smooth.stats.max_angle
+    );
+}
