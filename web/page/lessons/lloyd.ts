@@ -5,6 +5,7 @@
 
 import { constrained, cvtCells, lloyd, palette, fade, refine, type CvtCells, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
+import { Player } from '../player.js';
 import { STEINER_BUDGET, deg, insideLoops, meshEdges, segmentDistance } from '../pslg.js';
 import { SMOOTH_DOMAINS, cellPalette, vertexColoring } from '../quality.js';
 
@@ -88,8 +89,7 @@ export const lloydLesson: Lesson = {
     let cells: CvtCells;
     let [iteration, energy, energy0, minAngle, maxAngle, converged] = [0, 0, 0, 0, 0, false];
     let onSegment = new Uint8Array(0);
-    let playing = false;
-    let [raf, last, due] = [0, 0, 0];
+    const player = new Player({ rate: () => SPEED, advance: (n) => step(n), canPlay: () => !converged && iteration < MAX_ITERATIONS, immediate: true });
     const scene = host.scene.order('cells', 'cell-edges', 'edges', 'segments', 'arrows', 'vertices');
 
     function restart() {
@@ -186,58 +186,39 @@ export const lloydLesson: Lesson = {
       if (centroids.length) scene.points('vertices', centroids, { color: colors.highlight, radius: 2 });
     };
 
-    function tick(now: number) {
-      raf = 0;
-      if (!playing) return;
-      if (last) due += ((now - last) / 1000) * SPEED;
-      last = now;
-      const n = Math.floor(due);
-      due -= n;
-      if (n > 0) step(n);
-      if (converged || iteration >= MAX_ITERATIONS) setPlaying(false);
-      else raf = requestAnimationFrame(tick);
-    }
-    function setPlaying(on: boolean) {
-      playing = on && !converged && iteration < MAX_ITERATIONS;
-      play.textContent = playing ? 'pause' : 'play';
-      [last, due] = [0, 1];
-      if (playing && !raf) raf = requestAnimationFrame(tick);
-    }
-
     host.select('domain', 'domain', Object.entries(SMOOTH_DOMAINS).map(([k, d]) => [k, d.label]), domain, (v) => {
       domain = v;
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     host.select('start', 'start from', [['random', 'random points'], ['refined', 'a refined mesh']], start, (v) => {
       start = v;
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     host.select('boundary', 'boundary vertices', [['fixed', 'stay'], ['slide', 'slide along their segment']], boundary, (v) => {
       boundary = v as 'fixed' | 'slide';
-      setPlaying(false);
+      player.set(false);
       restart();
     });
-    const play = host.button('play', 'play', () => setPlaying(!playing));
+    player.attach(host.button('play', 'play', () => player.toggle()));
     host.button('step', 'step', () => {
-      setPlaying(false);
+      player.set(false);
       step(1);
     });
     host.button('restart', 'restart', () => {
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     host.button('reseed', 'new random points', () => {
       seed++;
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     restart();
     return {
       unmount: () => {
-        playing = false;
-        if (raf) cancelAnimationFrame(raf);
+        player.stop();
       },
     };
   },

@@ -4,6 +4,7 @@
 
 import { optimize, palette, fade, type Mesh2D, type OptimizePhases } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
+import { Player } from '../player.js';
 import { STEINER_BUDGET, angleColors, deg, drawMesh, minAngles } from '../pslg.js';
 import { SMOOTH_DOMAINS, drawHistogram, fitPslg, regroup, type Box } from '../quality.js';
 
@@ -33,8 +34,7 @@ export const refineSmoothLesson: Lesson = {
     let phases: OptimizePhases;
     let mins: Float64Array = new Float64Array(0);
     let [phase, scale] = [0, 1];
-    let playing = false;
-    let [raf, last, due] = [0, 0, 0];
+    const player = new Player({ rate: () => SPEED, advance: (n) => show(phase + n), canPlay: () => phase < phases.kind.length - 1 });
     const scene = host.scene.order('fill', 'edges', 'segments', 'hist-first', 'hist', 'hist-marks');
 
     function run() {
@@ -103,26 +103,8 @@ export const refineSmoothLesson: Lesson = {
       });
     };
 
-    function tick(now: number) {
-      raf = 0;
-      if (!playing) return;
-      if (last) due += ((now - last) / 1000) * SPEED;
-      last = now;
-      const n = Math.floor(due);
-      due -= n;
-      if (n > 0) show(phase + n);
-      if (phase >= phases.kind.length - 1) setPlaying(false);
-      else raf = requestAnimationFrame(tick);
-    }
-    function setPlaying(on: boolean) {
-      playing = on && phase < phases.kind.length - 1;
-      play.textContent = playing ? 'pause' : 'play';
-      [last, due] = [0, 0];
-      if (playing && !raf) raf = requestAnimationFrame(tick);
-    }
-
     const rerun = () => {
-      setPlaying(false);
+      player.set(false);
       run();
     };
     host.select('domain', 'domain', Object.entries(SMOOTH_DOMAINS).map(([k, d]) => [k, d.label]), domain, (v) => {
@@ -147,21 +129,22 @@ export const refineSmoothLesson: Lesson = {
     });
     host.button('run', 'run', () => {
       run();
-      setPlaying(true);
+      player.set(true);
     });
-    const play = host.button('play', 'play', () => {
-      if (!playing && phase >= phases.kind.length - 1) show(0);
-      setPlaying(!playing);
-    });
+    player.attach(
+      host.button('play', 'play', () => {
+        if (!player.playing && phase >= phases.kind.length - 1) show(0);
+        player.toggle();
+      }),
+    );
     const phaseSlider = host.slider('phase', 'phase', 0, 1, 1, 0, (v) => {
-      setPlaying(false);
+      player.set(false);
       show(v);
     });
     run();
     return {
       unmount: () => {
-        playing = false;
-        if (raf) cancelAnimationFrame(raf);
+        player.stop();
       },
     };
   },

@@ -4,6 +4,7 @@
 
 import { Refiner, circumcircle, palette, fade, type Mesh2D, type RefineEvent } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
+import { Player } from '../player.js';
 import { STEINER_BUDGET, angles, bracket, deg, drawMesh, minAngles, triangleCorners } from '../pslg.js';
 
 const REASONS: Record<string, string> = {
@@ -33,8 +34,7 @@ export const ruppertStepsLesson: Lesson = {
     let mins: Float64Array = new Float64Array(0);
     let event: RefineEvent | null = null;
     let [steps, insertions] = [0, 0];
-    let playing = false;
-    let [raf, last, due] = [0, 0, 0];
+    const player = new Player({ rate: () => speed, advance: (n) => advance(n), canPlay: () => !refiner.done, immediate: true });
     const scene = host.scene.order('fill', 'edges', 'segments', 'circle', 'shape', 'marks');
 
     function restart() {
@@ -138,36 +138,17 @@ export const ruppertStepsLesson: Lesson = {
       }
     };
 
-    // Playing: `speed` steps per second, several per frame when fast.
-    function tick(now: number) {
-      raf = 0;
-      if (!playing) return;
-      if (last) due += ((now - last) / 1000) * speed;
-      last = now;
-      const n = Math.floor(due);
-      due -= n;
-      if (n > 0) advance(n);
-      if (refiner.done) setPlaying(false);
-      else raf = requestAnimationFrame(tick);
-    }
-    function setPlaying(on: boolean) {
-      playing = on && !refiner.done;
-      play.textContent = playing ? 'pause' : 'play';
-      [last, due] = [0, 1];
-      if (playing && !raf) raf = requestAnimationFrame(tick);
-    }
-
-    const play = host.button('play', 'play', () => setPlaying(!playing));
+    player.attach(host.button('play', 'play', () => player.toggle()));
     host.button('step', 'step', () => {
-      setPlaying(false);
+      player.set(false);
       advance(1);
     });
     host.button('finish', 'to the end', () => {
-      setPlaying(false);
+      player.set(false);
       advance(Infinity);
     });
     host.button('restart', 'restart', () => {
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     host.slider('speed', 'steps per second', 1, 60, 1, speed, (s) => {
@@ -175,19 +156,18 @@ export const ruppertStepsLesson: Lesson = {
     });
     host.slider('min-angle', 'angle bound (degrees)', 10, 33, 1, minAngle, (a) => {
       minAngle = a;
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     host.toggle('off-centers', 'off-centres', offCenters, (on) => {
       offCenters = on;
-      setPlaying(false);
+      player.set(false);
       restart();
     });
     restart();
     return {
       unmount: () => {
-        playing = false;
-        if (raf) cancelAnimationFrame(raf);
+        player.stop();
         refiner.free();
       },
     };

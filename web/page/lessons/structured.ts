@@ -5,6 +5,7 @@
 
 import { advancingFront, palette, fade, quadtreeCells, quality, refine, structuredMesh, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
+import { Player } from '../player.js';
 import { PslgBuilder, STEINER_BUDGET, angleColors, circlePoints, deg, drawPslg, meshEdges, minAngles, triangleCorners } from '../pslg.js';
 
 type Front = ReturnType<typeof advancingFront>;
@@ -79,12 +80,11 @@ export const structuredLesson: Lesson = {
     let fills: number[] = [];
     let [step, total] = [0, 0];
     let frontEdges: number[] = [];
-    let playing = false;
-    let [raf, last, due] = [0, 0, 0];
+    const player = new Player({ rate: () => SPEED, advance: (n) => show(step + n), canPlay: () => front !== null && step < total });
     const scene = host.scene.order('fill', 'edges', 'segments', 'cells', 'shape', 'front', 'latest');
 
     function update() {
-      setPlaying(false);
+      player.set(false);
       pslg = SHAPES[shape].pslg();
       [mesh, front, cells] = [null, null, new Float64Array(0) as Float64Array];
       try {
@@ -170,24 +170,6 @@ export const structuredLesson: Lesson = {
       }
     };
 
-    function tick(now: number) {
-      raf = 0;
-      if (!playing) return;
-      if (last) due += ((now - last) / 1000) * SPEED;
-      last = now;
-      const n = Math.floor(due);
-      due -= n;
-      if (n > 0) show(step + n);
-      if (step >= total) setPlaying(false);
-      else raf = requestAnimationFrame(tick);
-    }
-    function setPlaying(on: boolean) {
-      playing = on && front !== null && step < total;
-      play.textContent = playing ? 'pause' : 'play';
-      [last, due] = [0, 0];
-      if (playing && !raf) raf = requestAnimationFrame(tick);
-    }
-
     host.select('shape', 'shape', Object.entries(SHAPES).map(([k, s]) => [k, s.label]), shape, (v) => {
       shape = v;
       update();
@@ -204,23 +186,24 @@ export const structuredLesson: Lesson = {
       showCells = on;
       host.redraw();
     });
-    const play = host.button('play', 'play the front', () => {
-      if (!playing && step >= total) show(0);
-      setPlaying(!playing);
-    });
+    const play = player.attach(
+      host.button('play', 'play the front', () => {
+        if (!player.playing && step >= total) show(0);
+        player.toggle();
+      }),
+    );
     const stepButton = host.button('step', 'step', () => {
-      setPlaying(false);
+      player.set(false);
       show(step >= total ? 1 : step + 1);
     });
     const finishButton = host.button('finish', 'to the end', () => {
-      setPlaying(false);
+      player.set(false);
       show(total);
     });
     update();
     return {
       unmount: () => {
-        playing = false;
-        if (raf) cancelAnimationFrame(raf);
+        player.stop();
       },
     };
   },
