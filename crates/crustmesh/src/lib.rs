@@ -23,6 +23,7 @@ pub mod check;
 pub mod crust;
 pub mod curve;
 pub mod delaunay;
+pub mod delaunay3d;
 pub mod error;
 pub mod fem;
 pub mod formats;

@@ -1,0 +1,885 @@
+//! The 3D Delaunay tetrahedralization: exact, deterministic on degenerate input, no unsafe code.
+//!
+//! [`delaunay3d`] builds the Delaunay tetrahedralization of a point cloud by incremental
+//! Bowyer-Watson insertion (the conflict region of each new point, the tetrahedra whose circumsphere
+//! contains it, is removed and its boundary coned to the point):
+//!
+//! - **Order**: a biased randomized insertion order (BRIO, Amenta, Choi and Rote 2003): up to four
+//!   rounds chosen by a fixed hash of the input index (the last round half of the points, the one
+//!   before a quarter, ...), each round along a 3D Hilbert curve over the bounding box (Skilling's
+//!   transform, 21 bits per axis). The same order as the 2D kernel, in one more dimension.
+//! - **Location**: a visibility walk from the last tetrahedron created, starting each step at a
+//!   rotating face and never re-testing the face it came through. Delaunay (and regular)
+//!   triangulations have no visibility cycles, so it terminates; a step bound and a linear scan
+//!   guard it anyway.
+//! - **Hull**: an "infinite vertex" (CGAL's `Triangulation_3` design): every hull triangle carries a
+//!   ghost tetrahedron joining it to a symbolic point at infinity, so a point outside the hull is
+//!   just a point in conflict with ghost tetrahedra. No enclosing tetrahedron with large finite
+//!   coordinates, which would break exactness.
+//! - **Predicates**: Shewchuk's adaptive exact `orient3d` and `insphere` (the `robust` crate). The
+//!   coordinate range of [`crate::predicates`] (magnitudes in 2^-142..2^201) also keeps the degree-5
+//!   insphere determinant free of overflow and underflow.
+//!
+//! # Orientation
+//!
+//! A tetrahedron `(a, b, c, d)` is positive when `(b - a) . ((c - a) x (d - a)) > 0`: with the
+//! right-hand rule, `d` lies on the side the normal of `a, b, c` points to. (Shewchuk's
+//! `robust::orient3d(a, b, c, d)` has the opposite sign: it is positive when `d` lies *below*
+//! `a, b, c` seen counter-clockwise; [`orient3d`] here swaps two arguments.) Every tetrahedron of a
+//! [`TetMesh`] is positive, and its face opposite vertex `k` seen from outside, counter-clockwise,
+//! is [`FACES`]`[k]`.
+//!
+//! # Degeneracies: symbolic perturbation
+//!
+//! Cospherical points (a cube's corners, grids, integer points on a sphere) make `insphere` zero.
+//! The tie is decided by perturbing the lifting map (Edelsbrunner and Mucke 1990, in the
+//! lifted-weight form of Devillers and Teillaud 2011): point `i` is lifted to
+//! `|p_i|^2 + eps^(N - i)` for an infinitesimal `eps > 0`, so the point with the *largest input
+//! index* is perturbed the most. The in-sphere determinant is linear in the lifted column, so its
+//! perturbed value is `insphere + sum_i eps^(N - i) C_i` where the cofactor `C_i` is, up to a sign
+//! fixed by the position of `i`, the `orient3d` of the four other points. Its sign is the sign of
+//! the first nonzero `C_i` in decreasing index order. For a proper tetrahedron `a, b, c, d` and a
+//! query point `e` the cofactor of `e` is `orient3d(a, b, c, d) != 0`, so the decision always ends
+//! after at most five exact `orient3d`s; see [`insphere_perturbed`].
+//!
+//! The perturbed points have a unique Delaunay (regular) triangulation, with every input point a
+//! vertex (a point on the sphere of a tetrahedron containing it would have to be its vertex), so
+//! the output is a Delaunay tetrahedralization of the input, the same tetrahedra for any insertion
+//! order, and identical arrays for identical input.
+//!
+//! Ties in `orient3d` come only from coplanar points. Tetrahedra of the triangulation are never
+//! flat; the one place a coplanar tie is decided is a point on the plane of a hull triangle
+//! `a, b, c`: it conflicts with that triangle's ghost tetrahedron exactly when it lies inside the
+//! (perturbed) circumcircle of `a, b, c`, which is decided, as in CGAL, by the perturbed in-sphere
+//! test against the finite tetrahedron behind the hull triangle (any sphere through `a, b, c` cuts
+//! their plane in that circle, and the perturbed determinant factors into the distance of the
+//! fourth vertex to the plane times the perturbed in-circle determinant, so the answer does not
+//! depend on that vertex).
+//!
+//! # Limitations
+//!
+//! - Duplicate points are merged: the first index is kept, later copies appear in no
+//!   tetrahedron (`-0.0` and `0.0` are one value).
+//! - Fewer than four affinely independent points (at most three points, or all collinear or
+//!   coplanar): the result has no tetrahedra ([`TetMesh::tetrahedra`] empty), not an error.
+//! - At most [`crate::delaunay::MAX_POINTS`] points.
+//!
+//! # References
+//!
+//! - J. R. Shewchuk, *Adaptive Precision Floating-Point Arithmetic and Fast Robust Geometric
+//!   Predicates*, Discrete & Computational Geometry 18, 1997.
+//! - H. Edelsbrunner and E. P. Mucke, *Simulation of Simplicity*, ACM Transactions on Graphics 9,
+//!   1990.
+//! - O. Devillers and M. Teillaud, *Perturbations for Delaunay and weighted Delaunay 3D
+//!   triangulations*, Computational Geometry 44, 2011.
+//! - N. Amenta, S. Choi and G. Rote, *Incremental constructions con BRIO*, SoCG 2003.
+//! - CGAL's `Triangulation_3` (the infinite vertex, the conflict test of infinite cells).
+//!
+//! ```
+//! // The 8 corners of a cube are cospherical: the perturbation picks a valid tetrahedralization.
+//! let mut cube = Vec::new();
+//! for i in 0..8 {
+//!     cube.extend([(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]);
+//! }
+//! let mesh = crustmesh::delaunay3d::delaunay3d(&cube)?;
+//! crustmesh::delaunay3d::check(&cube, &mesh).unwrap();
+//! assert_eq!(mesh.hull().len(), 12 * 3); // two triangles per square face
+//! # Ok::<(), crustmesh::Error>(())
+//! ```
+
+use crate::error::{Error, Result};
+
+/// The face opposite vertex `k` of a positive tetrahedron, as positions `0..4`, counter-clockwise
+/// seen from outside (outward normal by the right-hand rule).
+pub const FACES: [[usize; 3]; 4] = [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]];
+
+/// A tetrahedralization: the input's coordinates, tetrahedra (four vertex ids each, positively
+/// oriented, see the [module documentation](self)), and their adjacency.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct TetMesh {
+    /// x, y, z per point: a copy of the input (merged duplicates included, unused).
+    pub vertices: Vec<f64>,
+    /// Four vertex ids per tetrahedron, positively oriented.
+    pub tetrahedra: Vec<u32>,
+    /// Four entries per tetrahedron: entry `4 t + k` is the tetrahedron across the face opposite
+    /// vertex `k` of tetrahedron `t`, or `-1` when that face is on the hull.
+    pub neighbors: Vec<i32>,
+}
+
+impl TetMesh {
+    /// Number of tetrahedra.
+    pub fn len(&self) -> usize {
+        self.tetrahedra.len() / 4
+    }
+
+    /// Whether there are no tetrahedra.
+    pub fn is_empty(&self) -> bool {
+        self.tetrahedra.is_empty()
+    }
+
+    /// The boundary triangles (three vertex ids each), counter-clockwise seen from outside (outward
+    /// normals by the right-hand rule), in the order of their tetrahedra and faces.
+    pub fn hull(&self) -> Vec<u32> {
+        let mut out = Vec::new();
+        for (t, tet) in self.tetrahedra.chunks_exact(4).enumerate() {
+            for (k, face) in FACES.iter().enumerate() {
+                if self.neighbors.get(4 * t + k) == Some(&-1) {
+                    out.extend(face.iter().map(|&j| tet[j]));
+                }
+            }
+        }
+        out
+    }
+
+    /// The circumcentres of the tetrahedra (the Voronoi vertices), x, y, z per tetrahedron. A
+    /// construction in floating point, not a decision: nearly flat tetrahedra (slivers) have far,
+    /// imprecise centres.
+    pub fn circumcenters(&self) -> Vec<f64> {
+        let p = |i: u32| {
+            let i = i as usize * 3;
+            match self.vertices.get(i..i + 3) {
+                Some(s) => [s[0], s[1], s[2]],
+                None => [f64::NAN; 3],
+            }
+        };
+        let mut out = Vec::with_capacity(self.tetrahedra.len() / 4 * 3);
+        for tet in self.tetrahedra.chunks_exact(4) {
+            out.extend(circumcenter(p(tet[0]), p(tet[1]), p(tet[2]), p(tet[3])));
+        }
+        out
+    }
+}
+
+/// The centre of the sphere through `a, b, c, d` (floating point).
+pub fn circumcenter(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> [f64; 3] {
+    let sub = |u: [f64; 3], v: [f64; 3]| [u[0] - v[0], u[1] - v[1], u[2] - v[2]];
+    let cross = |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
+    let (u, v, w) = (sub(b, a), sub(c, a), sub(d, a));
+    let (vw, wu, uv) = (cross(v, w), cross(w, u), cross(u, v));
+    let den = 2.0 * dot(u, vw);
+    let (lu, lv, lw) = (dot(u, u), dot(v, v), dot(w, w));
+    let mut o = [0.0; 3];
+    for k in 0..3 {
+        o[k] = a[k] + (lu * vw[k] + lv * wu[k] + lw * uv[k]) / den;
+    }
+    o
+}
+
+#[inline]
+fn c3(p: [f64; 3]) -> robust::Coord3D<f64> {
+    robust::Coord3D { x: p[0], y: p[1], z: p[2] }
+}
+
+/// Exact orientation of the tetrahedron `a, b, c, d`: positive when `(b - a) . ((c - a) x (d - a))`
+/// is (the right-hand rule: `d` on the side the normal of `a, b, c` points to), negative when it is
+/// negative, zero when the four points are coplanar. The sign is exact; the magnitude is six times
+/// the volume up to rounding. (`robust::orient3d` with its first two arguments swapped.)
+#[inline]
+pub fn orient3d(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> f64 {
+    robust::orient3d(c3(b), c3(a), c3(c), c3(d))
+}
+
+/// Exact in-sphere test: for a positive tetrahedron `a, b, c, d` (see [`orient3d`]), positive when
+/// `e` lies strictly inside its circumsphere, negative outside, zero on it (the sign flips for a
+/// negative tetrahedron). (`robust::insphere` with its first two arguments swapped.)
+#[inline]
+pub fn insphere(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3], e: [f64; 3]) -> f64 {
+    robust::insphere(c3(b), c3(a), c3(c), c3(d), c3(e))
+}
+
+/// The perturbed in-sphere test of the module documentation, for the points `ids` (input indices,
+/// the first four a positive tetrahedron, the fifth the query) at `pts`: `true` when the query lies
+/// inside the circumsphere of the perturbed points. Never a tie for a proper tetrahedron.
+///
+/// With rows `(x, y, z, |p|^2 + eps_i, 1)`, the 5x5 determinant `D` is negative exactly when the
+/// query is inside, and `d(-D)/d lambda_r = (-1)^r orient3d(the other four, in order)` for the
+/// 1-based row `r`. The largest index carries the largest perturbation.
+pub fn insphere_perturbed(pts: [[f64; 3]; 5], ids: [u32; 5]) -> bool {
+    let s = insphere(pts[0], pts[1], pts[2], pts[3], pts[4]);
+    if s != 0.0 {
+        return s > 0.0;
+    }
+    sos_insphere(pts, ids)
+}
+
+/// The perturbation terms alone (the unperturbed determinant is zero).
+fn sos_insphere(pts: [[f64; 3]; 5], ids: [u32; 5]) -> bool {
+    let mut rows = [0usize, 1, 2, 3, 4];
+    rows.sort_unstable_by(|&i, &j| ids[j].cmp(&ids[i]));
+    for r in rows {
+        let mut others = [[0.0; 3]; 4];
+        let mut m = 0;
+        for (i, p) in pts.iter().enumerate() {
+            if i != r {
+                others[m] = *p;
+                m += 1;
+            }
+        }
+        let o = orient3d(others[0], others[1], others[2], others[3]);
+        if o != 0.0 {
+            // 0-based row r is 1-based r + 1: the sign (-1)^(r + 1).
+            let term = if r % 2 == 0 { -o } else { o };
+            return term > 0.0;
+        }
+    }
+    false
+}
+
+/// The ghost vertex (the point at infinity).
+const INF: u32 = u32::MAX;
+/// No tetrahedron.
+const NONE: u32 = u32::MAX;
+/// The first vertex slot of a freed tetrahedron.
+const DEAD: u32 = u32::MAX - 1;
+
+/// Validates `coords` (argument `coords`: length a multiple of 3, finite, within the exact range,
+/// at most [`crate::delaunay::MAX_POINTS`] points) and returns its Delaunay tetrahedralization. See
+/// the [module documentation](self) for the guarantees: exact, every distinct point a vertex,
+/// duplicates merged (first index kept), no tetrahedra for fewer than four affinely independent
+/// points, deterministic.
+///
+/// ```
+/// let coords = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.2, 0.2, 0.2];
+/// let mesh = crustmesh::delaunay3d::delaunay3d(&coords)?;
+/// assert_eq!(mesh.len(), 4);
+/// assert_eq!(mesh.hull().len(), 4 * 3);
+/// # Ok::<(), crustmesh::Error>(())
+/// ```
+pub fn delaunay3d(coords: &[f64]) -> Result<TetMesh> {
+    crate::predicates::check_coords("coords", coords, 3)?;
+    let n = coords.len() / 3;
+    if n > crate::delaunay::MAX_POINTS {
+        return Err(Error::TooManyPoints { count: n, limit: crate::delaunay::MAX_POINTS });
+    }
+    let pts: Vec<[f64; 3]> = coords.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
+    let distinct = distinct_points(&pts);
+    let order = brio_order(&pts, &distinct);
+    let mut tri = Builder::new(pts);
+    tri.build(&order)?;
+    Ok(tri.into_mesh(coords.to_vec()))
+}
+
+/// The indices of the distinct points (the first of each group of equal points), ascending.
+fn distinct_points(pts: &[[f64; 3]]) -> Vec<u32> {
+    let mut idx: Vec<u32> = (0..pts.len() as u32).collect();
+    let cmp = |a: &u32, b: &u32| {
+        let (p, q) = (pts[*a as usize], pts[*b as usize]);
+        // Finite values: partial_cmp is total here, and -0.0 equals 0.0.
+        p[0].partial_cmp(&q[0])
+            .unwrap_or(core::cmp::Ordering::Equal)
+            .then(p[1].partial_cmp(&q[1]).unwrap_or(core::cmp::Ordering::Equal))
+            .then(p[2].partial_cmp(&q[2]).unwrap_or(core::cmp::Ordering::Equal))
+            .then(a.cmp(b))
+    };
+    idx.sort_unstable_by(cmp);
+    let mut keep = Vec::with_capacity(idx.len());
+    let mut last: Option<[f64; 3]> = None;
+    for i in idx {
+        let p = pts[i as usize];
+        if last != Some(p) {
+            keep.push(i);
+            last = Some(p);
+        }
+    }
+    keep.sort_unstable();
+    keep
+}
+
+/// Bits per axis of the 3D Hilbert curve.
+const HILBERT_BITS: u32 = 21;
+
+/// The index along a 3D Hilbert curve of the cell `x` (each coordinate below 2^HILBERT_BITS), by
+/// Skilling's transform ("Programming the Hilbert curve", 2004).
+fn hilbert_index(mut x: [u32; 3]) -> u64 {
+    let m = 1u32 << (HILBERT_BITS - 1);
+    let mut q = m;
+    while q > 1 {
+        let p = q - 1;
+        for i in 0..3 {
+            if x[i] & q != 0 {
+                x[0] ^= p;
+            } else {
+                let t = (x[0] ^ x[i]) & p;
+                x[0] ^= t;
+                x[i] ^= t;
+            }
+        }
+        q >>= 1;
+    }
+    x[1] ^= x[0];
+    x[2] ^= x[1];
+    let mut t = 0;
+    let mut q = m;
+    while q > 1 {
+        if x[2] & q != 0 {
+            t ^= q - 1;
+        }
+        q >>= 1;
+    }
+    for v in x.iter_mut() {
+        *v ^= t;
+    }
+    let mut h = 0u64;
+    for b in (0..HILBERT_BITS).rev() {
+        for v in x {
+            h = (h << 1) | u64::from((v >> b) & 1);
+        }
+    }
+    h
+}
+
+/// The BRIO order of the points `ids`: rounds by a fixed hash of the index (the last round half of
+/// the points), each along the Hilbert curve of the bounding box (each axis scaled by its extent).
+fn brio_order(pts: &[[f64; 3]], ids: &[u32]) -> Vec<u32> {
+    let mut lo = [f64::INFINITY; 3];
+    let mut hi = [f64::NEG_INFINITY; 3];
+    for &i in ids {
+        let p = pts[i as usize];
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let cells = ((1u64 << HILBERT_BITS) - 1) as f64;
+    // Halved first, so that 2^202-wide boxes do not overflow.
+    let half = [0.5 * hi[0] - 0.5 * lo[0], 0.5 * hi[1] - 0.5 * lo[1], 0.5 * hi[2] - 0.5 * lo[2]];
+    let cell = |v: f64, k: usize| {
+        if half[k] > 0.0 {
+            (((0.5 * v - 0.5 * lo[k]) / half[k]) * cells).clamp(0.0, cells) as u32
+        } else {
+            0
+        }
+    };
+    let n = ids.len();
+    let rounds = (usize::BITS - n.leading_zeros()).saturating_sub(6).clamp(1, 4);
+    let round = |i: u32| {
+        let mut h = u64::from(i).wrapping_add(0x9e37_79b9_7f4a_7c15);
+        h = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        h = (h ^ (h >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        h ^= h >> 31;
+        rounds - 1 - h.trailing_zeros().min(rounds - 1)
+    };
+    let mut keyed: Vec<(u32, u64, u32)> = ids
+        .iter()
+        .map(|&i| {
+            let p = pts[i as usize];
+            (round(i), hilbert_index([cell(p[0], 0), cell(p[1], 1), cell(p[2], 2)]), i)
+        })
+        .collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, _, i)| i).collect()
+}
+
+/// The incremental construction: tetrahedra (finite and ghost) in slots, with a free list.
+struct Builder {
+    pts: Vec<[f64; 3]>,
+    verts: Vec<[u32; 4]>,
+    nbrs: Vec<[u32; 4]>,
+    /// Per slot, a stamp: `3 s` in the cavity of insertion `s`, `3 s + 1` tested and not in
+    /// conflict, `3 s + 2` created by it.
+    mark: Vec<u32>,
+    free: Vec<u32>,
+    stamp: u32,
+    last: u32,
+    rotate: u32,
+    // Scratch buffers of one insertion.
+    stack: Vec<u32>,
+    cavity: Vec<u32>,
+    boundary: Vec<(u32, u8, u32)>,
+    created: Vec<(u32, u32, u8)>,
+}
+
+fn internal(message: &str) -> Error {
+    Error::InvalidArgument { argument: "coords", message: format!("internal error of the 3D Delaunay kernel: {message}") }
+}
+
+impl Builder {
+    fn new(pts: Vec<[f64; 3]>) -> Self {
+        Builder {
+            pts,
+            verts: Vec::new(),
+            nbrs: Vec::new(),
+            mark: Vec::new(),
+            free: Vec::new(),
+            stamp: 0,
+            last: 0,
+            rotate: 0,
+            stack: Vec::new(),
+            cavity: Vec::new(),
+            boundary: Vec::new(),
+            created: Vec::new(),
+        }
+    }
+
+    #[inline]
+    fn p(&self, v: u32) -> [f64; 3] {
+        self.pts[v as usize]
+    }
+
+    #[inline]
+    fn is_ghost(&self, t: u32) -> bool {
+        self.verts[t as usize].contains(&INF)
+    }
+
+    fn alloc(&mut self, v: [u32; 4]) -> u32 {
+        if let Some(t) = self.free.pop() {
+            self.verts[t as usize] = v;
+            self.nbrs[t as usize] = [NONE; 4];
+            t
+        } else {
+            self.verts.push(v);
+            self.nbrs.push([NONE; 4]);
+            self.mark.push(0);
+            (self.verts.len() - 1) as u32
+        }
+    }
+
+    fn build(&mut self, order: &[u32]) -> Result<()> {
+        let Some((first, rest)) = self.initial_simplex(order) else {
+            return Ok(());
+        };
+        self.start(first);
+        self.verts.reserve(rest.len() * 7);
+        self.nbrs.reserve(rest.len() * 7);
+        self.mark.reserve(rest.len() * 7);
+        for p in rest {
+            self.insert(p)?;
+        }
+        Ok(())
+    }
+
+    /// Four affinely independent points, the first ones met along `order`, and the others in order.
+    fn initial_simplex(&self, order: &[u32]) -> Option<([u32; 4], Vec<u32>)> {
+        let &a = order.first()?;
+        let &b = order.get(1)?;
+        let (pa, pb) = (self.p(a), self.p(b));
+        let collinear = |q: [f64; 3]| {
+            let o = |i: usize, j: usize| {
+                robust::orient2d(robust::Coord { x: pa[i], y: pa[j] }, robust::Coord { x: pb[i], y: pb[j] }, robust::Coord { x: q[i], y: q[j] })
+            };
+            o(0, 1) == 0.0 && o(1, 2) == 0.0 && o(0, 2) == 0.0
+        };
+        let ic = order.iter().skip(2).position(|&c| !collinear(self.p(c)))? + 2;
+        let c = order[ic];
+        let pc = self.p(c);
+        let id = order.iter().skip(ic + 1).position(|&d| orient3d(pa, pb, pc, self.p(d)) != 0.0)? + ic + 1;
+        let d = order[id];
+        let rest = order.iter().enumerate().filter(|&(k, _)| k > 1 && k != ic && k != id).map(|(_, &v)| v).collect();
+        Some(([a, b, c, d], rest))
+    }
+
+    /// The first tetrahedron and its four ghosts.
+    fn start(&mut self, [a, b, c, d]: [u32; 4]) {
+        let v = if orient3d(self.p(a), self.p(b), self.p(c), self.p(d)) > 0.0 { [a, b, c, d] } else { [b, a, c, d] };
+        let t = self.alloc(v);
+        let mut ghosts = [0u32; 4];
+        for (k, face) in FACES.iter().enumerate() {
+            let g = self.alloc([v[face[0]], v[face[1]], v[face[2]], INF]);
+            self.nbrs[g as usize][3] = t;
+            self.nbrs[t as usize][k] = g;
+            ghosts[k] = g;
+        }
+        // Ghost to ghost: faces sharing the edge and the infinite vertex.
+        for &g in &ghosts {
+            for j in 0..3 {
+                let face: Vec<u32> = (0..4).filter(|&i| i != j).map(|i| self.verts[g as usize][i]).collect();
+                for &h in &ghosts {
+                    if h != g && face.iter().all(|x| self.verts[h as usize].contains(x)) {
+                        self.nbrs[g as usize][j] = h;
+                    }
+                }
+            }
+        }
+        self.last = t;
+    }
+
+    /// Whether the query `p` conflicts with the (live) tetrahedron `t`.
+    fn conflict(&self, t: u32, p: u32) -> bool {
+        let v = self.verts[t as usize];
+        if let Some(i) = v.iter().position(|&x| x == INF) {
+            let mut q = [[0.0; 3]; 4];
+            for (k, &x) in v.iter().enumerate() {
+                q[k] = if k == i { self.p(p) } else { self.p(x) };
+            }
+            let o = orient3d(q[0], q[1], q[2], q[3]);
+            if o != 0.0 {
+                return o > 0.0;
+            }
+            // On the plane of the hull triangle: inside its circumcircle, decided by the finite
+            // tetrahedron behind it (module documentation).
+            return self.conflict_finite(self.nbrs[t as usize][i], p);
+        }
+        self.conflict_finite(t, p)
+    }
+
+    fn conflict_finite(&self, t: u32, p: u32) -> bool {
+        let v = self.verts[t as usize];
+        let pts = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3]), self.p(p)];
+        insphere_perturbed(pts, [v[0], v[1], v[2], v[3], p])
+    }
+
+    /// A tetrahedron in conflict with `p`: a finite one containing it, or a ghost whose hull
+    /// triangle it sees.
+    fn locate(&mut self, p: u32) -> Result<u32> {
+        let mut t = self.last;
+        if self.verts[t as usize][0] == DEAD {
+            t = (0..self.verts.len() as u32).find(|&s| self.verts[s as usize][0] != DEAD).ok_or_else(|| internal("no tetrahedron"))?;
+        }
+        if let Some(i) = self.verts[t as usize].iter().position(|&x| x == INF) {
+            t = self.nbrs[t as usize][i];
+        }
+        let pp = self.p(p);
+        let mut prev = NONE;
+        let limit = self.verts.len() + 16;
+        'walk: for _ in 0..limit {
+            let v = self.verts[t as usize];
+            let q = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3])];
+            self.rotate = self.rotate.wrapping_add(1);
+            let r = self.rotate as usize;
+            for i in 0..4 {
+                let k = (r + i) & 3;
+                let nb = self.nbrs[t as usize][k];
+                if nb == prev {
+                    continue;
+                }
+                let mut w = q;
+                w[k] = pp;
+                if orient3d(w[0], w[1], w[2], w[3]) < 0.0 {
+                    if self.is_ghost(nb) {
+                        return Ok(nb);
+                    }
+                    prev = t;
+                    t = nb;
+                    continue 'walk;
+                }
+            }
+            return Ok(t);
+        }
+        // Unreachable for a Delaunay triangulation (no visibility cycles); a linear scan anyway.
+        (0..self.verts.len() as u32)
+            .find(|&s| self.verts[s as usize][0] != DEAD && self.conflict(s, p))
+            .ok_or_else(|| internal("point location failed"))
+    }
+
+    fn insert(&mut self, p: u32) -> Result<()> {
+        let seed = self.locate(p)?;
+        self.stamp = self.stamp.wrapping_add(1);
+        let base = self.stamp.wrapping_mul(3);
+        let (in_cavity, outside, created_mark) = (base, base.wrapping_add(1), base.wrapping_add(2));
+        self.stack.clear();
+        self.cavity.clear();
+        self.boundary.clear();
+        self.created.clear();
+        self.mark[seed as usize] = in_cavity;
+        self.stack.push(seed);
+        while let Some(c) = self.stack.pop() {
+            self.cavity.push(c);
+            for k in 0..4u8 {
+                let nb = self.nbrs[c as usize][k as usize];
+                let m = self.mark[nb as usize];
+                if m == in_cavity {
+                    continue;
+                }
+                if m != outside && self.conflict(nb, p) {
+                    self.mark[nb as usize] = in_cavity;
+                    self.stack.push(nb);
+                } else {
+                    self.mark[nb as usize] = outside;
+                    self.boundary.push((c, k, nb));
+                }
+            }
+        }
+        // Cone the boundary to p.
+        for bi in 0..self.boundary.len() {
+            let (c, k, nb) = self.boundary[bi];
+            let mut v = self.verts[c as usize];
+            v[k as usize] = p;
+            let t = self.alloc(v);
+            self.mark[t as usize] = created_mark;
+            self.nbrs[t as usize][k as usize] = nb;
+            let back = self.nbrs[nb as usize].iter().position(|&x| x == c).ok_or_else(|| internal("asymmetric adjacency"))?;
+            self.nbrs[nb as usize][back] = t;
+            self.nbrs[c as usize][k as usize] = t;
+            self.created.push((t, c, k));
+        }
+        // New to new: around each boundary edge, pivot through the cavity.
+        let cap = self.verts.len();
+        for ci in 0..self.created.len() {
+            let (t, c, k) = self.created[ci];
+            let k = k as usize;
+            for j in 0..4 {
+                if j == k || self.nbrs[t as usize][j] != NONE {
+                    continue;
+                }
+                let cv = self.verts[c as usize];
+                let mut edge = [0u32; 2];
+                let mut m = 0;
+                for (i, &x) in cv.iter().enumerate() {
+                    if i != j && i != k {
+                        edge[m] = x;
+                        m += 1;
+                    }
+                }
+                let [u, w] = edge;
+                let (mut s, mut a) = (c, cv[j]);
+                let mut found = None;
+                for _ in 0..cap {
+                    let sv = self.verts[s as usize];
+                    let pa = sv.iter().position(|&x| x == a).ok_or_else(|| internal("pivot lost its vertex"))?;
+                    let nb = self.nbrs[s as usize][pa];
+                    let b = *sv.iter().find(|&&x| x != a && x != u && x != w).ok_or_else(|| internal("flat pivot"))?;
+                    if self.mark[nb as usize] == created_mark {
+                        found = Some((nb, b));
+                        break;
+                    }
+                    s = nb;
+                    a = b;
+                }
+                let (nb, b) = found.ok_or_else(|| internal("pivot did not close"))?;
+                self.nbrs[t as usize][j] = nb;
+                let back = self.verts[nb as usize].iter().position(|&x| x == b).ok_or_else(|| internal("pivot mismatch"))?;
+                self.nbrs[nb as usize][back] = t;
+            }
+        }
+        for ci in 0..self.cavity.len() {
+            let c = self.cavity[ci];
+            self.verts[c as usize][0] = DEAD;
+            self.free.push(c);
+        }
+        if let Some(&(t, _, _)) = self.created.iter().find(|&&(t, _, _)| !self.is_ghost(t)).or(self.created.first()) {
+            self.last = t;
+        }
+        Ok(())
+    }
+
+    fn into_mesh(self, vertices: Vec<f64>) -> TetMesh {
+        let mut id = vec![-1i32; self.verts.len()];
+        let mut count = 0i32;
+        for (t, v) in self.verts.iter().enumerate() {
+            if v[0] != DEAD && !v.contains(&INF) {
+                id[t] = count;
+                count += 1;
+            }
+        }
+        let mut tetrahedra = Vec::with_capacity(4 * count as usize);
+        let mut neighbors = Vec::with_capacity(4 * count as usize);
+        for (t, v) in self.verts.iter().enumerate() {
+            if id[t] >= 0 {
+                tetrahedra.extend_from_slice(v);
+                neighbors.extend(self.nbrs[t].iter().map(|&nb| id[nb as usize]));
+            }
+        }
+        TetMesh { vertices, tetrahedra, neighbors }
+    }
+}
+
+/// Checks a tetrahedralization of `coords` exactly; `Err` describes the first violation found.
+///
+/// - the arrays: lengths, vertex ids in range and distinct per tetrahedron;
+/// - every tetrahedron positively oriented (exact [`orient3d`]);
+/// - neighbour symmetry: the neighbour across face `k` has this tetrahedron as a neighbour across
+///   the same three vertices;
+/// - empty spheres: across each interior face, the neighbour's opposite vertex is not strictly
+///   inside the circumsphere (exact [`insphere`], ties allowed), the local Delaunay property;
+/// - the hull: each hull edge in exactly two hull triangles, once in each direction, and locally
+///   convex (so the local property implies the global one);
+/// - every distinct input point is a vertex (when there are tetrahedra; when there are none, the
+///   points must be coplanar).
+pub fn check(coords: &[f64], mesh: &TetMesh) -> core::result::Result<(), String> {
+    if coords.len() % 3 != 0 {
+        return Err(format!("coords: length {} is not a multiple of 3", coords.len()));
+    }
+    let n = coords.len() / 3;
+    let p = |i: u32| {
+        let i = i as usize * 3;
+        [coords[i], coords[i + 1], coords[i + 2]]
+    };
+    let tets = &mesh.tetrahedra;
+    if tets.len() % 4 != 0 {
+        return Err(format!("tetrahedra: length {} is not a multiple of 4", tets.len()));
+    }
+    if mesh.neighbors.len() != tets.len() {
+        return Err(format!("neighbors: length {} differs from tetrahedra's {}", mesh.neighbors.len(), tets.len()));
+    }
+    let m = tets.len() / 4;
+    let pts: Vec<[f64; 3]> = coords.chunks_exact(3).map(|q| [q[0], q[1], q[2]]).collect();
+    let distinct = distinct_points(&pts);
+    if m == 0 {
+        // Empty: only allowed for inputs without four affinely independent points.
+        let b = Builder::new(pts);
+        return match b.initial_simplex(&distinct) {
+            None => Ok(()),
+            Some(s) => Err(format!("no tetrahedra, but points {s:?} are affinely independent")),
+        };
+    }
+    for (t, tet) in tets.chunks_exact(4).enumerate() {
+        for (k, &v) in tet.iter().enumerate() {
+            if v as usize >= n {
+                return Err(format!("tetrahedron {t}: vertex {v} out of range"));
+            }
+            if tet[..k].contains(&v) {
+                return Err(format!("tetrahedron {t}: vertex {v} repeated"));
+            }
+        }
+        if orient3d(p(tet[0]), p(tet[1]), p(tet[2]), p(tet[3])) <= 0.0 {
+            return Err(format!("tetrahedron {t} {tet:?} is not positively oriented"));
+        }
+    }
+    let face_of = |t: usize, k: usize| {
+        let mut f = [0u32; 3];
+        let mut i = 0;
+        for (j, &v) in tets[4 * t..4 * t + 4].iter().enumerate() {
+            if j != k {
+                f[i] = v;
+                i += 1;
+            }
+        }
+        f.sort_unstable();
+        f
+    };
+    let mut hull_edges: Vec<(u32, u32)> = Vec::new();
+    for t in 0..m {
+        for (k, face) in FACES.iter().enumerate() {
+            let nb = mesh.neighbors[4 * t + k];
+            if nb == -1 {
+                let tet = &tets[4 * t..4 * t + 4];
+                let f = face.map(|j| tet[j]);
+                for e in 0..3 {
+                    hull_edges.push((f[e], f[(e + 1) % 3]));
+                }
+                continue;
+            }
+            if nb < 0 || nb as usize >= m {
+                return Err(format!("tetrahedron {t}: neighbor {nb} across face {k} out of range"));
+            }
+            let nb = nb as usize;
+            let Some(j) = (0..4).find(|&j| mesh.neighbors[4 * nb + j] == t as i32) else {
+                return Err(format!("tetrahedron {t}: neighbor {nb} does not point back"));
+            };
+            if face_of(t, k) != face_of(nb, j) {
+                return Err(format!("tetrahedra {t} and {nb}: shared faces differ"));
+            }
+            let tet = &tets[4 * t..4 * t + 4];
+            let apex = tets[4 * nb + j];
+            if insphere(p(tet[0]), p(tet[1]), p(tet[2]), p(tet[3]), p(apex)) > 0.0 {
+                return Err(format!("tetrahedron {t} {tet:?}: vertex {apex} of neighbor {nb} is inside its circumsphere"));
+            }
+        }
+    }
+    // Closed, consistently oriented, convex hull.
+    let mut directed = hull_edges.clone();
+    directed.sort_unstable();
+    for w in directed.windows(2) {
+        if w[0] == w[1] {
+            return Err(format!("hull edge {:?} appears twice in the same direction", w[0]));
+        }
+    }
+    for &(a, b) in &hull_edges {
+        if directed.binary_search(&(b, a)).is_err() {
+            return Err(format!("hull edge ({a}, {b}) has no opposite edge: the hull is not closed"));
+        }
+    }
+    let hull = mesh.hull();
+    let mut third: Vec<((u32, u32), u32)> = Vec::with_capacity(hull.len());
+    for f in hull.chunks_exact(3) {
+        for e in 0..3 {
+            third.push(((f[e], f[(e + 1) % 3]), f[(e + 2) % 3]));
+        }
+    }
+    third.sort_unstable();
+    for f in hull.chunks_exact(3) {
+        for e in 0..3 {
+            let (a, b) = (f[e], f[(e + 1) % 3]);
+            if let Ok(i) = third.binary_search_by(|x| x.0.cmp(&(b, a))) {
+                let q = third[i].1;
+                if orient3d(p(f[0]), p(f[1]), p(f[2]), p(q)) > 0.0 {
+                    return Err(format!("hull is not convex at edge ({a}, {b})"));
+                }
+            }
+        }
+    }
+    // Every distinct point used.
+    let mut used = vec![false; n];
+    for &v in tets {
+        used[v as usize] = true;
+    }
+    for &i in &distinct {
+        if !used[i as usize] {
+            return Err(format!("point {i} is not a vertex"));
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const O: [f64; 3] = [0.0, 0.0, 0.0];
+    const X: [f64; 3] = [1.0, 0.0, 0.0];
+    const Y: [f64; 3] = [0.0, 1.0, 0.0];
+    const Z: [f64; 3] = [0.0, 0.0, 1.0];
+
+    #[test]
+    fn sign_conventions() {
+        // Right-hand rule: the unit tetrahedron is positive, its volume times 6 is 1.
+        assert_eq!(orient3d(O, X, Y, Z), 1.0);
+        assert_eq!(orient3d(X, O, Y, Z), -1.0);
+        // The robust crate's own convention is the opposite one.
+        assert!(robust::orient3d(c3(O), c3(X), c3(Y), c3(Z)) < 0.0);
+        assert!(insphere(O, X, Y, Z, [0.25, 0.25, 0.25]) > 0.0);
+        assert!(insphere(O, X, Y, Z, [2.0, 2.0, 2.0]) < 0.0);
+        assert_eq!(insphere(O, X, Y, Z, [1.0, 1.0, 1.0]), 0.0); // the cube's corner is on the sphere
+    }
+
+    #[test]
+    fn perturbation_is_symmetric_across_a_face() {
+        // Two tetrahedra sharing a face, cospherical apexes: exactly one of them "sees" the other
+        // apex inside, and the answer is the same from both sides.
+        let cube: Vec<[f64; 3]> = (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+        let mut tested = 0;
+        for a in 0..8u32 {
+            for b in 0..8u32 {
+                for c in 0..8u32 {
+                    for d in 0..8u32 {
+                        for e in 0..8u32 {
+                            let ids = [a, b, c, d, e];
+                            if (0..5).any(|i| (0..i).any(|j| ids[i] == ids[j])) {
+                                continue;
+                            }
+                            let q = ids.map(|i| cube[i as usize]);
+                            if orient3d(q[0], q[1], q[2], q[3]) <= 0.0 || orient3d(q[0], q[2], q[1], q[4]) <= 0.0 {
+                                continue;
+                            }
+                            let one = insphere_perturbed(q, ids);
+                            let other = insphere_perturbed([q[0], q[2], q[1], q[4], q[3]], [a, c, b, e, d]);
+                            assert_eq!(one, other);
+                            // Even permutations of the tetrahedron do not change the answer.
+                            let rot = insphere_perturbed([q[1], q[2], q[0], q[3], q[4]], [b, c, a, d, e]);
+                            assert_eq!(one, rot);
+                            tested += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(tested > 100);
+    }
+
+    #[test]
+    fn hilbert_is_a_bijection_on_a_small_grid() {
+        let mut seen: Vec<u64> = Vec::new();
+        let s = 1u32 << (HILBERT_BITS - 2);
+        for x in 0..4 {
+            for y in 0..4 {
+                for z in 0..4 {
+                    seen.push(hilbert_index([x * s, y * s, z * s]));
+                }
+            }
+        }
+        seen.sort_unstable();
+        seen.dedup();
+        assert_eq!(seen.len(), 64);
+    }
+}
