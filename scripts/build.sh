@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
-# Builds the npm package into dist/: the wasm module (wasm-pack, release) and the TypeScript API.
+# Builds the npm package into dist/: the wasm module (cargo + wasm-bindgen, release) and the TypeScript API.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
-wasm-pack --quiet build crates/crustmesh-wasm --release --target web \
-  --out-dir ../../web/src/wasm --out-name crustmesh --no-pack
+# cargo and wasm-bindgen directly (what wasm-pack did, wasm-opt being off): wasm-pack cannot pass
+# --experimental-reset-state-function, which generates `__wbg_reset_state` (a fresh instance of the
+# compiled module, stale objects refused, their finalizers skipped) for web/src/raw.ts to restart
+# the module after a panic.
+cargo build --quiet --release --target wasm32-unknown-unknown -p crustmesh-wasm
+wasm-bindgen --target web --out-dir web/src/wasm --out-name crustmesh --experimental-reset-state-function \
+  target/wasm32-unknown-unknown/release/crustmesh_wasm.wasm
 npx tsc -p tsconfig.json
 mkdir -p dist/wasm
 cp web/src/wasm/crustmesh.js web/src/wasm/crustmesh.d.ts \

@@ -1,7 +1,7 @@
 // Finite elements: linear (P1) elements for the Poisson problem on a mesh, to show why mesh quality
 // matters (large angles spoil the error, small angles the conditioning).
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
 import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';

@@ -1,6 +1,7 @@
 // Loading the wasm module: one `await init()` before any other call, in Node 20+ and in browsers.
 
 import initWasm from './wasm/crustmesh.js';
+import { wasmMemoryOf } from './raw.js';
 
 /** What `init` accepts: nothing (find the .wasm next to this file), a URL or path, the bytes, a
  * `Response`, or a compiled `WebAssembly.Module`. */
@@ -15,12 +16,13 @@ export type InitInput =
 
 let loading: Promise<void> | null = null;
 let ready = false;
-let memory: WebAssembly.Memory | null = null;
 
-/** The module's memory (for zero-copy views of pixel buffers); valid after `init()`. */
+/** The module's memory (for zero-copy views of pixel buffers); valid after `init()`. A new
+ * instance (after an internal error restarted the module, web/src/raw.ts) has a new memory: ask
+ * again rather than keeping it. */
 export function wasmMemory(): WebAssembly.Memory {
   assertReady();
-  return memory as WebAssembly.Memory;
+  return wasmMemoryOf();
 }
 
 // Node is detected without depending on its type definitions.
@@ -66,8 +68,9 @@ export function init(input?: InitInput): Promise<void> {
   if (!loading) {
     loading = (async () => {
       const module_or_path = await resolveInput(input);
-      const exports = await initWasm({ module_or_path: module_or_path as never });
-      memory = exports.memory;
+      // wasm-bindgen keeps the compiled module: a restart after an internal error instantiates it
+      // again, synchronously (web/src/raw.ts).
+      await initWasm({ module_or_path: module_or_path as never });
       ready = true;
     })();
     loading.catch(() => {

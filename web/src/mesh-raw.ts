@@ -1,7 +1,8 @@
 // Internal to the package: the conversions the meshing wrappers share between the raw bindings and
 // the public shapes (never re-exported: the public declarations do not mention the raw bindings).
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
+import type * as wb from './wasm/crustmesh.js';
 import { asFloat64 } from './coords.js';
 import type { Mesh2D, Pslg, UnfixedReason } from './mesh.js';
 
@@ -38,7 +39,7 @@ export function parts(pslg: Pslg): [Float64Array, Uint32Array, Float64Array, Flo
   ];
 }
 
-export function mesh(m: raw.RawMesh): Mesh2D {
+export function mesh(m: wb.RawMesh): Mesh2D {
   try {
     return {
       vertices: m.takeVertices(),

@@ -1,7 +1,8 @@
 // Meshing: from shape to good triangles. Ruppert's Delaunay refinement (at once or step by step),
 // the constrained and conforming Delaunay triangulations of a PSLG, and polygons in earcut's style.
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
+import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import { asIds, mesh, parts } from './mesh-raw.js';
@@ -137,7 +138,7 @@ export function triangulatePolygon(coords: Coords, holeIndices?: ArrayLike<numbe
 
 /** Ruppert refinement one operation at a time, for lessons and animations. */
 export class Refiner {
-  #raw: raw.RawRefiner | null;
+  #raw: wb.RawRefiner | null;
 
   constructor(pslg: Pslg, options?: RefineOptions) {
     assertReady();
@@ -145,7 +146,7 @@ export class Refiner {
     this.#raw = new raw.RawRefiner(v, s, h, r, options);
   }
 
-  #live(): raw.RawRefiner {
+  #live(): wb.RawRefiner {
     if (this.#raw == null) throw new Error('Refiner: used after free()');
     return this.#raw;
   }

@@ -1,9 +1,11 @@
 // Mesh optimisation: Lloyd's centroidal Voronoi iteration, ODT smoothing, alternating refinement and
 // smoothing, quality statistics, and the clipped Voronoi cells Lloyd moves vertices into.
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
+import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { meshFromRaw, pslgParts } from './mesh-raw.js';
+import { asIds, meshFromRaw, pslgParts } from './mesh-raw.js';
+import { asFloat64, type Coords } from './coords.js';
 import type { Mesh2D, Pslg, RefineOptions } from './mesh.js';
 
 /** Options of `lloyd` and `odt`. */
@@ -56,26 +58,15 @@ export type MeshInput = Pick<Mesh2D, 'vertices' | 'triangles'> & Partial<Pick<Me
 
 function meshArgs(mesh: MeshInput, what = 'mesh'): [Float64Array, Uint32Array, Uint32Array, Uint32Array, Float64Array] {
   if (mesh === null || typeof mesh !== 'object') throw new Error(`${what}: expected a Mesh2D object`);
-  const f64 = (a: unknown, name: string): Float64Array => {
-    if (a instanceof Float64Array) return a;
-    if (Array.isArray(a)) return Float64Array.from(a as number[]);
-    throw new Error(`${what}.${name}: expected a Float64Array or an array of numbers`);
-  };
-  const u32 = (a: unknown, name: string): Uint32Array => {
-    if (a === undefined) return new Uint32Array(0);
-    if (a instanceof Uint32Array) return a;
-    if (Array.isArray(a)) {
-      const bad = (a as unknown[]).findIndex((x) => !Number.isInteger(x) || (x as number) < 0);
-      if (bad >= 0) throw new Error(`${what}.${name}: ${String(a[bad])} at index ${bad} is not a vertex id`);
-      return Uint32Array.from(a as number[]);
-    }
-    throw new Error(`${what}.${name}: expected a Uint32Array or an array of vertex ids`);
-  };
+  // Any array-like of numbers, checked entry by entry (a typed-array conversion would turn -1 into
+  // 4294967295 and a string into NaN): the errors name the field and the first offending index.
+  const f64 = (a: unknown, name: string): Float64Array => asFloat64(a as Coords, `${what}.${name}`);
+  const u32 = (a: unknown, name: string): Uint32Array => (a === undefined ? new Uint32Array(0) : asIds(a as ArrayLike<number>, `${what}.${name}`));
   const attributes = mesh.triangleAttributes === undefined ? new Float64Array(0) : f64(mesh.triangleAttributes, 'triangleAttributes');
   return [f64(mesh.vertices, 'vertices'), u32(mesh.triangles, 'triangles'), u32(mesh.segments, 'segments'), u32(mesh.segmentSources, 'segmentSources'), attributes];
 }
 
-function smoothed(r: raw.RawSmoothed): SmoothedMesh {
+function smoothed(r: wb.RawSmoothed): SmoothedMesh {
   try {
     const m = r.takeMesh();
     if (!m) throw new Error('smoothing returned no mesh');

@@ -1,7 +1,7 @@
 // The exact predicates, in the JS orientation convention (that of npm `robust-predicates` and of
 // every JS triangle array: counter-clockwise on a y-down screen).
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
 import { assertReady } from './init.js';
 
 /** Exact orientation: positive when a, b, c turn like the JS triangles (counter-clockwise on a

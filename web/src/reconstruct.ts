@@ -1,7 +1,8 @@
 // Reconstruction: from points to shape. Crust, NN-crust, the medial axis, local feature size,
 // epsilon-samples, and the course's curves.
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
+import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import type { Triangulation } from './triangulate.js';
@@ -94,7 +95,7 @@ function flatCurves(curves: Curves): [Float64Array, Uint32Array, Uint8Array] {
   return [points, offsets, closed];
 }
 
-function reconstruction(r: raw.RawReconstruction): CrustResult {
+function reconstruction(r: wb.RawReconstruction): CrustResult {
   try {
     const ids = r.chainIds();
     const offsets = r.chainOffsets();
@@ -143,26 +144,33 @@ export function nnCrust(coords: Coords, options?: Record<string, never>): CrustR
  * achieves. Holds wasm memory: `free()` it (a FinalizationRegistry does otherwise).
  */
 export class FeatureSize {
-  private readonly raw: raw.RawFeatureSize;
+  #raw: wb.RawFeatureSize | null;
 
   constructor(curves: Curves) {
     assertReady();
-    this.raw = new raw.RawFeatureSize(...flatCurves(curves));
+    this.#raw = new raw.RawFeatureSize(...flatCurves(curves));
+  }
+
+  #live(): wb.RawFeatureSize {
+    if (this.#raw == null) throw new Error('FeatureSize: used after free()');
+    return this.#raw;
   }
 
   /** lfs at each point (x, y pairs). */
   at(points: Coords): Float64Array {
-    return this.raw.at(asFloat64(points, 'points'));
+    return this.#live().at(asFloat64(points, 'points'));
   }
 
   /** lfs at every curve vertex, curve after curve. */
   atVertices(): Float64Array {
-    return this.raw.atVertices();
+    return this.#live().atVertices();
   }
 
   /** An epsilon-sample of the curves. */
   sample(epsilon: number, options?: SampleOptions): Sample {
-    const s = this.raw.sample(epsilon, options);
+    // wasm-bindgen would turn '0.3' into 0.3 and null into 0.
+    if (typeof epsilon !== 'number') throw new Error(`epsilon: ${JSON.stringify(epsilon) ?? String(epsilon)}: expected a number`);
+    const s = this.#live().sample(epsilon, options);
     try {
       return { points: s.points(), curve: s.curve(), vertex: s.vertex(), complete: s.complete() };
     } finally {
@@ -172,12 +180,12 @@ export class FeatureSize {
 
   /** The smallest epsilon for which `points` is an epsilon-sample of the curves. */
   samplingEpsilon(points: Coords): number {
-    return this.raw.samplingEpsilon(asFloat64(points, 'points'));
+    return this.#live().samplingEpsilon(asFloat64(points, 'points'));
   }
 
   /** The approximate medial axis. */
   medialAxis(): MedialAxis {
-    const m = this.raw.medialAxis();
+    const m = this.#live().medialAxis();
     try {
       return { vertices: m.vertices(), edges: m.edges(), inner: m.inner(), radius: m.radius() };
     } finally {
@@ -185,8 +193,10 @@ export class FeatureSize {
     }
   }
 
+  /** Frees the wasm memory now (a FinalizationRegistry does otherwise); later calls throw. */
   free(): void {
-    this.raw.free();
+    this.#raw?.free();
+    this.#raw = null;
   }
 }
 
@@ -219,6 +229,14 @@ export function samplingEpsilon(points: Coords, curves: Curves): number {
   return once(curves, (f) => f.samplingEpsilon(points));
 }
 
+/** A count for a u32 argument: wasm-bindgen would wrap -1 to 4294967295 and truncate 1.5 (the
+ * range itself is checked in Rust). */
+function count(value: unknown, argument: string): void {
+  if (typeof value !== 'number' || !Number.isInteger(value) || value < 0 || value > 0xffffffff) {
+    throw new Error(`${argument}: ${typeof value === 'number' ? value : JSON.stringify(value) ?? String(value)}: expected a non-negative integer`);
+  }
+}
+
 /** The course's parametric curves. */
 export type ShapeSpec =
   | { kind: 'ellipse'; a: number; b: number }
@@ -230,6 +248,7 @@ export type ShapeSpec =
 /** `n` vertices, evenly spaced by arc length, of a parametric curve of the course. */
 export function parametricCurve(shape: ShapeSpec, n = 2000): Curve {
   assertReady();
+  count(n, 'n');
   return { points: raw.parametricCurve(shape, n), closed: true };
 }
 
@@ -239,5 +258,8 @@ export function freehandCurve(points: Coords, options: { closed?: boolean; passe
   const known = new Set(['closed', 'passes', 'n']);
   for (const key of Object.keys(options)) if (!known.has(key)) throw new Error(`options: unknown field \`${key}\`, expected one of closed, passes, n`);
   const closed = options.closed ?? true;
+  if (typeof closed !== 'boolean') throw new Error(`options.closed: ${JSON.stringify(closed)}: expected a boolean`);
+  if (options.passes !== undefined) count(options.passes, 'options.passes');
+  if (options.n !== undefined) count(options.n, 'options.n');
   return { points: raw.freehandCurve(asFloat64(points, 'points'), closed, options.passes ?? 8, options.n ?? 1000), closed };
 }

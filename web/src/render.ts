@@ -1,7 +1,8 @@
 // Pictures drawn in Rust by crustmesh-render (tiny-skia): a Scene of named layers, filled from whole
 // typed arrays, drawn into a canvas with putImageData of the changed rectangle only.
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
+import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import type { Triangulation } from './triangulate.js';
@@ -91,47 +92,56 @@ function state(s: HighlightState | undefined): number {
  * then `draw(context)`: only the rectangle that changed since the last frame is redrawn and copied.
  * Holds wasm memory: call `free()` when done (a FinalizationRegistry frees it otherwise).
  */
+/** A side in device pixels, rounded: wasm-bindgen would turn NaN into 0 and -1 into 4294967295
+ * (the range itself is checked in Rust). */
+function pixels(value: number, argument: string): number {
+  if (typeof value !== 'number' || !Number.isFinite(value) || value < 0 || value > 0xffffffff) {
+    throw new Error(`${argument}: ${typeof value === 'number' ? value : JSON.stringify(value) ?? String(value)}: expected a number of device pixels`);
+  }
+  return Math.round(value);
+}
+
 export class Scene {
-  private readonly raw: raw.RawScene;
+  #raw: wb.RawScene | null;
   private readonly layers = new Map<string, number>();
   private pal: Palette;
 
   /** A scene for a canvas of `width` x `height` device pixels. */
   constructor(width: number, height: number) {
     assertReady();
-    this.raw = new raw.RawScene(Math.round(width), Math.round(height));
+    this.#raw = new raw.RawScene(pixels(width, 'width'), pixels(height, 'height'));
     this.pal = palette();
   }
 
   /** Width in device pixels. */
   get width(): number {
-    return this.raw.width;
+    return this.#live().width;
   }
 
   /** Height in device pixels. */
   get height(): number {
-    return this.raw.height;
+    return this.#live().height;
   }
 
   /** Changes the size in device pixels (the next frame is drawn in full). */
   resize(width: number, height: number): void {
-    this.raw.resize(Math.round(width), Math.round(height));
+    this.#live().resize(pixels(width, 'width'), pixels(height, 'height'));
   }
 
   /** Sets the world-to-device transform. */
   setView(view: ViewTransform): void {
-    this.raw.setView(view.scale, view.tx, view.ty, view.yUp ?? false, view.dpr);
+    this.#live().setView(view.scale, view.tx, view.ty, view.yUp ?? false, view.dpr);
   }
 
   /** Sets the background colour. */
   setBackground(color: Color): void {
-    this.raw.setBackground(rgba(color));
+    this.#live().setBackground(rgba(color));
   }
 
   private id(name: string): number {
     let id = this.layers.get(name);
     if (id === undefined) {
-      id = this.raw.layer(name);
+      id = this.#live().layer(name);
       this.layers.set(name, id);
     }
     return id;
@@ -146,44 +156,44 @@ export class Scene {
 
   /** Empties a layer. */
   clear(name: string): this {
-    this.raw.clear(this.id(name));
+    this.#live().clear(this.id(name));
     return this;
   }
 
   /** Shows or hides a layer. */
   setVisible(name: string, visible: boolean): this {
-    this.raw.setVisible(this.id(name), visible);
+    this.#live().setVisible(this.id(name), visible);
     return this;
   }
 
   /** Points as discs. */
   points(name: string, coords: Coords, style: Style = {}): this {
-    this.raw.points(this.id(name), asFloat64(coords, 'coords'), rgba(style.color ?? this.pal.point), style.radius ?? 3, state(style.state));
+    this.#live().points(this.id(name), asFloat64(coords, 'coords'), rgba(style.color ?? this.pal.point), style.radius ?? 3, state(style.state));
     return this;
   }
 
   /** Segments between points, `ids` holding pairs of point indices. */
   segments(name: string, coords: Coords, ids: ArrayLike<number>, style: Style = {}): this {
-    this.raw.segments(this.id(name), asFloat64(coords, 'coords'), Uint32Array.from(ids), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    this.#live().segments(this.id(name), asFloat64(coords, 'coords'), Uint32Array.from(ids), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
     return this;
   }
 
   /** Every edge of a triangulation once. */
   edges(name: string, coords: Coords, t: Pick<Triangulation, 'triangles' | 'halfedges'>, style: Style = {}): this {
-    this.raw.triangulationEdges(this.id(name), asFloat64(coords, 'coords'), t.triangles, t.halfedges, rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    this.#live().triangulationEdges(this.id(name), asFloat64(coords, 'coords'), t.triangles, t.halfedges, rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
     return this;
   }
 
   /** Filled triangles: one colour for all, or one per triangle. */
   triangles(name: string, coords: Coords, triangles: Uint32Array, colors: Color | ArrayLike<number>): this {
     const list = typeof colors === 'number' || typeof colors === 'string' ? Uint32Array.of(rgba(colors)) : Uint32Array.from(colors as ArrayLike<number>);
-    this.raw.triangles(this.id(name), asFloat64(coords, 'coords'), triangles, list);
+    this.#live().triangles(this.id(name), asFloat64(coords, 'coords'), triangles, list);
     return this;
   }
 
   /** Circles: x, y, radius (world units) per circle. */
   circles(name: string, circles: Coords, style: Style = {}): this {
-    this.raw.circles(this.id(name), asFloat64(circles, 'circles'), rgba(style.color ?? fade(this.pal.circle, 0.6)), style.width ?? 1, state(style.state));
+    this.#live().circles(this.id(name), asFloat64(circles, 'circles'), rgba(style.color ?? fade(this.pal.circle, 0.6)), style.width ?? 1, state(style.state));
     return this;
   }
 
@@ -191,31 +201,31 @@ export class Scene {
   polygons(name: string, coords: Coords, offsets: Uint32Array, style: { fill?: Color; stroke?: Color; width?: number } = {}): this {
     const fill = style.fill === undefined ? 0 : rgba(style.fill);
     const stroke = style.stroke === undefined ? 0 : rgba(style.stroke);
-    this.raw.polygons(this.id(name), asFloat64(coords, 'coords'), offsets, fill, stroke, style.width ?? 1);
+    this.#live().polygons(this.id(name), asFloat64(coords, 'coords'), offsets, fill, stroke, style.width ?? 1);
     return this;
   }
 
   /** A polyline through the points, closed back to the start if `closed`. */
   polyline(name: string, coords: Coords, closed: boolean, style: Style = {}): this {
-    this.raw.polyline(this.id(name), asFloat64(coords, 'coords'), closed, rgba(style.color ?? this.pal.ink), style.width ?? 1, state(style.state));
+    this.#live().polyline(this.id(name), asFloat64(coords, 'coords'), closed, rgba(style.color ?? this.pal.ink), style.width ?? 1, state(style.state));
     return this;
   }
 
   /** Arrows: x0, y0, x1, y1 per arrow. */
   arrows(name: string, coords: Coords, style: Style = {}): this {
-    this.raw.arrows(this.id(name), asFloat64(coords, 'coords'), rgba(style.color ?? this.pal.ink), style.width ?? 1.5, state(style.state));
+    this.#live().arrows(this.id(name), asFloat64(coords, 'coords'), rgba(style.color ?? this.pal.ink), style.width ?? 1.5, state(style.state));
     return this;
   }
 
   /** Draws what changed since the last frame; returns the redrawn rectangle (width 0: nothing). */
   render(full = false): Rect {
-    const r = full ? this.raw.renderFull() : this.raw.render();
+    const r = full ? this.#live().renderFull() : this.#live().render();
     return { x: r[0], y: r[1], width: r[2], height: r[3] };
   }
 
   /** Straight RGBA of a rectangle (the whole canvas by default), as ImageData takes it. */
   rgba(rect: Rect = { x: 0, y: 0, width: this.width, height: this.height }): Uint8ClampedArray {
-    return this.raw.rgba(rect.x, rect.y, rect.width, rect.height);
+    return this.#live().rgba(rect.x, rect.y, rect.width, rect.height);
   }
 
   /**
@@ -225,11 +235,11 @@ export class Scene {
   draw(context: CanvasRenderingContext2D, full = false): Rect {
     const rect = this.render(full);
     if (rect.width > 0 && rect.height > 0) {
-      if (this.raw.opaque()) {
+      if (this.#live().opaque()) {
         // Zero copy: an ImageData viewing the pixmap in wasm memory (made after rendering, since
         // memory may have grown), of which putImageData copies the dirty rectangle only.
         const { width, height } = this;
-        const view = new Uint8ClampedArray(wasmMemory().buffer, this.raw.pixelsPtr(), width * height * 4);
+        const view = new Uint8ClampedArray(wasmMemory().buffer, this.#live().pixelsPtr(), width * height * 4);
         context.putImageData(new ImageData(view, width, height), 0, 0, rect.x, rect.y, rect.width, rect.height);
       } else {
         const image = new ImageData(this.rgba(rect) as Uint8ClampedArray<ArrayBuffer>, rect.width, rect.height);
@@ -241,11 +251,17 @@ export class Scene {
 
   /** The whole picture as a PNG file. */
   png(): Uint8Array {
-    return this.raw.png();
+    return this.#live().png();
   }
 
-  /** Frees the wasm memory now. */
+  #live(): wb.RawScene {
+    if (this.#raw == null) throw new Error('Scene: used after free()');
+    return this.#raw;
+  }
+
+  /** Frees the wasm memory now (a FinalizationRegistry does otherwise); later calls throw. */
   free(): void {
-    this.raw.free();
+    this.#raw?.free();
+    this.#raw = null;
   }
 }

@@ -2,7 +2,7 @@
 // the shape, a grid deformed onto it, the advancing front (with its steps, for a replay), and a
 // quadtree triangulated (with its cells, for an overlay).
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
 import { assertReady } from './init.js';
 import { meshFromRaw, pslgParts } from './mesh-raw.js';
 import type { Mesh2D, Pslg } from './mesh.js';

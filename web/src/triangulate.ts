@@ -1,6 +1,6 @@
 // The 2D Delaunay triangulation in Delaunator's data model, and the Delaunator drop-in.
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
 import { assertReady } from './init.js';
 import { asFloat64, checkNumbers, flatten, defaultX, defaultY, type Coords } from './coords.js';
 

@@ -1,6 +1,6 @@
 // The Voronoi diagram clipped to a box, d3-delaunay's `voronoi(bounds)`.
 
-import * as raw from './wasm/crustmesh.js';
+import { raw } from './raw.js';
 import { Path, type PathContext } from './path.js';
 import type { Delaunay } from './delaunay.js';
 

@@ -158,16 +158,21 @@ fn parse_triangulate_args(args: &[String], command: &str) -> Result<TriangulateA
     Ok(TriangulateArgs { input, json, png, size: size.unwrap_or((800, 600)), quiet, nn })
 }
 
-/// Reads a point file: Triangle's `.node` by extension, plain `x y` lines otherwise.
-fn read_points(path: &Path) -> Result<NodeFile, Failure> {
-    let text = std::fs::read(path).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))?;
-    let text = String::from_utf8(text).map_err(|e| {
+/// Reads a text file; binary garbage is "not a text file" with the first bad byte.
+fn read_text(path: &Path) -> Result<String, Failure> {
+    let bytes = std::fs::read(path).map_err(|e| Failure::Input(format!("{}: {e}", path.display())))?;
+    String::from_utf8(bytes).map_err(|e| {
         Failure::Input(format!(
             "{}: not a text file (invalid UTF-8 at byte {})",
             path.display(),
             e.utf8_error().valid_up_to()
         ))
-    })?;
+    })
+}
+
+/// Reads a point file: Triangle's `.node` by extension, plain `x y` lines otherwise.
+fn read_points(path: &Path) -> Result<NodeFile, Failure> {
+    let text = read_text(path)?;
     let in_file = |e: Error| Failure::Input(format!("{}: {e}", path.display()));
     if path.extension().is_some_and(|e| e == "node") {
         read_node(&text).map_err(in_file)
@@ -236,7 +241,7 @@ fn check(args: &[String]) -> Result<(), Failure> {
     };
     let (node_path, ele_path) = (Path::new(node_path), Path::new(ele_path));
     let node = read_points(node_path)?;
-    let text = std::fs::read_to_string(ele_path).map_err(|e| Failure::Input(format!("{}: {e}", ele_path.display())))?;
+    let text = read_text(ele_path)?;
     let ele = read_ele(&text, node.first_index, node.len())
         .map_err(|e| Failure::Input(format!("{}: {e}", ele_path.display())))?;
     let n_triangles = ele.triangles.len() / 3;

@@ -36,6 +36,61 @@ pub(crate) fn js_error(e: crustmesh::Error) -> JsError {
     JsError::new(&e.to_string())
 }
 
+// ---- Panics: recorded, so the package can say what went wrong after the trap ----
+//
+// A panic is a bug (bad input is an `Error`), but it must not leave the page with a dead module.
+// With panic = abort a panic traps the instance (`WebAssembly.RuntimeError: unreachable`), and the
+// trap tells JS nothing. The hook below, installed when the module starts, keeps the first panic's
+// message; the package's call guard (web/src/raw.ts) reads it with `__crustmesh_take_panic`, throws
+// a plain `Error` with it, and re-instantiates the module (its memory may be inconsistent: a
+// `RefCell` left borrowed, the shadow stack pointer not restored).
+
+/// The first panic message not yet taken (one module instance is single-threaded).
+static PANIC_MESSAGE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+fn record_panic(info: &std::panic::PanicHookInfo<'_>) {
+    let payload = info
+        .payload()
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| info.payload().downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic without a message".to_string());
+    let message = match info.location() {
+        Some(l) => format!("{payload} (at {}:{})", l.file(), l.line()),
+        None => payload,
+    };
+    if let Ok(mut slot) = PANIC_MESSAGE.lock() {
+        // Keep the first: a later trap while unwinding the JS side would only hide the cause.
+        slot.get_or_insert(message);
+    }
+}
+
+/// Runs once when the module is instantiated (and again for each re-instantiation).
+#[wasm_bindgen(start)]
+pub fn start() {
+    std::panic::set_hook(Box::new(record_panic));
+}
+
+/// Internal (the package's call guard): the first panic message since the last call, then forgotten.
+#[wasm_bindgen(js_name = __crustmesh_take_panic)]
+pub fn take_panic() -> Option<String> {
+    PANIC_MESSAGE.lock().ok().and_then(|mut slot| slot.take())
+}
+
+/// Internal (the package's zero-copy pixel views and memory tests): this instance's memory.
+#[wasm_bindgen(js_name = __crustmesh_memory)]
+pub fn memory() -> JsValue {
+    wasm_bindgen::memory()
+}
+
+/// TESTING ONLY, not part of the package's API (index.d.ts does not declare it): panics on purpose,
+/// so that tests/panic.test.mjs can check that the package turns the trap into a plain `Error` with
+/// this message and restarts the module with intact memory.
+#[wasm_bindgen(js_name = __crustmesh_test_panic)]
+pub fn test_panic(message: &str) {
+    panic!("deliberate test panic: {message}");
+}
+
 /// A triangulation whose arrays JS takes one by one (each take moves the array out once).
 #[wasm_bindgen]
 pub struct RawTriangulation {

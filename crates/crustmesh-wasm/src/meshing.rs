@@ -267,8 +267,9 @@ pub(crate) fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>
 
 /// A Steiner budget from JS: a non-negative number (Infinity: none).
 fn budget(v: f64) -> Result<usize, JsError> {
-    if v.is_nan() || v < 0.0 {
-        return Err(JsError::new(&format!("options.maxSteiner: {v}: expected a non-negative number")));
+    // A fraction would be truncated silently; Infinity means no budget.
+    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
+        return Err(JsError::new(&format!("options.maxSteiner: {v}: expected a non-negative integer")));
     }
     Ok(v.min(u32::MAX as f64) as usize)
 }

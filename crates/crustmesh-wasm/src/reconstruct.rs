@@ -46,10 +46,12 @@ pub(crate) fn check_fields(value: &JsValue, what: &str, allowed: &[&str]) -> Res
     for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
         let key = key.as_string().unwrap_or_default();
         if !allowed.contains(&key.as_str()) {
-            return Err(JsError::new(&format!(
-                "{what}: unknown field `{key}`, expected one of {}",
-                allowed.join(", ")
-            )));
+            let expected = if allowed.is_empty() {
+                "this function takes no options".to_string()
+            } else {
+                format!("expected one of {}", allowed.join(", "))
+            };
+            return Err(JsError::new(&format!("{what}: unknown field `{key}`, {expected}")));
         }
     }
     Ok(())
@@ -393,7 +395,12 @@ pub fn parametric_curve(shape: JsValue, n: u32) -> Result<Vec<f64>, JsError> {
         Some("rose") => &["kind", "a", "k"],
         Some("spiralBand") => &["kind", "turns", "width"],
         Some("neck") => &["kind", "neck"],
-        _ => &["kind"],
+        // serde's tagged enum would blame the first other field ("unknown field `a`"): name the kind.
+        Some(other) => {
+            let kinds = "\"ellipse\", \"superellipse\", \"rose\", \"spiralBand\", \"neck\"";
+            return Err(JsError::new(&format!("shape.kind: {other:?}: expected one of {kinds}")));
+        }
+        None => &["kind"],
     };
     check_fields(&shape, "shape", allowed)?;
     let s: ShapeJs = serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))?;

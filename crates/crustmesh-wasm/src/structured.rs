@@ -28,12 +28,27 @@ impl Default for JsStructuredOptions {
 fn structured_options(value: JsValue) -> Result<StructuredOptions, JsError> {
     let o: JsStructuredOptions = options(value, "options", FIELDS)?;
     if o.max_triangles.is_nan() || o.max_triangles < 1.0 {
-        return Err(JsError::new(&format!("options.maxTriangles: {}: expected a positive number", o.max_triangles)));
+        return Err(JsError::new(&format!(
+            "options.maxTriangles: {}: expected a positive number",
+            js_number(o.max_triangles)
+        )));
     }
     if !o.size.is_finite() {
-        return Err(JsError::new(&format!("options.size: {}: expected a finite number (0: automatic)", o.size)));
+        return Err(JsError::new(&format!(
+            "options.size: {}: expected a finite number (0: automatic)",
+            js_number(o.size)
+        )));
     }
     Ok(StructuredOptions { size: o.size, max_triangles: o.max_triangles.min(u32::MAX as f64) as usize })
+}
+
+/// A number as JS prints it (Rust prints infinity as `inf`).
+fn js_number(v: f64) -> String {
+    match v {
+        f64::INFINITY => "Infinity".into(),
+        f64::NEG_INFINITY => "-Infinity".into(),
+        _ => v.to_string(),
+    }
 }
 
 fn shape(vertices: &[f64], segments: &[u32], holes: &[f64]) -> Pslg {

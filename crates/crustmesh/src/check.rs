@@ -151,28 +151,34 @@ pub fn check_mesh(pslg: &crate::Pslg, mesh: &crate::Mesh2D) -> Result<(), String
             let d = (q[0] - pa[0] - t * (pb[0] - pa[0])).hypot(q[1] - pa[1] - t * (pb[1] - pa[1]));
             (-SEGMENT_TOLERANCE..=1.0 + SEGMENT_TOLERANCE).contains(&t) && d <= SEGMENT_TOLERANCE * len
         };
-        // Walk from a along segment edges whose vertices lie on the segment, towards b.
-        let (mut prev, mut cur, mut steps) = (u32::MAX, a, 0usize);
-        while cur != b {
-            let next = adjacency.get(&cur).and_then(|list| {
-                list.iter().copied().filter(|&w| w != prev && on_segment(p(w))).min_by(|&x, &y| {
-                    let d = |w: u32| (p(w)[0] - pb[0]).hypot(p(w)[1] - pb[1]);
-                    d(x).total_cmp(&d(y))
-                })
-            });
-            match next {
-                Some(w) => {
-                    prev = cur;
-                    cur = w;
-                }
-                None => {
-                    return Err(format!("input segment {k} ({a}-{b}) is not a chain of mesh segments (stuck at {cur})"))
-                }
+        // Search from a along segment edges whose vertices lie on the segment for b: depth first,
+        // nearest to b first. (A greedy walk is not enough: an input vertex within the tolerance of
+        // the segment, on another segment through a, can tie with the chain's next vertex, the
+        // distances to b rounding equal, and lead the walk astray; fuzzing found one.)
+        let mut visited = std::collections::HashSet::from([a]);
+        let mut stack = vec![a];
+        let mut found = false;
+        let mut stuck = a;
+        while let Some(cur) = stack.pop() {
+            if cur == b {
+                found = true;
+                break;
             }
-            steps += 1;
-            if steps > mesh.segments.len() {
-                return Err(format!("input segment {k}: the chain does not reach its end"));
+            stuck = cur;
+            let mut next: Vec<u32> = adjacency
+                .get(&cur)
+                .map(|list| list.iter().copied().filter(|&w| !visited.contains(&w) && on_segment(p(w))).collect())
+                .unwrap_or_default();
+            let d = |w: u32| (p(w)[0] - pb[0]).hypot(p(w)[1] - pb[1]);
+            // Farthest first onto the stack, so the nearest is explored first.
+            next.sort_by(|&x, &y| d(y).total_cmp(&d(x)));
+            for w in next {
+                visited.insert(w);
+                stack.push(w);
             }
+        }
+        if !found {
+            return Err(format!("input segment {k} ({a}-{b}) is not a chain of mesh segments (stuck at {stuck})"));
         }
     }
     Ok(())
@@ -220,8 +226,9 @@ fn check_vertices(coords: &[f64], t: &Triangulation) -> Result<(), String> {
     for &v in t.triangles.iter().chain(t.hull.iter()) {
         used[v as usize] = true;
     }
-    // Sort by position: an unused point must share its position with a used one.
-    let key = |i: usize| (coords[2 * i], coords[2 * i + 1]);
+    // Sort by position: an unused point must share its position with a used one. (`+ 0.0`: -0 and
+    // 0 are one position, and total_cmp must not sort them apart.)
+    let key = |i: usize| (coords[2 * i] + 0.0, coords[2 * i + 1] + 0.0);
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| key(a).0.total_cmp(&key(b).0).then(key(a).1.total_cmp(&key(b).1)));
     let mut distinct = 0usize;

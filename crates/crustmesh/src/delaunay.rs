@@ -325,7 +325,10 @@ fn hull_ccw(dt: &DelaunayTriangulation<Point2<f64>>, ids: &[u32]) -> Vec<u32> {
 /// does not depend on the order in which spade met the copies. Runs only when duplicates exist.
 fn smallest_duplicate_ids(coords: &[f64], ids: &mut [u32]) {
     let n = coords.len() / 2;
-    let key = |i: u32| (coords[2 * i as usize], coords[2 * i as usize + 1]);
+    // `+ 0.0` turns -0 into 0: total_cmp orders -0 before 0, so copies (0, y) and (-0, y) could be
+    // sorted apart, with (0, y') for y' < y between them, and the grouping by `==` below then split
+    // them into two groups (fuzzing found the merged vertex mapped to neither copy's group).
+    let key = |i: u32| (coords[2 * i as usize] + 0.0, coords[2 * i as usize + 1] + 0.0);
     let mut order: Vec<u32> = (0..n as u32).collect();
     order.sort_unstable_by(|&a, &b| {
         let (ka, kb) = (key(a), key(b));
@@ -346,35 +349,25 @@ fn smallest_duplicate_ids(coords: &[f64], ids: &mut [u32]) {
     }
 }
 
-/// Delaunator's answer for input without triangles: the distinct points sorted along the line, by
-/// their x offset from the first point (by the y offset where x is constant), smallest index first
-/// among equal points.
+/// Delaunator's answer for input without triangles: the distinct points sorted along the line,
+/// smallest index first among equal points.
+///
+/// Delaunator sorts by the x offset from the first point (the y offset where x is constant); that
+/// offset is rounded, so distinct points can get the same key and one of them was dropped (fuzzing
+/// found x = 0 and x = 3.9e-34 both at offset 8 from x = -8). Along a line that is not vertical
+/// the x coordinates increase, along a vertical one the y coordinates: the same order is the
+/// lexicographic order of the exact coordinates (-0 and 0 are one point), with no rounding.
 fn collinear_hull(coords: &[f64]) -> Vec<u32> {
     let n = coords.len() / 2;
-    if n == 0 {
-        return Vec::new();
-    }
-    let (x0, y0) = (coords[0], coords[1]);
-    let dist = |i: usize| {
-        let dx = coords[2 * i] - x0;
-        if dx != 0.0 {
-            dx
-        } else {
-            coords[2 * i + 1] - y0
-        }
-    };
+    // `+ 0.0` turns -0 into 0; the coordinates are finite (checked), so total_cmp is the usual order.
+    let key = |i: u32| (coords[2 * i as usize] + 0.0, coords[2 * i as usize + 1] + 0.0);
     let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_by(|&a, &b| dist(a as usize).total_cmp(&dist(b as usize)).then(a.cmp(&b)));
-    let mut hull = Vec::with_capacity(n);
-    let mut last = f64::NEG_INFINITY;
-    for i in order {
-        let d = dist(i as usize);
-        if d > last {
-            hull.push(i);
-            last = d;
-        }
-    }
-    hull
+    order.sort_by(|&a, &b| {
+        let (ka, kb) = (key(a), key(b));
+        ka.0.total_cmp(&kb.0).then(ka.1.total_cmp(&kb.1)).then(a.cmp(&b))
+    });
+    order.dedup_by(|later, earlier| key(*later) == key(*earlier));
+    order
 }
 
 impl Triangulation {

@@ -153,7 +153,8 @@ impl TetMesh {
 /// The centre of the sphere through `a, b, c, d` (floating point).
 pub fn circumcenter(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> [f64; 3] {
     let sub = |u: [f64; 3], v: [f64; 3]| [u[0] - v[0], u[1] - v[1], u[2] - v[2]];
-    let cross = |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let cross =
+        |u: [f64; 3], v: [f64; 3]| [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
     let dot = |u: [f64; 3], v: [f64; 3]| u[0] * v[0] + u[1] * v[1] + u[2] * v[2];
     let (u, v, w) = (sub(b, a), sub(c, a), sub(d, a));
     let (vw, wu, uv) = (cross(v, w), cross(w, u), cross(u, v));
@@ -391,7 +392,10 @@ struct Builder {
 }
 
 fn internal(message: &str) -> Error {
-    Error::InvalidArgument { argument: "coords", message: format!("internal error of the 3D Delaunay kernel: {message}") }
+    Error::InvalidArgument {
+        argument: "coords",
+        message: format!("internal error of the 3D Delaunay kernel: {message}"),
+    }
 }
 
 impl Builder {
@@ -456,7 +460,11 @@ impl Builder {
         let (pa, pb) = (self.p(a), self.p(b));
         let collinear = |q: [f64; 3]| {
             let o = |i: usize, j: usize| {
-                robust::orient2d(robust::Coord { x: pa[i], y: pa[j] }, robust::Coord { x: pb[i], y: pb[j] }, robust::Coord { x: q[i], y: q[j] })
+                robust::orient2d(
+                    robust::Coord { x: pa[i], y: pa[j] },
+                    robust::Coord { x: pb[i], y: pb[j] },
+                    robust::Coord { x: q[i], y: q[j] },
+                )
             };
             o(0, 1) == 0.0 && o(1, 2) == 0.0 && o(0, 2) == 0.0
         };
@@ -524,7 +532,9 @@ impl Builder {
     fn locate(&mut self, p: u32) -> Result<u32> {
         let mut t = self.last;
         if self.verts[t as usize][0] == DEAD {
-            t = (0..self.verts.len() as u32).find(|&s| self.verts[s as usize][0] != DEAD).ok_or_else(|| internal("no tetrahedron"))?;
+            t = (0..self.verts.len() as u32)
+                .find(|&s| self.verts[s as usize][0] != DEAD)
+                .ok_or_else(|| internal("no tetrahedron"))?;
         }
         if let Some(i) = self.verts[t as usize].iter().position(|&x| x == INF) {
             t = self.nbrs[t as usize][i];
@@ -598,7 +608,8 @@ impl Builder {
             let t = self.alloc(v);
             self.mark[t as usize] = created_mark;
             self.nbrs[t as usize][k as usize] = nb;
-            let back = self.nbrs[nb as usize].iter().position(|&x| x == c).ok_or_else(|| internal("asymmetric adjacency"))?;
+            let back =
+                self.nbrs[nb as usize].iter().position(|&x| x == c).ok_or_else(|| internal("asymmetric adjacency"))?;
             self.nbrs[nb as usize][back] = t;
             self.nbrs[c as usize][k as usize] = t;
             self.created.push((t, c, k));
@@ -638,7 +649,8 @@ impl Builder {
                 }
                 let (nb, b) = found.ok_or_else(|| internal("pivot did not close"))?;
                 self.nbrs[t as usize][j] = nb;
-                let back = self.verts[nb as usize].iter().position(|&x| x == b).ok_or_else(|| internal("pivot mismatch"))?;
+                let back =
+                    self.verts[nb as usize].iter().position(|&x| x == b).ok_or_else(|| internal("pivot mismatch"))?;
                 self.nbrs[nb as usize][back] = t;
             }
         }
@@ -763,7 +775,9 @@ pub fn check(coords: &[f64], mesh: &TetMesh) -> core::result::Result<(), String>
             let tet = &tets[4 * t..4 * t + 4];
             let apex = tets[4 * nb + j];
             if insphere(p(tet[0]), p(tet[1]), p(tet[2]), p(tet[3]), p(apex)) > 0.0 {
-                return Err(format!("tetrahedron {t} {tet:?}: vertex {apex} of neighbor {nb} is inside its circumsphere"));
+                return Err(format!(
+                    "tetrahedron {t} {tet:?}: vertex {apex} of neighbor {nb} is inside its circumsphere"
+                ));
             }
         }
     }
@@ -837,7 +851,8 @@ mod tests {
     fn perturbation_is_symmetric_across_a_face() {
         // Two tetrahedra sharing a face, cospherical apexes: exactly one of them "sees" the other
         // apex inside, and the answer is the same from both sides.
-        let cube: Vec<[f64; 3]> = (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+        let cube: Vec<[f64; 3]> =
+            (0..8).map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
         let mut tested = 0;
         for a in 0..8u32 {
             for b in 0..8u32 {

@@ -37,6 +37,7 @@ pub mod nn_crust;
 pub mod odt;
 pub mod off_center;
 pub mod optimize;
+pub mod poles;
 pub mod predicates;
 pub mod pslg;
 pub mod quality;

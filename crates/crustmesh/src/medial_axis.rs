@@ -88,7 +88,24 @@ pub(crate) fn curve_triangulation(curves: &[Curve]) -> Result<CurveTriangulation
         }
     }
     let (coords, edges, edge_closed) = gather(curves);
+    // Degenerate curves get their own message (the Delaunay-neighbour check below would call them
+    // too coarse): a repeated vertex, or everything on one line (no triangle at all).
+    for &[a, b] in &edges {
+        let (a, b) = (a as usize, b as usize);
+        if coords[2 * a] == coords[2 * b] && coords[2 * a + 1] == coords[2 * b + 1] {
+            return Err(Error::InvalidArgument {
+                argument: "curves",
+                message: format!("curve vertices {a} and {b} coincide: remove the repeated point"),
+            });
+        }
+    }
     let t = triangulate(&coords)?;
+    if t.triangles.is_empty() {
+        return Err(Error::InvalidArgument {
+            argument: "curves",
+            message: "every curve vertex lies on one line: the curves bound nothing and have no medial axis".into(),
+        });
+    }
     // Mark curve edges on halfedges: sort the curve edges, look each halfedge up.
     let mut keyed: Vec<([u32; 2], bool, usize)> = edges
         .iter()

@@ -147,7 +147,9 @@ impl Mesh2D {
         let bad = |argument: &'static str, message: String| Err(Error::InvalidArgument { argument, message });
         for (name, ids) in [("triangles", &triangles), ("segments", &segments)] {
             if let Some(i) = ids.iter().position(|&v| v as usize >= n) {
-                return bad(name, format!("id {} at index {i} is not a vertex (there are {n})", ids[i]));
+                // The index in the caller's array: the flip above swapped slots 1 and 2.
+                let given = if flip && name == "triangles" { i - i % 3 + [0, 2, 1][i % 3] } else { i };
+                return bad(name, format!("id {} at index {given} is not a vertex (there are {n})", ids[i]));
             }
         }
         let p = |i: u32| [vertices[2 * i as usize], vertices[2 * i as usize + 1]];

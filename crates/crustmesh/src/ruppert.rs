@@ -849,6 +849,30 @@ impl Refiner {
         ([apex[0] + s * (other[0] - apex[0]), apex[1] + s * (other[1] - apex[1])], d != 0.5 * len)
     }
 
+    /// Whether the split point `m` of subsegment a-b, rounded off the line a-b, keeps the vertex
+    /// next to the subsegment on m's side where it is: the apex of the triangle on that side must
+    /// not lie in the closed sliver triangle a, m, b (exact orient2d). Otherwise that apex is a
+    /// vertex within rounding distance of the subsegment, and the chain a -> m -> b would pass on
+    /// its other side: the vertex would change sides of the boundary (fuzzing found an outside
+    /// vertex 5e-15 from a segment ending up inside the domain). Only the apex is tested: another
+    /// vertex in the sliver would have to lie within rounding distance of a-b as well, behind an
+    /// apex that does too.
+    fn split_point_fits(&self, a: u32, b: u32, m: [f64; 2]) -> bool {
+        let (pa, pb) = (self.position(a), self.position(b));
+        let side = orient2d(pa, pb, m);
+        if side == 0.0 {
+            return true;
+        }
+        let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
+        let Some(e) = self.cdt.get_edge_from_neighbors(va, vb) else { return true };
+        // The directed edge with m's side on its left (a -> b when m is left of it, else b -> a),
+        // and the sliver from -> to -> m counter-clockwise.
+        let (e, from, to) = if side > 0.0 { (e, pa, pb) } else { (e.rev(), pb, pa) };
+        let Some(apex) = e.opposite_vertex() else { return true }; // a hull edge: nothing beyond
+        let c = pt(apex.position());
+        !(orient2d(from, to, c) >= 0.0 && orient2d(to, m, c) >= 0.0 && orient2d(m, from, c) >= 0.0)
+    }
+
     fn budget_left(&self) -> bool {
         self.stats.steiner_points < self.options.max_steiner
     }
@@ -1003,8 +1027,15 @@ impl Refiner {
     /// Splits subsegment a-b.
     fn split(&mut self, a: u32, b: u32) -> Event {
         let (point, shell) = self.split_point(a, b);
-        if point == self.position(a) || point == self.position(b) {
-            // Too short to split in floating point: leave it (and what it encroaches) alone.
+        if point == self.position(a)
+            || point == self.position(b)
+            || !representable(point)
+            || !self.split_point_fits(a, b, point)
+        {
+            // Too short to split in floating point, or the split point has a coordinate outside
+            // the exact predicates' range (spade would refuse it after the constraint was removed,
+            // losing the segment), or the rounded split point would pass a vertex that lies within
+            // rounding distance of the subsegment: leave it (and what it encroaches) alone.
             self.unsplittable.insert((a.min(b), a.max(b)));
             return self.advance();
         }
@@ -1117,6 +1148,12 @@ impl Refiner {
         let alpha = if skinny { self.options.min_angle } else { 60.0 };
         let (candidate, off) = steiner_point(a, b, c, alpha.max(1.0), self.options.off_centers && skinny);
         let point = candidate;
+        if !representable(point) {
+            // A coordinate outside the exact predicates' range (spade refuses such a vertex): leave
+            // the triangle and report it, rather than end the refinement.
+            self.skipped.push(tri);
+            return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
+        }
         let label = *self.cdt.face(f).data();
         // A candidate beyond a segment splits the segment it is behind.
         let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
@@ -1336,6 +1373,15 @@ impl Refiner {
 fn canonical(t: [u32; 3]) -> [u32; 3] {
     let k = (0..3).min_by_key(|&i| t[i]).unwrap_or(0);
     [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+}
+
+/// Whether spade takes the constructed point `p` as a vertex: both coordinates 0 or within the
+/// exact predicates' range ([`check_coordinate`](crate::predicates::check_coordinate)). The
+/// midpoint of -3e-30 and 3.0000000000000017e-30 is about 1e-45, below 2^-142: spade refused it,
+/// and the split, which had already removed the subsegment's constraint, lost the segment (fuzzing
+/// found it at coordinates of 1e-29).
+fn representable(p: [f64; 2]) -> bool {
+    p.iter().all(|&x| crate::predicates::check_coordinate("point", 0, x).is_ok())
 }
 
 /// Refines a PSLG (see the [module docs](self)) and returns the mesh with its statistics.

@@ -139,8 +139,10 @@ pub(crate) fn read_node_body<'a>(
             parse_error(last_line + 1, format!("the file ends after {k} of {n} {what}: expected `<index> <x> <y>`"))
         })?;
         last_line = line;
-        let needed = 3 + n_attr;
-        if fields.len() < needed {
+        // In u128: the header's attribute count can be as large as usize::MAX (fuzzing found
+        // `3 + n_attr` overflowing, a panic).
+        let needed = 3 + n_attr as u128;
+        if (fields.len() as u128) < needed {
             return Err(parse_error(
                 line,
                 format!("expected `<index> <x> <y>`{} ({needed} fields), found {}", attr_hint(n_attr), fields.len()),
@@ -219,13 +221,14 @@ pub fn read_ele(text: &str, node_first_index: usize, n_points: usize) -> Result<
             )
         })?;
         last_line = line;
-        if fields.len() < 4 + n_attr {
+        // In u128, as for the vertices: `4 + n_attr` overflowed for a huge attribute count.
+        let needed = 4 + n_attr as u128;
+        if (fields.len() as u128) < needed {
             return Err(parse_error(
                 line,
                 format!(
-                    "expected `<index> <a> <b> <c>`{} ({} fields), found {}",
+                    "expected `<index> <a> <b> <c>`{} ({needed} fields), found {}",
                     attr_hint(n_attr),
-                    4 + n_attr,
                     fields.len()
                 ),
             ));

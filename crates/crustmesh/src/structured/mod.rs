@@ -576,7 +576,8 @@ const MAX_CELL_SPAN: i64 = 4096;
 /// Triangulates the region bounded by closed loops of `edges` (a planar set of segments between
 /// `points`, the region on the even-odd rule), with the `isolated` points inside as extra vertices:
 /// the constrained Delaunay triangulation ([`crate::ruppert::constrained`]) of the loops' vertices and
-/// the isolated points, restricted to the triangles whose centroid is inside. Triangles are returned
+/// the isolated points, restricted to the triangles inside (decided per group of triangles connected
+/// across non-loop edges, by the centroid of the group's largest triangle). Triangles are returned
 /// with ids into `points`, counter-clockwise.
 pub(crate) fn triangulate_loops(points: &[[f64; 2]], edges: &[[u32; 2]], isolated: &[u32]) -> Result<Vec<u32>> {
     if edges.is_empty() {
@@ -601,11 +602,60 @@ pub(crate) fn triangulate_loops(points: &[[f64; 2]], edges: &[[u32; 2]], isolate
     let vertices: Vec<f64> = global.iter().flat_map(|&g| points[g as usize]).collect();
     let mesh = crate::ruppert::constrained(&Pslg::new(vertices, segments))?;
     let domain = Domain::new(edges.iter().map(|e| [points[e[0] as usize], points[e[1] as usize]]).collect());
-    let mut out = Vec::with_capacity(mesh.triangles.len());
-    for t in mesh.triangles.chunks_exact(3) {
+    // Triangles connected across edges that are not loop edges lie on the same side of every loop:
+    // each such group is classified once, by the centroid of its largest triangle. (Classifying
+    // each triangle by its own rounded centroid misjudged slivers a few ulps wide, whose centroid
+    // can fall outside them: the advancing front's closure then re-covered a triangle the front had
+    // grown; fuzzing found it.)
+    let nt = mesh.triangles.len() / 3;
+    let mut group: Vec<usize> = (0..nt).collect();
+    fn root(group: &mut [usize], mut t: usize) -> usize {
+        while group[t] != t {
+            group[t] = group[group[t]];
+            t = group[t];
+        }
+        t
+    }
+    let walls: std::collections::HashSet<(u32, u32)> =
+        mesh.segments.chunks_exact(2).map(|s| (s[0].min(s[1]), s[0].max(s[1]))).collect();
+    let mut by_edge: HashMap<(u32, u32), usize> = HashMap::new();
+    for (f, t) in mesh.triangles.chunks_exact(3).enumerate() {
+        for k in 0..3 {
+            let (u, v) = (t[k], t[(k + 1) % 3]);
+            if walls.contains(&(u.min(v), u.max(v))) {
+                continue;
+            }
+            if let Some(g) = by_edge.remove(&(v, u)) {
+                let (x, y) = (root(&mut group, f), root(&mut group, g));
+                group[x] = y;
+            } else {
+                by_edge.insert((u, v), f);
+            }
+        }
+    }
+    let area = |f: usize| {
+        let t = &mesh.triangles[3 * f..3 * f + 3];
+        crate::mesh::area(mesh.vertex(t[0]), mesh.vertex(t[1]), mesh.vertex(t[2]))
+    };
+    let mut largest: HashMap<usize, usize> = HashMap::new();
+    for f in 0..nt {
+        let r = root(&mut group, f);
+        let best = largest.entry(r).or_insert(f);
+        if area(f) > area(*best) {
+            *best = f;
+        }
+    }
+    let mut inside: HashMap<usize, bool> = HashMap::new();
+    for (&r, &f) in &largest {
+        let t = &mesh.triangles[3 * f..3 * f + 3];
         let [a, b, c] = [t[0], t[1], t[2]].map(|v| mesh.vertex(v));
         let centroid = [(a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0];
-        if domain.classify(centroid) == Side::Inside {
+        inside.insert(r, domain.classify(centroid) == Side::Inside);
+    }
+    let mut out = Vec::with_capacity(mesh.triangles.len());
+    for (f, t) in mesh.triangles.chunks_exact(3).enumerate() {
+        let r = root(&mut group, f);
+        if inside[&r] {
             for &v in t {
                 let g = global.get(v as usize).copied().ok_or_else(|| {
                     invalid("shape", "the constrained triangulation returned an unknown vertex".into())

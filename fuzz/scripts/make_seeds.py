@@ -1,0 +1,98 @@
+#!/usr/bin/env python3
+"""Builds fuzz/seeds/<target>/ (committed, small) and fuzz/corpus/<target>/ (the starting corpora) from the project's test data (run from the repository root).
+
+triangulate, reconstruct: point sets (Delaunator's fixtures, the crust fixture, the .poly files'
+vertices) as raw f64 coordinates (tag byte 255 then 8 little-endian bytes), at most 300 points.
+parsers: the real .poly files (selector byte 2 and 6: without and with a companion .node), their
+vertex sections as .node files (selector 0), the crust fixture as an x y file (selector 3), and a
+few .ele files (selector 1). refine, optimize, structured, fem: small hand-made PSLGs in the byte
+layout of fuzz/src/lib.rs (`pslg`).
+"""
+import glob, json, os, struct, sys
+
+root = os.getcwd()
+out = os.path.join(root, "fuzz", "seeds")
+shared = os.path.join(root, "..", "shared", "data", "delaunator")
+MAX_SEED = 4000  # bytes per seed: the seeds stay a few KB
+
+
+corpus = os.path.join(root, "fuzz", "corpus")
+
+
+def write(target, name, data):
+    """Into fuzz/corpus/<target>/ (not committed) whole, and into fuzz/seeds/<target>/ (committed)
+    when small: the parsers' large real files go only into the corpus."""
+    for base, keep in ((corpus, True), (out, len(data) <= 12000 or target != "parsers")):
+        if not keep:
+            continue
+        d = os.path.join(base, target)
+        os.makedirs(d, exist_ok=True)
+        with open(os.path.join(d, name), "wb") as f:
+            f.write(data[:MAX_SEED] if target != "parsers" else data)
+
+
+def raw_points(points, limit=300):
+    b = bytearray()
+    for x, y in points[:limit]:
+        for v in (x, y):
+            b.append(255)
+            b += struct.pack("<d", float(v))
+    return bytes(b)
+
+
+point_sets = {}
+for path in sorted(glob.glob(os.path.join(shared, "*.json"))):
+    pts = json.load(open(path))
+    point_sets[os.path.basename(path)[:-5]] = pts
+fixture = os.path.join(root, "crates/crustmesh/tests/fixtures/crust-flat-triangle.txt")
+xy = [tuple(map(float, l.split())) for l in open(fixture) if l.strip() and not l.startswith("#")]
+point_sets["crust-flat-triangle"] = xy
+polys = sorted(glob.glob(os.path.join(root, "target/bench-poly/*.poly")))
+
+
+def poly_vertices(text):
+    lines = [l.split("#")[0].split() for l in text.splitlines()]
+    lines = [l for l in lines if l]
+    n = int(lines[0][0])
+    return [(float(l[1]), float(l[2])) for l in lines[1 : 1 + n]]
+
+
+for p in polys:
+    point_sets[os.path.basename(p)[:-5]] = poly_vertices(open(p).read())
+
+for name, pts in point_sets.items():
+    # Keep the seeds small: at most 300 points, and seeds of at most MAX_SEED bytes (about 330 coordinates).
+    body = raw_points(pts, 300)
+    write("triangulate", name, bytes([0, 2]) + body)  # scale 1, margin 1/4
+    write("reconstruct", name, bytes([0]) + body)
+
+# parsers
+for p in polys:
+    text = open(p, "rb").read()
+    base = os.path.basename(p)[:-5]
+    write("parsers", base + ".poly", b"\x02" + text)
+    # the vertex section as a .node file
+    lines = text.decode().splitlines()
+    data = [l for l in lines if l.split("#")[0].split()]
+    n = int(data[0].split()[0])
+    write("parsers", base + ".node", b"\x00" + ("\n".join(data[: n + 1]) + "\n").encode())
+write("parsers", "crust.xy", b"\x03" + open(fixture, "rb").read())
+write("parsers", "square.node", b"\x00" + b"# a square\n4 2 1 1\n1 0 0 0.5 1\n2 1 0 0.5 1\n3 1 1 0.5 0\n4 0 1 0.5 2\n")
+write("parsers", "square.ele", bytes([1 | 4 | 8]) + b"2 3 1\n1 1 2 3 7.5\n2 1 3 4 -1\n")
+write("parsers", "square0.ele", bytes([1 | 16]) + b"2 3\n0 0 1 2\n1 0 2 3\n")
+# headers with attribute counts near usize::MAX (found: `3 + n_attr` overflowed; tests/regressions.rs)
+write("parsers", "node-attr-overflow", b"\x00" + b"1 2 18446744073709551615 0\n0 0 0\n")
+write("parsers", "ele-attr-overflow", b"\x01" + b"1 3 18446744073709551615\n0 0 1 2\n")
+write("parsers", "companion.poly", bytes([6]) + b"0 2 1 1\n4 1\n1 1 2 5\n2 2 3 5\n3 3 4 5\n4 4 1 5\n1\n1 0.5 0.5\n1\n1 0.2 0.2 3 0.01\n")
+
+# meshing targets: the pslg() byte layout (after the target's own header bytes)
+square = bytes([1, 4]) + bytes([8, 8, 18, 8, 18, 18, 8, 18])  # mode 1 (ring), n = 3 + 1 = 4 vertices
+star_hole = bytes([3, 9]) + bytes(b % 32 for b in [8, 8, 20, 9, 23, 17, 15, 23, 6, 16, 10, 12, 21, 13, 11, 20, 17, 5, 22, 22, 14, 7]) + bytes([2, 0])
+graph = bytes([0, 5]) + bytes([8, 8, 20, 8, 14, 18, 11, 12, 17, 12, 14, 9, 9]) + bytes([5, 0, 1, 1, 2, 2, 0, 3, 4, 4, 5])
+tail = bytes([0, 1, 1, 1])  # no extras, no hole seed, no region
+for name, body in {"square": square, "star-hole": star_hole, "graph": graph}.items():
+    write("refine", name, bytes([0, 0, 170, 0, 0]) + body + tail)  # scale 1, all four functions, 20 degrees
+    write("optimize", name, bytes([0, 1, 170, 1, 0]) + body + tail)
+    write("structured", name, bytes([0, 2, 30]) + body + tail)
+    write("fem", name, bytes([0, 0]) + bytes([8] * 12) + bytes([50, 128, 5, 0]) + body + tail)
+write("optimize", "arrays", bytes([0, 0, 1, 8, 8, 18, 8, 8, 18, 1, 0, 1, 2, 0]))
