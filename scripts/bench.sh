@@ -24,3 +24,6 @@ echo "## mesh optimisation and finite elements: natively, then in wasm beside d3
 cargo bench -q -p crustmesh --bench optimize
 cargo bench -q -p crustmesh --bench fem
 node bench/optimize.mjs
+echo
+echo "## 3D Delaunay (cargo bench -p crustmesh --bench delaunay3d)"
+cargo bench -q -p crustmesh --bench delaunay3d
