@@ -134,19 +134,26 @@ fn hilbert_index(mut x: u32, mut y: u32) -> u64 {
 /// do not build long fans that later flip, local enough that walks stay short.
 pub(crate) fn brio_order(coords: &[f64]) -> Vec<u32> {
     let hilbert = hilbert_order(coords);
-    let n = hilbert.len();
-    let rounds = (usize::BITS - n.leading_zeros()).saturating_sub(6).clamp(1, 4);
-    let round = |i: u32| {
-        // A 64-bit mix of the index: its trailing zeros are geometrically distributed.
-        let mut h = u64::from(i).wrapping_add(0x9e37_79b9_7f4a_7c15);
-        h = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        h = (h ^ (h >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        h ^= h >> 31;
-        rounds - 1 - h.trailing_zeros().min(rounds - 1)
-    };
-    let mut keyed: Vec<(u32, u32, u32)> = hilbert.iter().enumerate().map(|(k, &i)| (round(i), k as u32, i)).collect();
+    let rounds = brio_rounds(hilbert.len());
+    let mut keyed: Vec<(u32, u32, u32)> =
+        hilbert.iter().enumerate().map(|(k, &i)| (brio_round(i, rounds), k as u32, i)).collect();
     keyed.sort_unstable();
     keyed.into_iter().map(|(_, _, i)| i).collect()
+}
+
+/// The number of BRIO rounds for `n` points (1 to 4).
+pub(crate) fn brio_rounds(n: usize) -> u32 {
+    (usize::BITS - n.leading_zeros()).saturating_sub(6).clamp(1, 4)
+}
+
+/// The BRIO round of point `i` (0 first, `rounds - 1` holding about half the points), from a fixed
+/// 64-bit mix of the index whose trailing zeros are geometrically distributed.
+pub(crate) fn brio_round(i: u32, rounds: u32) -> u32 {
+    let mut h = u64::from(i).wrapping_add(0x9e37_79b9_7f4a_7c15);
+    h = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    h = (h ^ (h >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    h ^= h >> 31;
+    rounds - 1 - h.trailing_zeros().min(rounds - 1)
 }
 
 /// The point indices in the order of a Hilbert curve over the points' bounding box (each axis

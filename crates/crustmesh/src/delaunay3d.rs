@@ -352,20 +352,12 @@ fn brio_order(pts: &[[f64; 3]], ids: &[u32]) -> Vec<u32> {
             0
         }
     };
-    let n = ids.len();
-    let rounds = (usize::BITS - n.leading_zeros()).saturating_sub(6).clamp(1, 4);
-    let round = |i: u32| {
-        let mut h = u64::from(i).wrapping_add(0x9e37_79b9_7f4a_7c15);
-        h = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        h = (h ^ (h >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        h ^= h >> 31;
-        rounds - 1 - h.trailing_zeros().min(rounds - 1)
-    };
+    let rounds = crate::delaunay::brio_rounds(ids.len());
     let mut keyed: Vec<(u32, u64, u32)> = ids
         .iter()
         .map(|&i| {
             let p = pts[i as usize];
-            (round(i), hilbert_index([cell(p[0], 0), cell(p[1], 1), cell(p[2], 2)]), i)
+            (crate::delaunay::brio_round(i, rounds), hilbert_index([cell(p[0], 0), cell(p[1], 1), cell(p[2], 2)]), i)
         })
         .collect();
     keyed.sort_unstable();
