@@ -27,3 +27,11 @@ node bench/optimize.mjs
 echo
 echo "## 3D Delaunay (cargo bench -p crustmesh --bench delaunay3d)"
 cargo bench -q -p crustmesh --bench delaunay3d
+echo
+echo "## 3D Delaunay against TetGen and Qhull, same points, CPU time (bash scripts/bench-delaunay3d-peers.sh; a peer not installed is skipped)"
+bash scripts/bench-delaunay3d-peers.sh --timeout 60
+echo
+echo "## 3D reconstruction and the 3D view, natively (cargo bench -p crustmesh --bench reconstruct3d; cargo bench -p crustmesh-render --bench view3d), then in wasm (node bench/space.mjs)"
+cargo bench -q -p crustmesh --bench reconstruct3d
+cargo bench -q -p crustmesh-render --bench view3d
+node bench/space.mjs

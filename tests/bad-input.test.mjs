@@ -244,9 +244,77 @@ for (const [fname, [call, onEmpty]] of Object.entries(MESH_FUNCTIONS)) {
   });
 }
 
+// ---- 3D point sets (x, y, z per point): delaunay3d, poles, crust3d, cocone ----
+const { delaunay3d, poles, crust3d, cocone, surfaceSamples, readSurface, writeSurface } = cm;
+const noTets = (r, label) => assert.equal(r.tetrahedra.length, 0, `${label}: no tetrahedra`);
+const noSurface = (r, label) => {
+  assert.equal(r.triangles.length, 0, `${label}: no triangles`);
+  assert.equal(r.report.closed, false, `${label}: not closed`);
+};
+const noPoles = (r, label) => assert.ok(r.normals.every((v) => v === 0), `${label}: no cell, normal (0, 0, 0)`);
+const POINTS3 = {
+  'empty input': [[], { tet: noTets, poles: (r) => assert.equal(r.normals.length, 0), surface: noSurface }],
+  '3 points': [[0, 0, 0, 1, 0, 0, 0, 1, 0], { tet: noTets, poles: noPoles, surface: noSurface }],
+  'all coplanar': [[0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 3, 0], { tet: noTets, poles: noPoles, surface: noSurface }],
+  'all points equal': [[1, 2, 3, 1, 2, 3, 1, 2, 3, 1, 2, 3], { tet: noTets, poles: noPoles, surface: noSurface }],
+  NaN: [[0, 0, 0, 1, 0, NaN, 0, 1, 0, 0, 0, 1], /coords\[5\] is NaN/],
+  Infinity: [[0, 0, 0, 1, 0, 0, Infinity, 1, 0, 0, 0, 1], /coords\[6\] is Infinity/],
+  '1e300': [[0, 0, 0, 1e300, 0, 0, 0, 1, 0, 0, 0, 1], /coords\[3\] = 1e300 is outside the range of the exact predicates/],
+  '1e-300': [[0, 0, 0, 1, 0, 0, 0, 1e-300, 0, 0, 0, 1], /coords\[7\] = 1e-300 is outside the range/],
+  'length not a multiple of 3': [[0, 0, 0, 1], /coords: length 4 is not a multiple of 3 \(expected x, y, z per point\)/],
+};
+const POINT3_FUNCTIONS = {
+  delaunay3d: [(c) => delaunay3d(c), 'tet'],
+  poles: [(c) => poles(c), 'poles'],
+  crust3d: [(c) => crust3d(c), 'surface'],
+  'crust3d stages': [(c) => crust3d(c, { stages: true }), 'surface'],
+  cocone: [(c) => cocone(c), 'surface'],
+  'cocone stages': [(c) => cocone(c, { stages: true }), 'surface'],
+};
+for (const [fname, [call, kind]] of Object.entries(POINT3_FUNCTIONS)) {
+  test(`${fname}: the bad-input rows of 3D point sets`, () => {
+    for (const [rname, [coords, expect]] of Object.entries(POINTS3)) {
+      row(`${fname}: ${rname}`, coords, call, expect instanceof RegExp ? expect : expect[kind]);
+    }
+    row(`${fname}: a string in a plain array`, [0, 0, 0, 1, 0, 0, '1', 1, 0], call, /\[6\] is the string "1": every coordinate must be a number/);
+  });
+}
+
+test('readSurface and writeSurface: the bad-input rows of files and surfaces', () => {
+  const text = (s) => new TextEncoder().encode(s);
+  const FILES = [
+    ['truncated .off', 'OFF\n3 1 0\n0 0 0\n1 0 0\n', 'off', /line 5/],
+    ['.off face id out of range', 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n', 'off', /line 6: vertex id 7 is out of range/],
+    ['.off NaN', 'OFF\n1 0 0\nNaN 0 0\n', 'off', /line 3/],
+    ['.xyz two fields', '0 0 0\n1 2\n', 'xyz', /line 2: expected `x y z` \(3 numbers\), found 2 fields/],
+    ['.obj face id out of range', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n', 'obj', /line 4/],
+    ['.ply truncated header', 'ply\nformat ascii 1.0\nelement vertex 2\n', 'ply', /line \d+/],
+    ['.ply truncated binary body', 'ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty float x\nproperty float y\nproperty float z\nend_header\n\0\0\0\0', 'ply', /ply: byte offset \d+/],
+    ['binary garbage as .off', new Uint8Array(Array.from({ length: 64 }, (_, k) => (k * 167 + 13) & 255)), 'off', /line \d+: not text: invalid UTF-8 at byte \d+/],
+    ['binary garbage as .obj', new Uint8Array(Array.from({ length: 64 }, (_, k) => (k * 167 + 13) & 255)), 'obj', /line \d+: not text: invalid UTF-8 at byte \d+/],
+  ];
+  for (const [name, content, format, expect] of FILES) {
+    const bytes = typeof content === 'string' ? text(content) : content;
+    row(`readSurface: ${name}`, null, () => readSurface(bytes, format), expect);
+  }
+  row('readSurface: empty .xyz', null, () => readSurface('', 'xyz'), (r) => assert.equal(r.vertices.length, 0));
+  row('readSurface: bytes of the wrong type', null, () => readSurface([1, 2, 3], 'off'), /bytes: expected a Uint8Array or a string/);
+  const SURFACES = [
+    ['an id out of range', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, 1, 3] }, /surface\.triangles\[2\] = 3: out of range/],
+    ['a negative id', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, -1, 2] }, /surface\.triangles\[1\] is -1: expected a vertex id/],
+    ['ids not a multiple of 3', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, 1] }, /surface\.triangles: length 2 is not a multiple of 3/],
+    ['NaN vertex', { vertices: [0, NaN, 0], triangles: [] }, /surface\.vertices\[1\] is NaN/],
+    ['Infinity vertex', { vertices: [0, 0, -Infinity], triangles: [] }, /surface\.vertices\[2\] is -Infinity/],
+  ];
+  for (const [name, surface, expect] of SURFACES) {
+    for (const format of ['off', 'ply', 'obj']) row(`writeSurface ${format}: ${name}`, surface, (s) => writeSurface(s, format), expect);
+  }
+});
+
 // ---- options: unknown names, wrong types, out-of-range values, for every function with options ----
 const P = { vertices: SQ, segments: SQS };
 const ellipse = parametricCurve({ kind: 'ellipse', a: 1, b: 0.5 }, 200);
+const SQ3 = [0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1];
 const OPTIONS = [
   ['refine', () => refine(P, { minAngle: 'thirty' }), /options\.minAngle: invalid type: string "thirty"/],
   ['refine', () => refine(P, { minAngel: 30 }), /options: unknown field `minAngel`, expected one of minAngle/],
@@ -316,6 +384,33 @@ const OPTIONS = [
   ['Scene', () => new Scene(-1, 10), /width: -1: expected a number of device pixels/],
   ['Scene', () => new Scene(1e5, 10), /size: 100000 x 10 device pixels: each side must be between 1 and 16384/],
   ['Scene', () => { const s = new Scene(4, 4); s.free(); s.render(); }, /Scene: used after free\(\)/],
+  ['crust3d', () => crust3d(SQ3, { normalangle: 1 }), /options: unknown field `normalangle`, expected one of normalAngle, sharpAngle, closeHoles, stages/],
+  ['crust3d', () => crust3d(SQ3, { normalAngle: 'wide' }), /options\.normalAngle: invalid type: string "wide"/],
+  ['crust3d', () => crust3d(SQ3, { normalAngle: -1 }), /options\.normalAngle: -1 is not a positive angle in radians/],
+  ['crust3d', () => crust3d(SQ3, { normalAngle: Infinity }), /options\.normalAngle: inf is not a positive angle|options\.normalAngle: .*Infinity/],
+  ['crust3d', () => crust3d(SQ3, { sharpAngle: Math.PI }), /options\.sharpAngle: 3\.14\d* is not an angle in \(pi, 2 pi\] radians/],
+  ['crust3d', () => crust3d(SQ3, { stages: 1 }), /options\.stages: invalid type/],
+  ['crust3d', () => crust3d(SQ3, [1]), /options: expected an object/],
+  ['cocone', () => cocone(SQ3, { theta: 2 }), /options\.theta: 2 is not an angle in \(0, pi \/ 2\) radians/],
+  ['cocone', () => cocone(SQ3, { theta: 0 }), /options\.theta: 0 is not an angle in \(0, pi \/ 2\) radians/],
+  ['cocone', () => cocone(SQ3, { theta: NaN }), /options\.theta: NaN is not an angle/],
+  ['cocone', () => cocone(SQ3, { theta: '0.3' }), /options\.theta: invalid type: string "0\.3"/],
+  ['cocone', () => cocone(SQ3, { normalAngle: 1 }), /options: unknown field `normalAngle`, expected one of theta, sharpAngle, closeHoles, stages/],
+  ['cocone', () => cocone(SQ3, { sharpAngle: 7 }), /options\.sharpAngle: 7 is not an angle in \(pi, 2 pi\]/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'cylinder', radius: 1 }, 10), /shape\.kind: expected "sphere", "ellipsoid" or "torus"/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'ellipsoid', a: 1, b: 1 }, 10), /shape\.c: missing/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'ellipsoid', a: 1, b: 1, c: 1, d: 1 }, 10), /shape: unknown field `d`, expected one of kind, a, b, c/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'sphere', radius: -1 }, 10), /shape\.radius: -1: expected a positive finite size/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'sphere', radius: NaN }, 10), /shape\.radius: NaN: expected a positive/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'torus', major: 1, minor: 1 }, 10), /shape\.minor: 1: must be below shape\.major \(1\)/],
+  ['surfaceSamples', () => surfaceSamples('sphere', 10), /shape: expected an object/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'sphere', radius: 1 }, NaN), /n: NaN: expected a non-negative integer/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'sphere', radius: 1 }, 1e8), /n: 100000000 samples asked for; the limit is 10000000/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'sphere', radius: 1 }, '10'), /n: expected a number/],
+  ['surfaceSamples', () => surfaceSamples({ kind: 'sphere', radius: 1 }, 10, 0.5), /seed: 0\.5: expected a non-negative integer/],
+  ['readSurface', () => readSurface('0 0 0\n', 'stl'), /format: "stl": expected "xyz", "ply", "off" or "obj"/],
+  ['writeSurface', () => writeSurface({ vertices: [0, 0, 0] }, 'xyz'), /format: "xyz": expected "off", "ply" or "obj"/],
+  ['writeSurface', () => writeSurface(null, 'off'), /surface: expected \{ vertices, triangles \}/],
 ];
 test('options: unknown names, wrong types and bad values give an Error naming the option, for every function with options', () => {
   for (const [fname, call, expect] of OPTIONS) row(`${fname} ${call.toString().slice(6, 90)}`, null, call, expect);

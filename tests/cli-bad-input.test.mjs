@@ -52,6 +52,22 @@ const ROWS = [
     [['refine', 'FILE', ...flags], 'zero-area.poly', poly([0, 0, 1, 0, 2, 0], [0, 1, 1, 2]), /the vertices are collinear: the domain has no area/],
     [['refine', 'FILE', ...flags], 'empty.poly', '', /line 1: empty file: expected a header/],
   ]),
+  // 3D point clouds and surfaces for crust3d (the output OUT is never written)
+  ...[[], ['--cocone']].flatMap((flags) => [
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'truncated.off', 'OFF\n3 1 0\n0 0 0\n1 0 0\n', /line 5: /],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'bad-face.off', 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n', /line 6: vertex id 7 is out of range/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'garbage.xyz', GARBAGE, /not text: invalid UTF-8 at byte \d+/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'garbage.off', GARBAGE, /not text: invalid UTF-8 at byte \d+/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'garbage.ply', GARBAGE, /line 1: /],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'garbage.obj', GARBAGE, /line 1: not text: invalid UTF-8 at byte \d+/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'truncated-binary.ply', Buffer.concat([Buffer.from('ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n'), Buffer.alloc(30)]), /ply: byte offset \d+/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'truncated-binary-be.ply', Buffer.concat([Buffer.from('ply\nformat binary_big_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\nproperty double z\nend_header\n'), Buffer.alloc(47)]), /ply: byte offset \d+/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'nan.xyz', '0 0 0\nNaN 1 1\n1 1 1\n', /line 2: x is "NaN": expected a finite number/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'huge.xyz', '0 0 0\n1e300 0 0\n0 1 0\n0 0 1\n', /coords\[3\] = 1e300 is outside the range of the exact predicates/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'two-columns.xyz', '0 0 0\n1 2\n', /line 2: expected `x y z` \(3 numbers\), found 2 fields/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'empty.xyz', '', /no points in the file/],
+    [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'bad-face.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n', /line 4: /],
+  ]),
   // .node + .ele for check
   [['check', 'FILE', 'OTHER'], 'truncated.ele', '2 3 0\n1 1 2 3\n', /line 3: the file ends after 1 of 2 triangles/],
   [['check', 'FILE', 'OTHER'], 'garbage.ele', GARBAGE, /not a text file \(invalid UTF-8 at byte \d+\)/],
@@ -65,7 +81,7 @@ test('every bad file: exit code 1, a message naming the file and the problem, no
     const dir = mkdtempSync(join(tmpdir(), 'crustmesh-cli-bad-'));
     const file = join(dir, name);
     writeFileSync(file, content);
-    let argv = args.map((a) => (a === 'FILE' ? file : a));
+    let argv = args.map((a) => (a === 'FILE' ? file : a === 'OUT' ? join(dir, 'out.off') : a));
     if (args.includes('OTHER')) {
       // check NODE ELE: the bad file is the .ele; a good .node beside it.
       const node = join(dir, 'good.node');
@@ -111,4 +127,14 @@ test('documented results, not errors: 1 or 2 points, equal or collinear points g
   const run = spawnSync(cli, ['refine', join(dir, 'square.poly'), '-q', '30', '-a', '0.1', '--quiet'], { encoding: 'utf8' });
   assert.equal(run.status, 0, run.stderr);
   assert.deepEqual(readdirSync(dir).sort(), ['square.1.ele', 'square.1.node', 'square.1.poly', 'square.poly']);
+});
+
+test('crust3d: a missing input file is exit code 1 naming it, and no output', () => {
+  const dir = mkdtempSync(join(tmpdir(), 'crustmesh-cli-missing-'));
+  for (const name of ['missing.xyz', 'missing.ply', 'missing.off', 'missing.obj']) {
+    const run = spawnSync(cli, ['crust3d', join(dir, name), '-o', join(dir, 'out.off')], { encoding: 'utf8' });
+    assert.equal(run.status, 1, run.stderr);
+    assert.match(run.stderr, new RegExp(`crustmesh: error: .*${name.replace('.', '\\.')}: No such file`));
+    assert.deepEqual(readdirSync(dir), []);
+  }
 });

@@ -7,7 +7,7 @@ import { createHash } from 'node:crypto';
 import { mkdtempSync, readFileSync, writeFileSync, existsSync, readdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import init, { triangulate, crust, nnCrust, parametricCurve, epsilonSample, refine } from 'crustmesh';
+import init, { triangulate, crust, nnCrust, parametricCurve, epsilonSample, refine, surfaceSamples, crust3d, cocone, readSurface } from 'crustmesh';
 import { fixtures, repoRoot, decodePng, orientSign } from './helpers.mjs';
 import { ANGLE_TOL, AREA_BOUND_REL, inRing, measure, onSegment, randomDomain } from './mesh-helpers.mjs';
 
@@ -426,4 +426,99 @@ test('two region seeds in one region: the last one wins, as in Triangle -A', (t)
   execFileSync(triangleBin, ['-pAQ', join(dir, 'theirs.poly')]);
   const attributes = (name) => new Set(parseEle(readFileSync(join(dir, `${name}.1.ele`), 'utf8'), 1).attributes);
   assert.deepEqual(attributes('ours'), attributes('theirs'));
+});
+
+// ---- crust3d: 3D samples in, a surface out ----
+
+function writeXyz(path, coords) {
+  const lines = ['# x y z'];
+  for (let i = 0; i < coords.length; i += 3) lines.push(`${coords[i]} ${coords[i + 1]} ${coords[i + 2]}`);
+  writeFileSync(path, lines.join('\n') + '\n');
+}
+
+/** Each directed edge once and each edge twice: a closed oriented surface; V - E + F. */
+function closedOriented(triangles) {
+  const directed = new Set();
+  for (let k = 0; k < triangles.length; k += 3) {
+    for (let j = 0; j < 3; j++) {
+      const key = `${triangles[k + j]},${triangles[k + ((j + 1) % 3)]}`;
+      if (directed.has(key)) return null;
+      directed.add(key);
+    }
+  }
+  for (const key of directed) if (!directed.has(key.split(',').reverse().join(','))) return null;
+  return { vertices: new Set(triangles).size, euler: new Set(triangles).size - directed.size / 2 + triangles.length / 3 };
+}
+
+for (const [name, shape, n, genus] of [['sphere', { kind: 'sphere', radius: 1 }, 1500, 0], ['torus', { kind: 'torus', major: 1, minor: 0.4 }, 3000, 1]]) {
+  test(`crust3d ${name}.xyz -o .off/.ply/.obj (crust and --cocone): a closed manifold through every sample, the package's very triangles`, (t) => {
+    const dir = mkdtempSync(join(tmpdir(), 'crustmesh-crust3d-'));
+    const samples = surfaceSamples(shape, n, 21);
+    const count = samples.length / 3;
+    const xyz = join(dir, `${name}.xyz`);
+    writeXyz(xyz, samples);
+    for (const [flags, method] of [[[], crust3d], [['--cocone'], cocone], [['--cocone', '--theta', '0.3'], (c) => cocone(c, { theta: 0.3 })]]) {
+      const wasm = method(samples);
+      for (const format of ['off', 'ply', 'obj']) {
+        const out = join(dir, `${name}${flags.join('')}.${format}`);
+        const run = spawnSync(cli, ['crust3d', xyz, '-o', out, ...flags], { encoding: 'utf8' });
+        assert.equal(run.status, 0, run.stderr);
+        const label = `${flags.join(' ') || 'crust'} .${format}`;
+        assert.match(run.stdout, new RegExp(`${count} samples \\(0 unused\\), ${wasm.triangles.length / 3} triangles, 1 components, 0 boundary loops, closed \\(genus ${genus}\\)`), label);
+        const back = readSurface(readFileSync(out), format);
+        assert.deepEqual(back.vertices, samples, `${label}: every sample a vertex, exactly, in input order`);
+        assert.deepEqual(back.triangles, wasm.triangles, `${label}: the triangles the package computes`);
+        const c = closedOriented(back.triangles);
+        assert.ok(c, `${label}: a closed oriented surface`);
+        assert.equal(c.vertices, count, `${label}: through every sample`);
+        assert.equal(c.euler, 2 - 2 * genus, `${label}: genus`);
+        assert.ok(!readdirSync(dir).some((f) => f.endsWith('.tmp')), 'no temporary file left');
+      }
+    }
+    // A surface file as input: its vertices are the samples, its faces ignored.
+    const again = join(dir, 'again.off');
+    const run = spawnSync(cli, ['crust3d', join(dir, `${name}.ply`), '-o', again, '--quiet'], { encoding: 'utf8' });
+    assert.equal(run.status, 0, run.stderr);
+    assert.equal(run.stdout, '');
+    assert.deepEqual(readSurface(readFileSync(again), 'off').triangles, crust3d(samples).triangles);
+    t.diagnostic(`${count} samples`);
+  });
+}
+
+test('crust3d --png draws the shaded surface from a fitted camera', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'crustmesh-crust3d-png-'));
+  const xyz = join(dir, 'torus.xyz');
+  writeXyz(xyz, surfaceSamples({ kind: 'torus', major: 1, minor: 0.4 }, 1500, 2));
+  execFileSync(cli, ['crust3d', xyz, '-o', join(dir, 'torus.off'), '--png', join(dir, 'torus.png'), '--size', '320x240', '--quiet']);
+  const png = await decodePng(readFileSync(join(dir, 'torus.png')));
+  assert.deepEqual([png.width, png.height], [320, 240]);
+  const at = (x, y) => Array.from(png.data.subarray(4 * (y * png.width + x), 4 * (y * png.width + x) + 4));
+  const background = at(0, 0);
+  assert.deepEqual(at(319, 239), background, 'corners: background');
+  let ink = 0;
+  const shades = new Set();
+  for (let i = 0; i < png.data.length; i += 4) {
+    if (png.data[i] !== background[0] || png.data[i + 1] !== background[1] || png.data[i + 2] !== background[2]) {
+      ink++;
+      shades.add(png.data[i] * 65536 + png.data[i + 1] * 256 + png.data[i + 2]);
+    }
+  }
+  assert.ok(ink > 0.1 * 320 * 240 && ink < 0.9 * 320 * 240, `the surface covers part of the picture (${ink} pixels)`);
+  assert.ok(shades.size > 20, `shaded: ${shades.size} colours`);
+  // Usage errors: exit code 2, nothing written.
+  for (const [args, message] of [
+    [['crust3d', xyz], /needs an output file/],
+    [['crust3d', xyz, '-o', join(dir, 'x.stl')], /extension must be \.off, \.ply or \.obj/],
+    [['crust3d', xyz, '-o', join(dir, 'x.off'), '--theta', '0.3'], /--theta goes with --cocone/],
+    [['crust3d', xyz, '-o', join(dir, 'x.off'), '--cocone', '--theta', '2'], /--theta: 2 is not an angle in \(0, pi \/ 2\)/],
+    [['crust3d', xyz, '-o', join(dir, 'x.off'), '--cocone', '--theta', 'wide'], /--theta "wide": expected an angle in radians/],
+    [['crust3d', xyz, '-o', join(dir, 'x.off'), '--nn'], /unknown option "--nn"/],
+    [['crust3d', xyz, '-o', join(dir, 'x.off'), '--size', '10x10'], /--size goes with --png/],
+    [['crust3d', join(dir, 'points.stl'), '-o', join(dir, 'x.off')], /unknown input format/],
+  ]) {
+    const run = spawnSync(cli, args, { encoding: 'utf8' });
+    assert.equal(run.status, 2, `${args.join(' ')}: ${run.stderr}`);
+    assert.match(run.stderr, message);
+    assert.ok(!existsSync(join(dir, 'x.off')) && !existsSync(join(dir, 'x.stl')));
+  }
 });

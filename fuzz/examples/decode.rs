@@ -29,7 +29,10 @@ fn main() {
             let which = b.u8();
             let divisions = b.u8();
             let (coords, starts) = crustmesh_fuzz::polygon(&mut b, 24);
-            println!("which={which} divisions={divisions} scale={}\ncoords: {coords:?}\nhole_starts: {starts:?}", b.scale);
+            println!(
+                "which={which} divisions={divisions} scale={}\ncoords: {coords:?}\nhole_starts: {starts:?}",
+                b.scale
+            );
         }
         "points" => {
             let coords = b.points(300);

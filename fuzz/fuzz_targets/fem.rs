@@ -25,9 +25,11 @@ fuzz_target!(|data: &[u8]| {
         crustmesh::constrained(&d.pslg)
     };
     let Ok(mesh) = mesh else { return };
-    let poly = |c: [f64; 6]| move |x: f64, y: f64| c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y;
+    let poly =
+        |c: [f64; 6]| move |x: f64, y: f64| c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y;
     let (f, g) = (poly(fc), poly(gc));
-    let preconditioner = [Preconditioner::IncompleteCholesky, Preconditioner::Jacobi, Preconditioner::None][(how as usize >> 1) % 3];
+    let preconditioner =
+        [Preconditioner::IncompleteCholesky, Preconditioner::Jacobi, Preconditioner::None][(how as usize >> 1) % 3];
     let options = SolveOptions {
         tolerance: if tol_byte < 200 { 1e-10 } else { 0.0 },
         max_iterations,

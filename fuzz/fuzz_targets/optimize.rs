@@ -64,10 +64,9 @@ fuzz_target!(|data: &[u8]| {
         ..Default::default()
     };
     let _ = crustmesh::quality::quality(&mesh, None);
-    for (name, result) in [
-        ("lloyd", crustmesh::lloyd::lloyd(&mesh, &options)),
-        ("odt", crustmesh::odt::odt(&mesh, &options)),
-    ] {
+    for (name, result) in
+        [("lloyd", crustmesh::lloyd::lloyd(&mesh, &options)), ("odt", crustmesh::odt::odt(&mesh, &options))]
+    {
         let Ok((smoothed, _history)) = result else { continue };
         if checkable {
             ensure(check_mesh(&valid, &smoothed), name, &smoothed);

@@ -30,7 +30,8 @@ fuzz_target!(|data: &[u8]| {
                 assert_eq!(file.attributes.len(), file.attributes_per_triangle * file.triangles.len() / 3);
                 let written =
                     write_ele_with_attributes(&file.triangles, &file.attributes, file.attributes_per_triangle, first);
-                let again = read_ele(&written, first, n_points).unwrap_or_else(|e| panic!("re-reading {written:?}: {e}"));
+                let again =
+                    read_ele(&written, first, n_points).unwrap_or_else(|e| panic!("re-reading {written:?}: {e}"));
                 // write_ele numbers the triangles from the node file's first index (a file without
                 // triangles has no first index: 0).
                 let first_index = if file.triangles.is_empty() { 0 } else { first };

@@ -26,7 +26,8 @@ fuzz_target!(|data: &[u8]| {
     let diag = (hi[0] - lo[0]).hypot(hi[1] - lo[1]);
     let size = if divisions < 16 { 0.0 } else { diag / (2 + divisions % 29) as f64 };
     let options = StructuredOptions { size, max_triangles: 20_000 };
-    let kinds = [StructuredKind::Grid, StructuredKind::DeformedGrid, StructuredKind::AdvancingFront, StructuredKind::Quadtree];
+    let kinds =
+        [StructuredKind::Grid, StructuredKind::DeformedGrid, StructuredKind::AdvancingFront, StructuredKind::Quadtree];
     let kind = kinds[which as usize % 4];
     match structured_mesh(&shape, kind, &options) {
         Ok(mesh) => ensure(check_oriented_manifold(&mesh), &format!("{kind:?}"), &mesh),

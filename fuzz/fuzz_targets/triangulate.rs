@@ -69,7 +69,10 @@ fuzz_target!(|data: &[u8]| {
         let cell = v.cell(i);
         for c in &cell {
             assert!(
-                c[0] >= bounds[0] - tol && c[0] <= bounds[2] + tol && c[1] >= bounds[1] - tol && c[1] <= bounds[3] + tol,
+                c[0] >= bounds[0] - tol
+                    && c[0] <= bounds[2] + tol
+                    && c[1] >= bounds[1] - tol
+                    && c[1] <= bounds[3] + tol,
                 "cell {i} corner {c:?} outside the box {bounds:?}\ncoords: {coords:?}"
             );
         }
@@ -77,7 +80,11 @@ fuzz_target!(|data: &[u8]| {
         for k in 0..m {
             let (a, p, q) = (cell[k], cell[(k + 1) % m], cell[(k + 2) % m]);
             let cross = sign * ((p[0] - a[0]) * (q[1] - p[1]) - (p[1] - a[1]) * (q[0] - p[0]));
-            assert!(cross >= -1e-9 * diag2, "cell {i} is not convex at corner {}: {cell:?}\ncoords: {coords:?}", (k + 1) % m);
+            assert!(
+                cross >= -1e-9 * diag2,
+                "cell {i} is not convex at corner {}: {cell:?}\ncoords: {coords:?}",
+                (k + 1) % m
+            );
         }
         let a = area(&cell);
         assert!(a >= -1e-9 * box_area, "cell {i} has negative area {a}: {cell:?}");

@@ -96,3 +96,40 @@ for name, body in {"square": square, "star-hole": star_hole, "graph": graph}.ite
     write("structured", name, bytes([0, 2, 30]) + body + tail)
     write("fem", name, bytes([0, 0]) + bytes([8] * 12) + bytes([50, 128, 5, 0]) + body + tail)
 write("optimize", "arrays", bytes([0, 0, 1, 8, 8, 18, 8, 8, 18, 1, 0, 1, 2, 0]))
+
+# space: the header bytes (scale, theta, normal angle, hole bound), then points in 3D as raw f64
+# coordinates: the first samples of the two scans, and a sphere-like spiral.
+def raw_points3d(points, limit=80):
+    b = bytearray()
+    for p in points[:limit]:
+        for v in p:
+            b.append(255)
+            b += struct.pack("<d", float(v))
+    return bytes(b)
+
+
+scans = os.path.join(root, "..", "shared", "data", "points3d")
+for name in ("bunny", "horse"):
+    path = os.path.join(scans, name + ".xyz")
+    if os.path.exists(path):
+        pts = [tuple(map(float, l.split())) for l in open(path) if l.strip()]
+        write("space", name + "-80", bytes([0, 64, 160, 4]) + raw_points3d(pts[::60]))
+        text = "\n".join(l.rstrip() for l in open(path).read().splitlines()[:40]) + "\n"
+        write("parsers3d", name + "-40.xyz", b"\x00" + text.encode())
+import math
+spiral = []
+for i in range(60):
+    z = 1 - (2 * i + 1) / 60
+    r = math.sqrt(1 - z * z)
+    phi = i * math.pi * (3 - math.sqrt(5))
+    spiral.append((r * math.cos(phi), r * math.sin(phi), z))
+write("space", "sphere-60", bytes([0, 64, 160, 4]) + raw_points3d(spiral))
+write("space", "grid", bytes([0, 30, 200, 0]) + bytes([(7 * i) % 24 for i in range(240)]))
+
+# parsers3d: one small file per reader (selector byte 0 xyz, 1 off, 2 obj, 3 ply)
+write("parsers3d", "tetra.off", b"\x01" + b"OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
+write("parsers3d", "tetra.obj", b"\x02" + b"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4/1 3\nf -3 -2 -1\n")
+header = "ply\nformat {} 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+write("parsers3d", "tri-ascii.ply", b"\x03" + header.format("ascii").encode() + b"0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+body = b"".join(struct.pack("<fff", *p) for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + struct.pack("<B3i", 3, 0, 1, 2)
+write("parsers3d", "tri-binary.ply", b"\x03" + header.format("binary_little_endian").encode() + body)

@@ -116,6 +116,17 @@ impl<'a> Bytes<'a> {
         }
         c
     }
+
+    /// Up to `max` points (x, y, z flat), `coord` each.
+    pub fn points3d(&mut self, max: usize) -> Vec<f64> {
+        let mut c = Vec::new();
+        while self.left() >= 3 && c.len() < 3 * max {
+            c.push(self.coord());
+            c.push(self.coord());
+            c.push(self.coord());
+        }
+        c
+    }
 }
 
 /// `v` moved by `k` ulps (through its bits; zero moves to the smallest subnormals).
@@ -161,9 +172,7 @@ fn star_ring(b: &mut Bytes, k: usize, shift: [f64; 2], shrink: f64) -> Vec<f64> 
         a.total_cmp(&c)
     });
     pts.dedup_by(|p, q| (p[1] - cy).atan2(p[0] - cx) == (q[1] - cy).atan2(q[0] - cx));
-    pts.iter()
-        .flat_map(|p| [cx + (p[0] - cx) * shrink + shift[0], cy + (p[1] - cy) * shrink + shift[1]])
-        .collect()
+    pts.iter().flat_map(|p| [cx + (p[0] - cx) * shrink + shift[0], cy + (p[1] - cy) * shrink + shift[1]]).collect()
 }
 
 /// A small PSLG: a random graph, a ring in input order, or a star-shaped polygon with an optional

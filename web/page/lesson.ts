@@ -35,6 +35,8 @@ export class LessonHost {
   private resizeHandlers: (() => void)[] = [];
   /** Called before each frame is drawn, to refill the scene's layers. */
   onFrame: (() => void) | null = null;
+  /** Draws the frame instead of the 2D scene (the 3D lessons' View3d). */
+  drawFrame: ((context: CanvasRenderingContext2D) => void) | null = null;
 
   constructor(canvas: HTMLCanvasElement, controls: HTMLElement, stats: HTMLElement) {
     this.canvas = canvas;
@@ -95,7 +97,8 @@ export class LessonHost {
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
       this.onFrame?.();
-      this.scene.draw(this.context);
+      if (this.drawFrame) this.drawFrame(this.context);
+      else this.scene.draw(this.context);
     });
   }
 
@@ -221,6 +224,7 @@ export class LessonHost {
     this.cleanups.forEach((f) => f());
     this.resizeHandlers = [];
     this.onFrame = null;
+    this.drawFrame = null;
     this.scene.free();
   }
 }

@@ -10,6 +10,7 @@ export { orient2d, incircle, circumcircle } from './predicates.js';
 export { Path, Polygon, type PathContext } from './path.js';
 export { type Coords } from './coords.js';
 export { Scene, palette, rgba, fade, type Color, type Style, type HighlightState, type Rect, type ViewTransform, type Palette } from './render.js';
+export { View3d, type Camera3d, type SurfaceStyle, type TetStyle } from './view3d.js';
 export {
   crust, nnCrust, medialAxis, lfs, epsilonSample, samplingEpsilon, parametricCurve, freehandCurve, FeatureSize,
   type Curve, type Curves, type CrustResult, type CrustStages, type MedialAxis, type Sample, type SampleOptions, type ShapeSpec,
@@ -30,3 +31,8 @@ export {
   structuredMesh, advancingFront, quadtreeCells,
   type StructuredKind, type StructuredOptions, type AdvancingFront, type FrontApex,
 } from './structured.js';
+export {
+  delaunay3d, poles, crust3d, cocone, surfaceSamples, readSurface, writeSurface,
+  type Surface, type TetMesh, type Delaunay3d, type Poles, type SurfaceReport, type Reconstruction3d, type Reconstruction3dStages,
+  type Crust3dOptions, type CoconeOptions, type SurfaceShape, type SurfaceReadFormat, type SurfaceWriteFormat,
+} from './space.js';

@@ -3,12 +3,14 @@
 //! ```text
 //! crustmesh triangulate FILE.node      writes FILE.1.node and FILE.1.ele (Triangle's formats)
 //! crustmesh triangulate POINTS.txt     the same from plain `x y` lines
+//! crustmesh crust3d IN.xyz -o OUT.off   a surface through 3D samples (crust or cocone)
 //! ```
 //! Errors name the file, the line and what was expected; output files are written atomically
 //! (a temporary file renamed into place), so a failed run never leaves half a file behind.
 
 mod output;
 mod refine;
+mod space;
 
 use crustmesh::formats::triangle::{read_ele, read_node, read_xy, write_ele, write_node, NodeFile};
 use crustmesh::{Error, Orientation};
@@ -47,6 +49,16 @@ usage:
       Prints a report: Steiner points, angles reached, an angle histogram, the triangles that
       miss the bound and why. Region attributes are written to FILE.1.ele when the .poly has
       regions.
+  crustmesh crust3d IN -o OUT [--cocone [--theta RAD]] [--png OUT.png [--size WxH]] [--quiet]
+      Reconstructs a surface through 3D samples with the 3D crust (or the cocone, --cocone).
+      IN: .xyz (also .txt, .pts: `x y z` lines), .ply (ASCII or binary), .off or .obj; its
+      vertices are the samples (faces are ignored). OUT: .off, .ply (ASCII) or .obj, every sample
+      a vertex (numbered as in IN), triangles with outward normals by the right-hand rule.
+      Prints samples, triangles, components, boundary loops and whether the surface is closed.
+      --theta RAD      the cocone's half-angle around the tangent plane, radians in (0, pi/2)
+                       (default pi/8).
+      --png OUT.png    also draws the surface, shaded, from a camera fitted to it.
+      --size WxH       its size in pixels (default 800x600).
   crustmesh check FILE.node FILE.ele
       Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and
       checks it exactly: halfedge symmetry, orientation, a convex hull, the empty-circumcircle
@@ -90,6 +102,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         Some("check") => check(&args[1..]),
         Some("crust") => crust(&args[1..]),
         Some("refine") => refine::run(&args[1..]),
+        Some("crust3d") => space::run(&args[1..]),
         Some(other) => Err(Failure::Usage(format!("unknown command {other:?}"))),
     }
 }

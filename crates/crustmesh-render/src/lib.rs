@@ -5,6 +5,9 @@
 //! device pixels (pan, zoom, device pixel ratio); [`Style`] and [`style::palette`] are the course's
 //! shared visual vocabulary. Frames redraw only what changed (see [`scene`]).
 //!
+//! [`view3d`] is the 3D view: an orbit camera, flat-shaded surfaces and tetrahedra with a depth
+//! buffer, points and pole vectors, drawn into a straight RGBA buffer for a canvas.
+//!
 //! ```
 //! use crustmesh_render::{picture, Style};
 //! let coords = [0.0, 0.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0];
@@ -20,6 +23,7 @@ pub mod raster;
 pub mod scene;
 pub mod style;
 pub mod view;
+pub mod view3d;
 
 pub use raster::{Clip, Rgba};
 pub use scene::{Item, Scene, Shape};

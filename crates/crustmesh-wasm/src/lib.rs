@@ -10,7 +10,9 @@ mod meshing;
 mod optimize;
 mod reconstruct;
 mod render;
+mod space;
 mod structured;
+mod view3d;
 
 pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
 pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
@@ -20,7 +22,12 @@ pub use reconstruct::{
     crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,
 };
 pub use render::{palette, RawScene};
+pub use space::{
+    cocone, crust3d, delaunay3d, poles, read_surface, surface_samples, write_surface, RawPoles, RawSurface,
+    RawSurface3d, RawTetMesh,
+};
 pub use structured::{advancing_front_steps, quadtree_cells, structured_mesh, RawFront};
+pub use view3d::RawView3d;
 
 use crustmesh::delaunay::Triangulation;
 use crustmesh::Orientation;

@@ -1,8 +1,10 @@
 //! `cargo bench -p crustmesh --bench delaunay3d`: native timings of the 3D Delaunay kernel
-//! (`crustmesh::delaunay3d`) on random points in a cube (10k, 100k, 1M) and on a sphere's surface
-//! (100k), median of several runs (one run for 1M). The `delaunay` crate is not a dev-dependency
-//! (it needs a newer toolchain in its current release and pulls in ~45 crates); its numbers, from a
-//! scratch crate, are in ARCHITECTURE.md ("3D Delaunay: choice").
+//! (`crustmesh::delaunay3d`) on random points in a cube (10k, 100k, 1M) and on a sphere's and a
+//! torus's surface (100k), median of several runs (one run for 1M), wall time. The comparison with
+//! TetGen and Qhull (same points, CPU time, one run) is `bash scripts/bench-delaunay3d-peers.sh`
+//! (bench/delaunay3d-peers.py). The `delaunay` crate is not a dev-dependency (it needs a newer
+//! toolchain in its current release and pulls in ~45 crates); its numbers, from a scratch crate,
+//! are in ARCHITECTURE.md ("3D Delaunay: choice").
 
 use std::time::Instant;
 
@@ -33,6 +35,22 @@ fn sphere(n: usize, rng: &mut Rng) -> Vec<f64> {
     v
 }
 
+/// Uniform on the torus surface with radii 1 and 0.4 (rejection on the tube angle).
+fn torus(n: usize, rng: &mut Rng) -> Vec<f64> {
+    let (big, small) = (1.0, 0.4);
+    let mut v = Vec::with_capacity(3 * n);
+    while v.len() < 3 * n {
+        let u = std::f64::consts::TAU * rng.next_f64();
+        let t = std::f64::consts::TAU * rng.next_f64();
+        if rng.next_f64() * (big + small) > big + small * t.cos() {
+            continue;
+        }
+        let w = big + small * t.cos();
+        v.extend([w * u.cos(), w * u.sin(), small * t.sin()]);
+    }
+    v
+}
+
 fn time(label: &str, coords: &[f64], runs: usize) {
     let mut times = Vec::new();
     let mut tets = 0;
@@ -58,5 +76,6 @@ fn main() {
     time("cube", &cube(10_000, &mut rng), 9);
     time("cube", &cube(100_000, &mut rng), 5);
     time("sphere surface", &sphere(100_000, &mut rng), 5);
+    time("torus surface", &torus(100_000, &mut rng), 3);
     time("cube", &cube(1_000_000, &mut rng), 1);
 }

@@ -16,9 +16,21 @@
 //!   ghost tetrahedron joining it to a symbolic point at infinity, so a point outside the hull is
 //!   just a point in conflict with ghost tetrahedra. No enclosing tetrahedron with large finite
 //!   coordinates, which would break exactness.
-//! - **Predicates**: Shewchuk's adaptive exact `orient3d` and `insphere` (the `robust` crate). The
+//! - **Cavity**: a depth-first search over neighbours with per-slot stamps (no hash sets); the new
+//!   tetrahedra are linked to each other through a small open-addressing table keyed by the
+//!   boundary edges, cleared by a stamp. Adjacency stores the face index on the other side
+//!   (`4 t + j`), so nothing is searched. Slots (vertices and neighbours, one 32-byte record each)
+//!   are reused through a free list; nothing is allocated per insertion once the buffers have grown.
+//! - **Memory order**: points are renumbered internally in insertion order, so that points close in
+//!   space are close in memory; the output uses the input indices again.
+//! - **Predicates**: exact signs, in stages: Shewchuk's floating-point stage inlined (first with a
+//!   cheaper semi-static error bound from the largest coordinate differences), then, for
+//!   `insphere`, the same determinant in double-word arithmetic with exact coordinate differences
+//!   and a rigorous error bound (this decides nearly every test of nearly cospherical points, such
+//!   as samples of a surface), and last the adaptive exact predicates of the `robust` crate. The
 //!   coordinate range of [`crate::predicates`] (magnitudes in 2^-142..2^201) also keeps the degree-5
-//!   insphere determinant free of overflow and underflow.
+//!   insphere determinant free of overflow and underflow; the double-word stage only runs when the
+//!   coordinate differences are within 2^-100..2^100 and falls through to `robust` otherwise.
 //!
 //! # Orientation
 //!
@@ -40,7 +52,8 @@
 //! fixed by the position of `i`, the `orient3d` of the four other points. Its sign is the sign of
 //! the first nonzero `C_i` in decreasing index order. For a proper tetrahedron `a, b, c, d` and a
 //! query point `e` the cofactor of `e` is `orient3d(a, b, c, d) != 0`, so the decision always ends
-//! after at most five exact `orient3d`s; see [`insphere_perturbed`].
+//! after at most five exact `orient3d`s; see [`insphere_perturbed`]. The perturbation is only
+//! evaluated when the exact determinant is zero.
 //!
 //! The perturbed points have a unique Delaunay (regular) triangulation, with every input point a
 //! vertex (a point on the sphere of a tetrahedron containing it would have to be its vertex), so
@@ -73,6 +86,8 @@
 //! - O. Devillers and M. Teillaud, *Perturbations for Delaunay and weighted Delaunay 3D
 //!   triangulations*, Computational Geometry 44, 2011.
 //! - N. Amenta, S. Choi and G. Rote, *Incremental constructions con BRIO*, SoCG 2003.
+//! - M. Joldes, J.-M. Muller and V. Popescu, *Tight and rigorous error bounds for basic building
+//!   blocks of double-word arithmetic*, ACM Transactions on Mathematical Software 44, 2017.
 //! - CGAL's `Triangulation_3` (the infinite vertex, the conflict test of infinite cells).
 //!
 //! ```
@@ -197,7 +212,7 @@ pub fn insphere(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3], e: [f64; 3])
 /// query is inside, and `d(-D)/d lambda_r = (-1)^r orient3d(the other four, in order)` for the
 /// 1-based row `r`. The largest index carries the largest perturbation.
 pub fn insphere_perturbed(pts: [[f64; 3]; 5], ids: [u32; 5]) -> bool {
-    let s = insphere(pts[0], pts[1], pts[2], pts[3], pts[4]);
+    let s = insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
     if s != 0.0 {
         return s > 0.0;
     }
@@ -225,6 +240,228 @@ fn sos_insphere(pts: [[f64; 3]; 5], ids: [u32; 5]) -> bool {
         }
     }
     false
+}
+
+/// The sign of [`orient3d`] (the same exact sign; the magnitude is only an estimate): Shewchuk's
+/// first, floating-point stage inlined (the `robust` crate's formula and error bound), the `robust`
+/// crate's adaptive stages when it cannot decide.
+#[inline(always)]
+fn orient3d_sign(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> f64 {
+    // robust::orient3d(b, a, c, d), written out.
+    let (pa, pb, pc, pd) = (b, a, c, d);
+    let (adx, bdx, cdx) = (pa[0] - pd[0], pb[0] - pd[0], pc[0] - pd[0]);
+    let (ady, bdy, cdy) = (pa[1] - pd[1], pb[1] - pd[1], pc[1] - pd[1]);
+    let (adz, bdz, cdz) = (pa[2] - pd[2], pb[2] - pd[2], pc[2] - pd[2]);
+    let (bdxcdy, cdxbdy) = (bdx * cdy, cdx * bdy);
+    let (cdxady, adxcdy) = (cdx * ady, adx * cdy);
+    let (adxbdy, bdxady) = (adx * bdy, bdx * ady);
+    let det = adz * (bdxcdy - cdxbdy) + bdz * (cdxady - adxcdy) + cdz * (adxbdy - bdxady);
+    let permanent = (bdxcdy.abs() + cdxbdy.abs()) * adz.abs()
+        + (cdxady.abs() + adxcdy.abs()) * bdz.abs()
+        + (adxbdy.abs() + bdxady.abs()) * cdz.abs();
+    let errbound = O3D_ERRBOUND_A * permanent;
+    if det > errbound || -det > errbound {
+        return det;
+    }
+    orient3d(a, b, c, d)
+}
+
+/// `f64::EPSILON / 2`, the unit roundoff `u` (Shewchuk's `epsilon`).
+const U: f64 = f64::EPSILON / 2.0;
+/// Shewchuk's error bound of the first `orient3d` stage.
+const O3D_ERRBOUND_A: f64 = (7.0 + 56.0 * U) * U;
+/// Shewchuk's error bound of the first `insphere` stage.
+const ISP_ERRBOUND_A: f64 = (16.0 + 224.0 * U) * U;
+/// [`ISP_ERRBOUND_A`] times 6 (the bound of the permanent by the largest differences, see
+/// [`insphere_sign`]), with a margin for the rounding of that bound.
+const ISP_ERRBOUND_SEMI: f64 = ISP_ERRBOUND_A * 6.0 * (1.0 + 64.0 * U);
+/// The error bound of the double-word stage of [`insphere_sign`], relative to the permanent:
+/// 2^-90, about 65000 u^2, against about 70 u^2 from the analysis (ten double-word operations deep,
+/// each within 7 u^2).
+const ISP_ERRBOUND_DW: f64 = 1.0 / (1u128 << 90) as f64;
+/// Coordinate differences the double-word stage accepts (nonzero ones): within 2^-100..2^100, so
+/// that no product of up to five of them, nor their low words, overflows or leaves the normal range.
+const DW_MIN: f64 = 1.0 / (1u128 << 100) as f64;
+const DW_MAX: f64 = (1u128 << 100) as f64;
+
+/// The sign of [`insphere`] (the same exact sign; the magnitude is only an estimate), in three
+/// stages:
+///
+/// 1. Shewchuk's floating-point stage (the `robust` crate's formula and error bound), inlined,
+///    its error bound first replaced by a cheaper, larger one (semi-static: from the largest
+///    coordinate differences, without the permanent);
+/// 2. when it cannot decide (nearly cospherical points: samples of a surface), the same
+///    determinant in double-word ("double-double") arithmetic: the coordinate differences exact
+///    (`TwoSum`), products and sums by the accurate double-word algorithms of Joldes, Muller and
+///    Popescu (2017; relative errors at most 7 u^2 and 3 u^2), error bound `2^-90` times the
+///    permanent (the analysis gives about `70 u^2`);
+/// 3. when that cannot decide either (a tie, or coordinates outside the range where stage 2's
+///    analysis holds), the `robust` crate's adaptive exact `insphere`.
+#[inline(always)]
+fn insphere_sign(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3], e: [f64; 3]) -> f64 {
+    // robust::insphere(b, a, c, d, e), written out (stage A of Shewchuk).
+    let (pa, pb, pc, pd, pe) = (b, a, c, d, e);
+    let (aex, bex, cex, dex) = (pa[0] - pe[0], pb[0] - pe[0], pc[0] - pe[0], pd[0] - pe[0]);
+    let (aey, bey, cey, dey) = (pa[1] - pe[1], pb[1] - pe[1], pc[1] - pe[1], pd[1] - pe[1]);
+    let (aez, bez, cez, dez) = (pa[2] - pe[2], pb[2] - pe[2], pc[2] - pe[2], pd[2] - pe[2]);
+    let (aexbey, bexaey) = (aex * bey, bex * aey);
+    let ab = aexbey - bexaey;
+    let (bexcey, cexbey) = (bex * cey, cex * bey);
+    let bc = bexcey - cexbey;
+    let (cexdey, dexcey) = (cex * dey, dex * cey);
+    let cd = cexdey - dexcey;
+    let (dexaey, aexdey) = (dex * aey, aex * dey);
+    let da = dexaey - aexdey;
+    let (aexcey, cexaey) = (aex * cey, cex * aey);
+    let ac = aexcey - cexaey;
+    let (bexdey, dexbey) = (bex * dey, dex * bey);
+    let bd = bexdey - dexbey;
+    let abc = aez * bc - bez * ac + cez * ab;
+    let bcd = bez * cd - cez * bd + dez * bc;
+    let cda = cez * da + dez * ac + aez * cd;
+    let dab = dez * ab + aez * bd + bez * da;
+    let alift = aex * aex + aey * aey + aez * aez;
+    let blift = bex * bex + bey * bey + bez * bez;
+    let clift = cex * cex + cey * cey + cez * cez;
+    let dlift = dex * dex + dey * dey + dez * dez;
+    let det = (dlift * abc - clift * dab) + (blift * cda - alift * bcd);
+    // Semi-static first: every term of the permanent is at most `mx my mz` times a lift, six terms
+    // per lift, so `6 mx my mz (sum of lifts)` bounds it (with a margin for its own rounding).
+    let mx = aex.abs().max(bex.abs()).max(cex.abs().max(dex.abs()));
+    let my = aey.abs().max(bey.abs()).max(cey.abs().max(dey.abs()));
+    let mz = aez.abs().max(bez.abs()).max(cez.abs().max(dez.abs()));
+    let semi = ISP_ERRBOUND_SEMI * (mx * my * mz) * ((alift + blift) + (clift + dlift));
+    if det > semi || -det > semi {
+        return det;
+    }
+    let (aezp, bezp, cezp, dezp) = (aez.abs(), bez.abs(), cez.abs(), dez.abs());
+    let (aexbeyp, bexaeyp) = (aexbey.abs(), bexaey.abs());
+    let (bexceyp, cexbeyp) = (bexcey.abs(), cexbey.abs());
+    let (cexdeyp, dexceyp) = (cexdey.abs(), dexcey.abs());
+    let (dexaeyp, aexdeyp) = (dexaey.abs(), aexdey.abs());
+    let (aexceyp, cexaeyp) = (aexcey.abs(), cexaey.abs());
+    let (bexdeyp, dexbeyp) = (bexdey.abs(), dexbey.abs());
+    let permanent = ((cexdeyp + dexceyp) * bezp + (dexbeyp + bexdeyp) * cezp + (bexceyp + cexbeyp) * dezp) * alift
+        + ((dexaeyp + aexdeyp) * cezp + (aexceyp + cexaeyp) * dezp + (cexdeyp + dexceyp) * aezp) * blift
+        + ((aexbeyp + bexaeyp) * dezp + (bexdeyp + dexbeyp) * aezp + (dexaeyp + aexdeyp) * bezp) * clift
+        + ((bexceyp + cexbeyp) * aezp + (cexaeyp + aexceyp) * bezp + (aexbeyp + bexaeyp) * cezp) * dlift;
+    let errbound = ISP_ERRBOUND_A * permanent;
+    if det > errbound || -det > errbound {
+        return det;
+    }
+    let diffs = [aex, bex, cex, dex, aey, bey, cey, dey, aez, bez, cez, dez];
+    if permanent > 0.0 && diffs.iter().all(|&x| x == 0.0 || (DW_MIN..=DW_MAX).contains(&x.abs())) {
+        let s = dw::insphere(pa, pb, pc, pd, pe);
+        let bound = ISP_ERRBOUND_DW * permanent;
+        if s > bound || -s > bound {
+            return s;
+        }
+    }
+    insphere(a, b, c, d, e)
+}
+
+/// Double-word arithmetic (a value is `hi + lo` with `|lo| <= u |hi|`), error-free transformations
+/// without FMA (Dekker's product, so the same on every target, wasm32 included).
+mod dw {
+    const SPLITTER: f64 = 134_217_729.0; // 2^27 + 1
+
+    #[derive(Clone, Copy)]
+    pub(super) struct Dw(f64, f64);
+
+    #[inline(always)]
+    fn two_sum(a: f64, b: f64) -> Dw {
+        let s = a + b;
+        let bb = s - a;
+        Dw(s, (a - (s - bb)) + (b - bb))
+    }
+
+    #[inline(always)]
+    fn fast_two_sum(a: f64, b: f64) -> Dw {
+        let s = a + b;
+        Dw(s, b - (s - a))
+    }
+
+    #[inline(always)]
+    fn split(a: f64) -> (f64, f64) {
+        let c = SPLITTER * a;
+        let hi = c - (c - a);
+        (hi, a - hi)
+    }
+
+    /// The exact difference `a - b`.
+    #[inline(always)]
+    fn diff(a: f64, b: f64) -> Dw {
+        two_sum(a, -b)
+    }
+
+    /// AccurateDWPlusDW (Joldes, Muller, Popescu 2017, Algorithm 6): relative error below 3 u^2.
+    #[inline(always)]
+    fn add(x: Dw, y: Dw) -> Dw {
+        let s = two_sum(x.0, y.0);
+        let t = two_sum(x.1, y.1);
+        let c = s.1 + t.0;
+        let v = fast_two_sum(s.0, c);
+        let w = t.1 + v.1;
+        fast_two_sum(v.0, w)
+    }
+
+    #[inline(always)]
+    fn neg(x: Dw) -> Dw {
+        Dw(-x.0, -x.1)
+    }
+
+    #[inline(always)]
+    fn sub(x: Dw, y: Dw) -> Dw {
+        add(x, neg(y))
+    }
+
+    /// A double word with the split of its high word (Dekker), computed once for all its products.
+    #[derive(Clone, Copy)]
+    struct Sp(Dw, f64, f64);
+
+    #[inline(always)]
+    fn sp(x: Dw) -> Sp {
+        let (h, l) = split(x.0);
+        Sp(x, h, l)
+    }
+
+    /// DWTimesDW1 (Joldes, Muller, Popescu 2017, Algorithm 10): relative error below 7 u^2. The
+    /// exact product of the high words by Dekker's algorithm, on the precomputed splits.
+    #[inline(always)]
+    fn mul(x: Sp, y: Sp) -> Dw {
+        let p = x.0 .0 * y.0 .0;
+        let err = ((p - x.1 * y.1) - x.2 * y.1) - x.1 * y.2;
+        let cl1 = x.2 * y.2 - err;
+        let cl2 = x.0 .0 * y.0 .1 + x.0 .1 * y.0 .0;
+        let cl3 = cl1 + cl2;
+        fast_two_sum(p, cl3)
+    }
+
+    /// The `robust::insphere(pa, pb, pc, pd, pe)` determinant in double-word arithmetic (its high
+    /// word; see `insphere_sign` for the error bound).
+    #[inline(never)]
+    pub(super) fn insphere(pa: [f64; 3], pb: [f64; 3], pc: [f64; 3], pd: [f64; 3], pe: [f64; 3]) -> f64 {
+        let d = |p: [f64; 3], k: usize| sp(diff(p[k], pe[k]));
+        let (aex, bex, cex, dex) = (d(pa, 0), d(pb, 0), d(pc, 0), d(pd, 0));
+        let (aey, bey, cey, dey) = (d(pa, 1), d(pb, 1), d(pc, 1), d(pd, 1));
+        let (aez, bez, cez, dez) = (d(pa, 2), d(pb, 2), d(pc, 2), d(pd, 2));
+        let minor = |x1: Sp, y2: Sp, x2: Sp, y1: Sp| sp(sub(mul(x1, y2), mul(x2, y1)));
+        let ab = minor(aex, bey, bex, aey);
+        let bc = minor(bex, cey, cex, bey);
+        let cd = minor(cex, dey, dex, cey);
+        let da = minor(dex, aey, aex, dey);
+        let ac = minor(aex, cey, cex, aey);
+        let bd = minor(bex, dey, dex, bey);
+        let abc = sp(add(sub(mul(aez, bc), mul(bez, ac)), mul(cez, ab)));
+        let bcd = sp(add(sub(mul(bez, cd), mul(cez, bd)), mul(dez, bc)));
+        let cda = sp(add(add(mul(cez, da), mul(dez, ac)), mul(aez, cd)));
+        let dab = sp(add(add(mul(dez, ab), mul(aez, bd)), mul(bez, da)));
+        let lift = |x: Sp, y: Sp, z: Sp| sp(add(add(mul(x, x), mul(y, y)), mul(z, z)));
+        let (alift, blift, clift, dlift) =
+            (lift(aex, aey, aez), lift(bex, bey, bez), lift(cex, cey, cez), lift(dex, dey, dez));
+        let det = add(sub(mul(dlift, abc), mul(clift, dab)), sub(mul(blift, cda), mul(alift, bcd)));
+        det.0 + det.1
+    }
 }
 
 /// The ghost vertex (the point at infinity).
@@ -256,8 +493,12 @@ pub fn delaunay3d(coords: &[f64]) -> Result<TetMesh> {
     let pts: Vec<[f64; 3]> = coords.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
     let distinct = distinct_points(&pts);
     let order = brio_order(&pts, &distinct);
-    let mut tri = Builder::new(pts);
-    tri.build(&order)?;
+    // Internally the points are renumbered in insertion order (neighbours in space are neighbours in
+    // memory); `orig` maps back, for the output and for the perturbation, which ranks input indices.
+    let internal: Vec<[f64; 3]> = order.iter().map(|&i| pts[i as usize]).collect();
+    let mut tri = Builder::new(internal, order);
+    let sequence: Vec<u32> = (0..tri.pts.len() as u32).collect();
+    tri.build(&sequence)?;
     Ok(tri.into_mesh(coords.to_vec()))
 }
 
@@ -365,10 +606,24 @@ fn brio_order(pts: &[[f64; 3]], ids: &[u32]) -> Vec<u32> {
 }
 
 /// The incremental construction: tetrahedra (finite and ghost) in slots, with a free list.
+///
+/// A ghost tetrahedron has the ghost vertex [`INF`] in its last position (the first tetrahedron's
+/// ghosts are made so, and a new tetrahedron copies a cavity tetrahedron with one vertex replaced
+/// by the new point, which keeps the position of `INF` or removes it). Adjacency is stored with the
+/// face index on the other side: `tets[t].n[k] = 4 s + j` when face `k` of `t` is face `j` of `s`.
+/// One slot: four vertex ids and four encoded neighbours, one 32-byte record (half a cache line).
+#[derive(Clone, Copy)]
+#[repr(C, align(32))]
+struct Tet {
+    v: [u32; 4],
+    n: [u32; 4],
+}
+
 struct Builder {
     pts: Vec<[f64; 3]>,
-    verts: Vec<[u32; 4]>,
-    nbrs: Vec<[u32; 4]>,
+    /// The input index of each (internal) point id.
+    orig: Vec<u32>,
+    tets: Vec<Tet>,
     /// Per slot, a stamp: `3 s` in the cavity of insertion `s`, `3 s + 1` tested and not in
     /// conflict, `3 s + 2` created by it.
     mark: Vec<u32>,
@@ -379,8 +634,12 @@ struct Builder {
     // Scratch buffers of one insertion.
     stack: Vec<u32>,
     cavity: Vec<u32>,
+    /// (cavity tetrahedron, its face on the boundary, the encoded face of the outside neighbour)
     boundary: Vec<(u32, u8, u32)>,
-    created: Vec<(u32, u32, u8)>,
+    /// Open-addressing table of the edges of the cavity boundary: (edge key, encoded face of the
+    /// new tetrahedron waiting for its neighbour, insertion stamp); a power-of-two length.
+    edges: Vec<(u64, u32, u32)>,
+    first_created: u32,
 }
 
 fn internal(message: &str) -> Error {
@@ -390,12 +649,39 @@ fn internal(message: &str) -> Error {
     }
 }
 
+/// The vertex positions of the edge shared by faces `j` and `k` (`j != k`) of a tetrahedron.
+const EDGE_OF_FACES: [[(u8, u8); 4]; 4] = {
+    let mut t = [[(0u8, 0u8); 4]; 4];
+    let mut j = 0;
+    while j < 4 {
+        let mut k = 0;
+        while k < 4 {
+            if j != k {
+                let mut e = [0u8; 2];
+                let mut m = 0;
+                let mut i = 0;
+                while i < 4 {
+                    if i != j && i != k {
+                        e[m] = i as u8;
+                        m += 1;
+                    }
+                    i += 1;
+                }
+                t[j][k] = (e[0], e[1]);
+            }
+            k += 1;
+        }
+        j += 1;
+    }
+    t
+};
+
 impl Builder {
-    fn new(pts: Vec<[f64; 3]>) -> Self {
+    fn new(pts: Vec<[f64; 3]>, orig: Vec<u32>) -> Self {
         Builder {
             pts,
-            verts: Vec::new(),
-            nbrs: Vec::new(),
+            orig,
+            tets: Vec::new(),
             mark: Vec::new(),
             free: Vec::new(),
             stamp: 0,
@@ -404,30 +690,30 @@ impl Builder {
             stack: Vec::new(),
             cavity: Vec::new(),
             boundary: Vec::new(),
-            created: Vec::new(),
+            edges: Vec::new(),
+            first_created: NONE,
         }
     }
 
-    #[inline]
+    #[inline(always)]
     fn p(&self, v: u32) -> [f64; 3] {
         self.pts[v as usize]
     }
 
-    #[inline]
+    #[inline(always)]
     fn is_ghost(&self, t: u32) -> bool {
-        self.verts[t as usize].contains(&INF)
+        self.tets[t as usize].v[3] == INF
     }
 
+    #[inline]
     fn alloc(&mut self, v: [u32; 4]) -> u32 {
         if let Some(t) = self.free.pop() {
-            self.verts[t as usize] = v;
-            self.nbrs[t as usize] = [NONE; 4];
+            self.tets[t as usize] = Tet { v, n: [NONE; 4] };
             t
         } else {
-            self.verts.push(v);
-            self.nbrs.push([NONE; 4]);
+            self.tets.push(Tet { v, n: [NONE; 4] });
             self.mark.push(0);
-            (self.verts.len() - 1) as u32
+            (self.tets.len() - 1) as u32
         }
     }
 
@@ -436,8 +722,7 @@ impl Builder {
             return Ok(());
         };
         self.start(first);
-        self.verts.reserve(rest.len() * 7);
-        self.nbrs.reserve(rest.len() * 7);
+        self.tets.reserve(rest.len() * 7);
         self.mark.reserve(rest.len() * 7);
         for p in rest {
             self.insert(p)?;
@@ -473,20 +758,20 @@ impl Builder {
     fn start(&mut self, [a, b, c, d]: [u32; 4]) {
         let v = if orient3d(self.p(a), self.p(b), self.p(c), self.p(d)) > 0.0 { [a, b, c, d] } else { [b, a, c, d] };
         let t = self.alloc(v);
-        let mut ghosts = [0u32; 4];
-        for (k, face) in FACES.iter().enumerate() {
-            let g = self.alloc([v[face[0]], v[face[1]], v[face[2]], INF]);
-            self.nbrs[g as usize][3] = t;
-            self.nbrs[t as usize][k] = g;
-            ghosts[k] = g;
+        let mut all = vec![t];
+        for face in FACES.iter() {
+            all.push(self.alloc([v[face[0]], v[face[1]], v[face[2]], INF]));
         }
-        // Ghost to ghost: faces sharing the edge and the infinite vertex.
-        for &g in &ghosts {
-            for j in 0..3 {
-                let face: Vec<u32> = (0..4).filter(|&i| i != j).map(|i| self.verts[g as usize][i]).collect();
-                for &h in &ghosts {
-                    if h != g && face.iter().all(|x| self.verts[h as usize].contains(x)) {
-                        self.nbrs[g as usize][j] = h;
+        // Link every pair of the five that shares a face.
+        for &g in &all {
+            for j in 0..4 {
+                let gv = self.tets[g as usize].v;
+                let face: Vec<u32> = (0..4).filter(|&i| i != j).map(|i| gv[i]).collect();
+                for &h in &all {
+                    let hv = self.tets[h as usize].v;
+                    if h != g && face.iter().all(|x| hv.contains(x)) {
+                        let i = (0..4).find(|&i| !face.contains(&hv[i])).unwrap_or(0);
+                        self.tets[g as usize].n[j] = 4 * h + i as u32;
                     }
                 }
             }
@@ -495,59 +780,62 @@ impl Builder {
     }
 
     /// Whether the query `p` conflicts with the (live) tetrahedron `t`.
+    #[inline]
     fn conflict(&self, t: u32, p: u32) -> bool {
-        let v = self.verts[t as usize];
-        if let Some(i) = v.iter().position(|&x| x == INF) {
-            let mut q = [[0.0; 3]; 4];
-            for (k, &x) in v.iter().enumerate() {
-                q[k] = if k == i { self.p(p) } else { self.p(x) };
-            }
-            let o = orient3d(q[0], q[1], q[2], q[3]);
+        let v = self.tets[t as usize].v;
+        if v[3] == INF {
+            let o = orient3d_sign(self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(p));
             if o != 0.0 {
                 return o > 0.0;
             }
             // On the plane of the hull triangle: inside its circumcircle, decided by the finite
             // tetrahedron behind it (module documentation).
-            return self.conflict_finite(self.nbrs[t as usize][i], p);
+            return self.conflict_finite(self.tets[t as usize].n[3] >> 2, p);
         }
         self.conflict_finite(t, p)
     }
 
+    #[inline(always)]
     fn conflict_finite(&self, t: u32, p: u32) -> bool {
-        let v = self.verts[t as usize];
+        let v = self.tets[t as usize].v;
         let pts = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3]), self.p(p)];
-        insphere_perturbed(pts, [v[0], v[1], v[2], v[3], p])
+        let s = insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
+        if s != 0.0 {
+            return s > 0.0;
+        }
+        let o = |x: u32| self.orig[x as usize];
+        sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), o(p)])
     }
 
     /// A tetrahedron in conflict with `p`: a finite one containing it, or a ghost whose hull
     /// triangle it sees.
     fn locate(&mut self, p: u32) -> Result<u32> {
         let mut t = self.last;
-        if self.verts[t as usize][0] == DEAD {
-            t = (0..self.verts.len() as u32)
-                .find(|&s| self.verts[s as usize][0] != DEAD)
+        if self.tets[t as usize].v[0] == DEAD {
+            t = (0..self.tets.len() as u32)
+                .find(|&s| self.tets[s as usize].v[0] != DEAD)
                 .ok_or_else(|| internal("no tetrahedron"))?;
         }
-        if let Some(i) = self.verts[t as usize].iter().position(|&x| x == INF) {
-            t = self.nbrs[t as usize][i];
+        if self.is_ghost(t) {
+            t = self.tets[t as usize].n[3] >> 2;
         }
         let pp = self.p(p);
         let mut prev = NONE;
-        let limit = self.verts.len() + 16;
+        let limit = self.tets.len() + 16;
         'walk: for _ in 0..limit {
-            let v = self.verts[t as usize];
+            let v = self.tets[t as usize].v;
             let q = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3])];
             self.rotate = self.rotate.wrapping_add(1);
             let r = self.rotate as usize;
             for i in 0..4 {
                 let k = (r + i) & 3;
-                let nb = self.nbrs[t as usize][k];
+                let nb = self.tets[t as usize].n[k] >> 2;
                 if nb == prev {
                     continue;
                 }
                 let mut w = q;
                 w[k] = pp;
-                if orient3d(w[0], w[1], w[2], w[3]) < 0.0 {
+                if orient3d_sign(w[0], w[1], w[2], w[3]) < 0.0 {
                     if self.is_ghost(nb) {
                         return Ok(nb);
                     }
@@ -559,8 +847,8 @@ impl Builder {
             return Ok(t);
         }
         // Unreachable for a Delaunay triangulation (no visibility cycles); a linear scan anyway.
-        (0..self.verts.len() as u32)
-            .find(|&s| self.verts[s as usize][0] != DEAD && self.conflict(s, p))
+        (0..self.tets.len() as u32)
+            .find(|&s| self.tets[s as usize].v[0] != DEAD && self.conflict(s, p))
             .ok_or_else(|| internal("point location failed"))
     }
 
@@ -572,13 +860,13 @@ impl Builder {
         self.stack.clear();
         self.cavity.clear();
         self.boundary.clear();
-        self.created.clear();
         self.mark[seed as usize] = in_cavity;
         self.stack.push(seed);
         while let Some(c) = self.stack.pop() {
             self.cavity.push(c);
-            for k in 0..4u8 {
-                let nb = self.nbrs[c as usize][k as usize];
+            let cn = self.tets[c as usize].n;
+            for (k, &code) in cn.iter().enumerate() {
+                let nb = code >> 2;
                 let m = self.mark[nb as usize];
                 if m == in_cavity {
                     continue;
@@ -588,90 +876,99 @@ impl Builder {
                     self.stack.push(nb);
                 } else {
                     self.mark[nb as usize] = outside;
-                    self.boundary.push((c, k, nb));
+                    self.boundary.push((c, k as u8, code));
                 }
             }
         }
-        // Cone the boundary to p.
+        // The edge table: at most 3/2 entries per boundary face live at once; keep it under 40% full.
+        let want = (4 * self.boundary.len()).next_power_of_two().max(64);
+        if self.edges.len() < want {
+            self.edges = vec![(0, 0, 0); want];
+        }
+        let mask = self.edges.len() - 1;
+        let bits = self.edges.len().trailing_zeros();
+        let stamp = self.stamp;
+        // Cone the boundary to p; new-to-new adjacency through the boundary edges (each in exactly
+        // two boundary triangles, so in exactly two new tetrahedra).
+        self.first_created = NONE;
+        let mut any_created = NONE;
+        let mut matched = 0usize;
         for bi in 0..self.boundary.len() {
-            let (c, k, nb) = self.boundary[bi];
-            let mut v = self.verts[c as usize];
-            v[k as usize] = p;
+            let (c, k, code) = self.boundary[bi];
+            let k = k as usize;
+            let mut v = self.tets[c as usize].v;
+            v[k] = p;
             let t = self.alloc(v);
             self.mark[t as usize] = created_mark;
-            self.nbrs[t as usize][k as usize] = nb;
-            let back =
-                self.nbrs[nb as usize].iter().position(|&x| x == c).ok_or_else(|| internal("asymmetric adjacency"))?;
-            self.nbrs[nb as usize][back] = t;
-            self.nbrs[c as usize][k as usize] = t;
-            self.created.push((t, c, k));
-        }
-        // New to new: around each boundary edge, pivot through the cavity.
-        let cap = self.verts.len();
-        for ci in 0..self.created.len() {
-            let (t, c, k) = self.created[ci];
-            let k = k as usize;
-            for j in 0..4 {
-                if j == k || self.nbrs[t as usize][j] != NONE {
+            self.tets[t as usize].n[k] = code;
+            self.tets[(code >> 2) as usize].n[(code & 3) as usize] = 4 * t + k as u32;
+            any_created = t;
+            if self.first_created == NONE && v[3] != INF {
+                self.first_created = t;
+            }
+            for (j, edges_of_j) in EDGE_OF_FACES.iter().enumerate() {
+                if j == k {
                     continue;
                 }
-                let cv = self.verts[c as usize];
-                let mut edge = [0u32; 2];
-                let mut m = 0;
-                for (i, &x) in cv.iter().enumerate() {
-                    if i != j && i != k {
-                        edge[m] = x;
-                        m += 1;
-                    }
-                }
-                let [u, w] = edge;
-                let (mut s, mut a) = (c, cv[j]);
-                let mut found = None;
-                for _ in 0..cap {
-                    let sv = self.verts[s as usize];
-                    let pa = sv.iter().position(|&x| x == a).ok_or_else(|| internal("pivot lost its vertex"))?;
-                    let nb = self.nbrs[s as usize][pa];
-                    let b = *sv.iter().find(|&&x| x != a && x != u && x != w).ok_or_else(|| internal("flat pivot"))?;
-                    if self.mark[nb as usize] == created_mark {
-                        found = Some((nb, b));
+                let (a, b) = edges_of_j[k];
+                let (x, y) = (v[a as usize], v[b as usize]);
+                let key = if x < y { (u64::from(x) << 32) | u64::from(y) } else { (u64::from(y) << 32) | u64::from(x) };
+                let mut h = (key.wrapping_mul(0x9E37_79B9_7F4A_7C15) >> (64 - bits)) as usize;
+                loop {
+                    let e = self.edges[h];
+                    if e.2 != stamp {
+                        self.edges[h] = (key, 4 * t + j as u32, stamp);
                         break;
                     }
-                    s = nb;
-                    a = b;
+                    if e.0 == key {
+                        let other = e.1;
+                        if other == NONE {
+                            return Err(internal("an edge in more than two new tetrahedra"));
+                        }
+                        matched += 1;
+                        self.tets[t as usize].n[j] = other;
+                        self.tets[(other >> 2) as usize].n[(other & 3) as usize] = 4 * t + j as u32;
+                        // Each edge is met exactly twice: the entry is done.
+                        self.edges[h].1 = NONE;
+                        break;
+                    }
+                    h = (h + 1) & mask;
                 }
-                let (nb, b) = found.ok_or_else(|| internal("pivot did not close"))?;
-                self.nbrs[t as usize][j] = nb;
-                let back =
-                    self.verts[nb as usize].iter().position(|&x| x == b).ok_or_else(|| internal("pivot mismatch"))?;
-                self.nbrs[nb as usize][back] = t;
             }
+        }
+        if any_created == NONE {
+            return Err(internal("empty cavity"));
+        }
+        if 2 * matched != 3 * self.boundary.len() {
+            return Err(internal("the cavity boundary is not closed"));
+        }
+        if self.first_created == NONE {
+            self.first_created = any_created;
         }
         for ci in 0..self.cavity.len() {
             let c = self.cavity[ci];
-            self.verts[c as usize][0] = DEAD;
+            self.tets[c as usize].v[0] = DEAD;
             self.free.push(c);
         }
-        if let Some(&(t, _, _)) = self.created.iter().find(|&&(t, _, _)| !self.is_ghost(t)).or(self.created.first()) {
-            self.last = t;
-        }
+        self.last = self.first_created;
         Ok(())
     }
 
     fn into_mesh(self, vertices: Vec<f64>) -> TetMesh {
-        let mut id = vec![-1i32; self.verts.len()];
+        let mut id = vec![-1i32; self.tets.len()];
         let mut count = 0i32;
-        for (t, v) in self.verts.iter().enumerate() {
-            if v[0] != DEAD && !v.contains(&INF) {
+        for (t, tet) in self.tets.iter().enumerate() {
+            if tet.v[0] != DEAD && tet.v[3] != INF {
                 id[t] = count;
                 count += 1;
             }
         }
         let mut tetrahedra = Vec::with_capacity(4 * count as usize);
         let mut neighbors = Vec::with_capacity(4 * count as usize);
-        for (t, v) in self.verts.iter().enumerate() {
+        for (t, tet) in self.tets.iter().enumerate() {
             if id[t] >= 0 {
-                tetrahedra.extend_from_slice(v);
-                neighbors.extend(self.nbrs[t].iter().map(|&nb| id[nb as usize]));
+                tetrahedra.extend(tet.v.iter().map(|&x| self.orig[x as usize]));
+                neighbors.extend(tet.n.iter().map(|&nb| id[(nb >> 2) as usize]));
             }
         }
         TetMesh { vertices, tetrahedra, neighbors }
@@ -711,7 +1008,8 @@ pub fn check(coords: &[f64], mesh: &TetMesh) -> core::result::Result<(), String>
     let distinct = distinct_points(&pts);
     if m == 0 {
         // Empty: only allowed for inputs without four affinely independent points.
-        let b = Builder::new(pts);
+        let orig = (0..pts.len() as u32).collect();
+        let b = Builder::new(pts, orig);
         return match b.initial_simplex(&distinct) {
             None => Ok(()),
             Some(s) => Err(format!("no tetrahedra, but points {s:?} are affinely independent")),
@@ -872,6 +1170,81 @@ mod tests {
             }
         }
         assert!(tested > 100);
+    }
+
+    /// xorshift64*, for reproducible test points.
+    fn rng(state: &mut u64) -> f64 {
+        *state ^= *state >> 12;
+        *state ^= *state << 25;
+        *state ^= *state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn on_sphere(state: &mut u64, centre: [f64; 3], r: f64) -> [f64; 3] {
+        let z = 2.0 * rng(state) - 1.0;
+        let t = core::f64::consts::TAU * rng(state);
+        let s = (1.0 - z * z).sqrt();
+        [centre[0] + r * s * t.cos(), centre[1] + r * s * t.sin(), centre[2] + r * z]
+    }
+
+    #[test]
+    fn filtered_stages_give_the_exact_signs() {
+        // Nearly cospherical 5-tuples (the double-word stage decides most), exactly cospherical ones
+        // (ties: the exact stage), and scales outside the double-word range (the exact stage).
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut stages = [0usize; 3];
+        for round in 0..20_000 {
+            let (centre, r, spread) = match round % 5 {
+                0 => ([0.0; 3], 1.0, 1.0),
+                1 => ([0.3, -0.7, 0.1], 1e-3, 0.01),
+                2 => ([1e3, 2e3, -5e2], 7.0, 0.001),
+                3 => ([0.0; 3], 1e-40, 1.0),
+                _ => ([1e40, 0.0, 0.0], 1e35, 0.1),
+            };
+            // Five points on a small cap (or the whole sphere): a sliver-like tetrahedron and a query.
+            let base = on_sphere(&mut state, [0.0; 3], 1.0);
+            let mut q = [[0.0; 3]; 5];
+            for p in q.iter_mut() {
+                let d = on_sphere(&mut state, [0.0; 3], 1.0);
+                let mut u = [base[0] + spread * d[0], base[1] + spread * d[1], base[2] + spread * d[2]];
+                let n = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+                for x in u.iter_mut() {
+                    *x /= n;
+                }
+                *p = [centre[0] + r * u[0], centre[1] + r * u[1], centre[2] + r * u[2]];
+            }
+            let exact = insphere(q[0], q[1], q[2], q[3], q[4]);
+            let fast = insphere_sign(q[0], q[1], q[2], q[3], q[4]);
+            assert_eq!(exact.partial_cmp(&0.0), fast.partial_cmp(&0.0), "{q:?}");
+            let o = orient3d(q[0], q[1], q[2], q[3]);
+            assert_eq!(o.partial_cmp(&0.0), orient3d_sign(q[0], q[1], q[2], q[3]).partial_cmp(&0.0), "{q:?}");
+            let s = dw::insphere(q[1], q[0], q[2], q[3], q[4]);
+            stages[usize::from(s != 0.0) + usize::from(s.partial_cmp(&0.0) == exact.partial_cmp(&0.0))] += 1;
+        }
+        // Integer points on a sphere: exact ties, decided by the exact stage.
+        let ring = [[3.0, 4.0, 0.0], [0.0, 3.0, 4.0], [4.0, 0.0, 3.0], [-5.0, 0.0, 0.0], [0.0, 0.0, -5.0]];
+        assert_eq!(insphere_sign(ring[0], ring[1], ring[2], ring[3], ring[4]), 0.0);
+        assert!(stages[2] > 10_000, "{stages:?}");
+    }
+
+    #[test]
+    fn samples_of_surfaces_are_exact_delaunay() {
+        // Points on a sphere and on a thin spherical shell: nearly every in-sphere test is decided by
+        // the double-word stage; the checker uses the exact `robust` predicates.
+        let mut state = 0x1234_5678u64;
+        let mut coords = Vec::new();
+        for _ in 0..3000 {
+            coords.extend(on_sphere(&mut state, [0.5, 0.25, -2.0], 3.0));
+        }
+        let mesh = delaunay3d(&coords).unwrap();
+        check(&coords, &mesh).unwrap();
+        assert_eq!(mesh, delaunay3d(&coords).unwrap());
+        let mut shell = Vec::new();
+        for i in 0..3000 {
+            shell.extend(on_sphere(&mut state, [0.0; 3], 1.0 + 1e-12 * (i % 3) as f64));
+        }
+        let mesh = delaunay3d(&shell).unwrap();
+        check(&shell, &mesh).unwrap();
     }
 
     #[test]

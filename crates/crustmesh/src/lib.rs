@@ -6,7 +6,9 @@
 //!
 //! Modules follow the course: [`delaunay`] and [`voronoi`]; for reconstruction [`curve`],
 //! [`medial_axis`], [`lfs`], [`sampling`] (epsilon-samples), [`crust`] and [`nn_crust`], whose
-//! results are a [`Reconstruction`].
+//! results are a [`Reconstruction`]; in 3D [`delaunay3d`], [`poles`], [`crust3d`] and [`cocone`]
+//! with their shared [`manifold`] extraction, on samples from [`sampling3d`] or files
+//! ([`formats::points3d`]).
 //!
 //! ```
 //! let coords = [0.0, 0.0, 2.0, 0.0, 1.0, 2.0, 1.0, 0.5];
@@ -20,7 +22,9 @@
 #![warn(missing_docs)]
 
 pub mod check;
+pub mod cocone;
 pub mod crust;
+pub mod crust3d;
 pub mod curve;
 pub mod delaunay;
 pub mod delaunay3d;
@@ -31,6 +35,7 @@ pub mod geometry;
 pub mod kdtree;
 pub mod lfs;
 pub mod lloyd;
+pub mod manifold;
 pub mod medial_axis;
 pub mod mesh;
 pub mod nn_crust;
@@ -44,6 +49,7 @@ pub mod quality;
 pub mod reconstruction;
 pub mod ruppert;
 pub mod sampling;
+pub mod sampling3d;
 pub mod smoothing;
 pub mod structured;
 pub mod voronoi;

@@ -330,3 +330,73 @@ fn smoothing_and_the_solver_stop_at_their_budgets_and_say_so() {
     .unwrap();
     assert!(!s.converged && s.iterations <= 2, "CG stopped at its budget");
 }
+
+#[test]
+fn point_clouds_every_row_for_every_3d_function() {
+    use crustmesh::cocone::{cocone, CoconeOptions};
+    use crustmesh::crust3d::{crust3d, Crust3dOptions};
+    use crustmesh::delaunay3d::delaunay3d;
+    use crustmesh::poles::poles;
+    let mut coplanar = Vec::new();
+    for i in 0..5 {
+        for j in 0..5 {
+            coplanar.extend([i as f64, j as f64, 0.5 * i as f64 + 0.25 * j as f64]);
+        }
+    }
+    let rows: [(&str, Vec<f64>); 6] = [
+        ("empty", vec![]),
+        ("1 point", vec![1.0, 2.0, 3.0]),
+        ("3 points", vec![0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0]),
+        ("all equal", vec![3.0; 15]),
+        ("collinear", (0..6).flat_map(|i| [i as f64, 2.0 * i as f64, 3.0 * i as f64]).collect()),
+        ("coplanar", coplanar),
+    ];
+    for (name, coords) in &rows {
+        let n = coords.len() / 3;
+        let mesh = delaunay3d(coords).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(mesh.tetrahedra.is_empty(), "{name}: no tetrahedra");
+        let p = poles(coords).unwrap();
+        assert_eq!(p.len(), n, "{name}: poles per sample");
+        assert!(p.normals.iter().all(|&c| c == 0.0), "{name}: no cell, no normal");
+        for out in
+            [crust3d(coords, &Crust3dOptions::default()).unwrap(), cocone(coords, &CoconeOptions::default()).unwrap()]
+        {
+            assert!(out.surface.triangles.is_empty(), "{name}: no triangles");
+            assert_eq!(out.surface.vertices, *coords, "{name}: the samples");
+            assert_eq!(out.unused.len(), n, "{name}: every sample unused");
+        }
+    }
+    let bad: [(&str, Vec<f64>, &str); 5] = [
+        ("NaN", vec![0.0, 0.0, 1.0, 0.0, f64::NAN, 1.0], "coords[4] is NaN"),
+        ("Infinity", vec![0.0, 0.0, 1.0, 0.0, 0.0, f64::INFINITY], "coords[5] is "),
+        (
+            "1e-300",
+            vec![0.0, 0.0, 1e-300, 0.0, 0.0, 1.0],
+            "coords[2] = 1e-300 is outside the range of the exact predicates",
+        ),
+        (
+            "1e300",
+            vec![0.0, 0.0, 1.0, 0.0, 0.0, 1e300],
+            "coords[5] = 1e300 is outside the range of the exact predicates",
+        ),
+        ("length", vec![0.0, 0.0, 1.0, 2.0], "coords: length 4 is not a multiple of 3"),
+    ];
+    for (name, coords, needle) in &bad {
+        assert_error(name, delaunay3d(coords), needle);
+        assert_error(name, poles(coords), needle);
+        assert_error(name, crust3d(coords, &Crust3dOptions::default()), needle);
+        assert_error(name, cocone(coords, &CoconeOptions::default()), needle);
+    }
+    let cube: Vec<f64> = (0..8).flat_map(|i| [(i & 1) as f64, ((i >> 1) & 1) as f64, ((i >> 2) & 1) as f64]).collect();
+    let options: [(&str, Result<_, Error>, &str); 6] = [
+        ("theta 0", cocone(&cube, &CoconeOptions { theta: 0.0, ..Default::default() }), "theta: 0 is not an angle"),
+        ("theta pi/2", cocone(&cube, &CoconeOptions { theta: 1.6, ..Default::default() }), "theta: 1.6"),
+        ("theta NaN", cocone(&cube, &CoconeOptions { theta: f64::NAN, ..Default::default() }), "theta: NaN"),
+        ("sharp pi", cocone(&cube, &CoconeOptions { sharp_angle: 3.0, ..Default::default() }), "sharpAngle: 3"),
+        ("normal 0", crust3d(&cube, &Crust3dOptions { normal_angle: 0.0, ..Default::default() }), "normalAngle: 0"),
+        ("sharp 7", crust3d(&cube, &Crust3dOptions { sharp_angle: 7.0, ..Default::default() }), "sharpAngle: 7"),
+    ];
+    for (name, r, needle) in options {
+        assert_error(name, r, needle);
+    }
+}

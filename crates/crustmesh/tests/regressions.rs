@@ -319,3 +319,28 @@ fn segments_a_few_ulps_long_stay_chains_after_splitting() {
     check_mesh(&valid, &crustmesh::conforming(&pslg, 2000).unwrap()).unwrap();
     check_mesh(&valid, &crustmesh::ruppert::triangulate_polygon(&coords, &[6]).unwrap()).unwrap();
 }
+
+/// fuzz target `parsers3d` (F12): a `.ply` header listing 69,684,511,646,614 elements of a kind
+/// with no properties made both readers loop over them (hours, a hang), though such elements take
+/// no bytes and no tokens. They are now skipped at once, and the file reads as what the rest of it
+/// holds.
+#[test]
+fn ply_elements_without_properties_are_skipped_whatever_their_count() {
+    use crustmesh::formats::points3d::read_ply;
+    let started = std::time::Instant::now();
+    for format in ["ascii", "binary_little_endian", "binary_big_endian"] {
+        let mut file = format!(
+            "ply\nformat {format} 1.0\nelement nothing 69684511646614\nelement vertex 1\nproperty float x\n\
+             property float y\nproperty float z\nend_header\n"
+        )
+        .into_bytes();
+        match format {
+            "ascii" => file.extend(b"1 2 3\n"),
+            "binary_little_endian" => [1f32, 2.0, 3.0].iter().for_each(|v| file.extend(v.to_le_bytes())),
+            _ => [1f32, 2.0, 3.0].iter().for_each(|v| file.extend(v.to_be_bytes())),
+        }
+        let surface = read_ply(&file).unwrap_or_else(|e| panic!("{format}: {e}"));
+        assert_eq!(surface.vertices, [1.0, 2.0, 3.0], "{format}");
+    }
+    assert!(started.elapsed() < std::time::Duration::from_secs(5), "no loop over the empty elements");
+}

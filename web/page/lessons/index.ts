@@ -11,6 +11,9 @@ import { delaunayNeighboursLesson } from './delaunay-neighbours.js';
 import { oneSampleLesson } from './one-sample.js';
 import { crustLesson } from './crust.js';
 import { nnCrustLesson } from './nn-crust.js';
+import { sliversLesson } from './slivers.js';
+import { polesLesson, medialAxis3dLesson } from './poles.js';
+import { crust3dLesson, coconeLesson, bunnyLesson } from './crust3d.js';
 import { whyMeshesLesson } from './why-meshes.js';
 import { structuredLesson } from './structured.js';
 import { pslgEditorLesson } from './pslg-editor.js';
@@ -48,6 +51,12 @@ export const lessons: Lesson[] = [
   oneSampleLesson,
   crustLesson,
   nnCrustLesson,
+  sliversLesson,
+  polesLesson,
+  medialAxis3dLesson,
+  crust3dLesson,
+  coconeLesson,
+  bunnyLesson,
   whyMeshesLesson,
   structuredLesson,
   pslgEditorLesson,

@@ -70,17 +70,20 @@ pub enum Format {
     Ply,
     /// Geomview OFF.
     Off,
+    /// Wavefront OBJ (`v` and `f` lines).
+    Obj,
 }
 
 impl Format {
-    /// The format of a file name's extension (`xyz`, `txt`, `pts`, `ply`, `off`, any case), or
-    /// `None`.
+    /// The format of a file name's extension (`xyz`, `txt`, `pts`, `ply`, `off`, `obj`, any case),
+    /// or `None`.
     pub fn from_path(path: &str) -> Option<Format> {
         let ext = path.rsplit_once('.')?.1.to_ascii_lowercase();
         match ext.as_str() {
             "xyz" | "txt" | "pts" => Some(Format::Xyz),
             "ply" => Some(Format::Ply),
             "off" => Some(Format::Off),
+            "obj" => Some(Format::Obj),
             _ => None,
         }
     }
@@ -92,6 +95,7 @@ pub fn read(bytes: &[u8], format: Format) -> Result<Surface> {
         Format::Ply => read_ply(bytes),
         Format::Xyz => Ok(Surface { vertices: read_xyz(text(bytes, 1)?)?, triangles: Vec::new() }),
         Format::Off => read_off(text(bytes, 1)?),
+        Format::Obj => read_obj(text(bytes, 1)?),
     }
 }
 
@@ -455,6 +459,10 @@ fn read_ply_ascii(bytes: &[u8], header: &Header, layout: &Layout) -> Result<Surf
             vertices.reserve(3 * element.count.min(body.len() / 2));
             n_vertices = element.count;
         }
+        if element.properties.is_empty() {
+            // No tokens to read, however many the header lists (see the binary reader).
+            continue;
+        }
         for i in 0..element.count {
             let mut xyz = [0.0; 3];
             for (p, (name, property)) in element.properties.iter().enumerate() {
@@ -605,6 +613,11 @@ fn read_ply_binary(bytes: &[u8], header: &Header, layout: &Layout) -> Result<Sur
         if is_vertex {
             vertices.reserve(3 * element.count.min(remaining / least.max(1)));
             n_vertices = element.count;
+        }
+        if element.properties.is_empty() {
+            // Elements without properties take no bytes: however many the header lists (found by
+            // fuzzing: 7e13 of them made the loop below run for hours), there is nothing to read.
+            continue;
         }
         for i in 0..element.count {
             let mut xyz = [0.0; 3];

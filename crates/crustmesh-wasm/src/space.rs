@@ -1,0 +1,539 @@
+//! Bindings of the 3D chapter: the Delaunay tetrahedralization, poles, the 3D crust and the cocone,
+//! evenly spread samples of the course's surfaces, and the point-cloud / surface files. Arrays
+//! cross flat (x, y, z per point, three ids per triangle, four per tetrahedron); 3D triangles are
+//! passed through as the core orients them (outward by the right-hand rule: 3D has no y-down
+//! convention to convert to). Options objects are parsed strictly.
+
+use crate::js_error;
+use crate::reconstruct::{check_fields, options, serde_error};
+use crustmesh::cocone::CoconeOptions;
+use crustmesh::crust3d::{Crust3dOptions, Reconstruction3d};
+use crustmesh::formats::points3d::{self, Surface};
+use crustmesh::manifold::SHARP_ANGLE;
+use crustmesh::poles::Poles;
+use crustmesh::sampling3d::Shape;
+use crustmesh::Error;
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+/// A core error, with the option fields named as the JS caller wrote them (`options.theta`).
+fn space_error(e: Error) -> JsError {
+    match e {
+        Error::InvalidArgument { argument, message } if matches!(argument, "normalAngle" | "sharpAngle" | "theta") => {
+            JsError::new(&format!("options.{argument}: {message}"))
+        }
+        e => js_error(e),
+    }
+}
+
+// ---- delaunay3d ----
+
+/// A tetrahedralization's arrays, each taken once.
+#[wasm_bindgen]
+pub struct RawTetMesh {
+    vertices: Vec<f64>,
+    tetrahedra: Vec<u32>,
+    neighbors: Vec<i32>,
+    hull: Vec<u32>,
+    circumcenters: Vec<f64>,
+}
+
+#[wasm_bindgen]
+impl RawTetMesh {
+    /// x, y, z per point (a copy of the input).
+    #[wasm_bindgen(js_name = takeVertices)]
+    pub fn take_vertices(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.vertices)
+    }
+    /// Four vertex ids per tetrahedron, positively oriented.
+    #[wasm_bindgen(js_name = takeTetrahedra)]
+    pub fn take_tetrahedra(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.tetrahedra)
+    }
+    /// Entry 4 t + k: the tetrahedron across the face opposite vertex k of t, or -1 on the hull.
+    #[wasm_bindgen(js_name = takeNeighbors)]
+    pub fn take_neighbors(&mut self) -> Vec<i32> {
+        std::mem::take(&mut self.neighbors)
+    }
+    /// Hull triangles, outward by the right-hand rule.
+    #[wasm_bindgen(js_name = takeHull)]
+    pub fn take_hull(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.hull)
+    }
+    /// x, y, z of the circumcentre per tetrahedron.
+    #[wasm_bindgen(js_name = takeCircumcenters)]
+    pub fn take_circumcenters(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.circumcenters)
+    }
+}
+
+/// The 3D Delaunay tetrahedralization of `coords` (x, y, z per point).
+#[wasm_bindgen]
+pub fn delaunay3d(coords: &[f64]) -> Result<RawTetMesh, JsError> {
+    let mesh = crustmesh::delaunay3d::delaunay3d(coords).map_err(js_error)?;
+    let hull = mesh.hull();
+    let circumcenters = mesh.circumcenters();
+    let crustmesh::delaunay3d::TetMesh { vertices, tetrahedra, neighbors } = mesh;
+    Ok(RawTetMesh { vertices, tetrahedra, neighbors, hull, circumcenters })
+}
+
+// ---- poles ----
+
+/// The poles' arrays, each taken once.
+#[wasm_bindgen]
+pub struct RawPoles {
+    positive: Vec<f64>,
+    negative: Vec<f64>,
+    normals: Vec<f64>,
+    at_infinity: Vec<u8>,
+    pole_set: Vec<f64>,
+}
+
+impl RawPoles {
+    fn new(p: Poles, coords: &[f64]) -> RawPoles {
+        let pole_set = p.pole_set(coords);
+        RawPoles {
+            at_infinity: p.at_infinity.iter().map(|&b| b as u8).collect(),
+            positive: p.positive,
+            negative: p.negative,
+            normals: p.normals,
+            pole_set,
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl RawPoles {
+    /// p+ per sample.
+    #[wasm_bindgen(js_name = takePositive)]
+    pub fn take_positive(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.positive)
+    }
+    /// p- per sample.
+    #[wasm_bindgen(js_name = takeNegative)]
+    pub fn take_negative(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.negative)
+    }
+    /// The unit pole vector per sample.
+    #[wasm_bindgen(js_name = takeNormals)]
+    pub fn take_normals(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.normals)
+    }
+    /// 1 per sample on the convex hull.
+    #[wasm_bindgen(js_name = takeAtInfinity)]
+    pub fn take_at_infinity(&mut self) -> Vec<u8> {
+        std::mem::take(&mut self.at_infinity)
+    }
+    /// The pole set (the medial-axis approximation), x, y, z per pole.
+    #[wasm_bindgen(js_name = takePoleSet)]
+    pub fn take_pole_set(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.pole_set)
+    }
+}
+
+/// The poles of the samples `coords`.
+#[wasm_bindgen]
+pub fn poles(coords: &[f64]) -> Result<RawPoles, JsError> {
+    let p = crustmesh::poles::poles(coords).map_err(js_error)?;
+    Ok(RawPoles::new(p, coords))
+}
+
+// ---- crust3d, cocone ----
+
+/// A 3D reconstruction: the surface, its report, the stages on request.
+#[wasm_bindgen]
+pub struct RawSurface3d {
+    vertices: Vec<f64>,
+    triangles: Vec<u32>,
+    unused: Vec<u32>,
+    closed: bool,
+    oriented_manifold: bool,
+    components: usize,
+    euler: i64,
+    genus: Option<i64>,
+    non_manifold_edges: usize,
+    non_manifold_vertices: usize,
+    loop_ids: Vec<u32>,
+    loop_offsets: Vec<u32>,
+    poles: Option<RawPoles>,
+    candidates: Vec<u32>,
+    filtered: Vec<u32>,
+    pruned: Vec<u32>,
+    has_stages: bool,
+}
+
+impl RawSurface3d {
+    fn new(r: Reconstruction3d, coords: &[f64]) -> RawSurface3d {
+        let report = &r.report;
+        let mut loop_offsets = vec![0u32];
+        let mut loop_ids = Vec::new();
+        for l in &report.boundary_loops {
+            loop_ids.extend_from_slice(l);
+            loop_offsets.push(loop_ids.len() as u32);
+        }
+        let closed = report.is_closed_manifold();
+        let oriented_manifold = report.is_oriented_manifold();
+        let (components, euler, genus) = (report.components, report.euler_characteristic(), report.genus());
+        let (non_manifold_edges, non_manifold_vertices) = (report.non_manifold_edges, report.non_manifold_vertices);
+        let has_stages = r.stages.is_some();
+        let (poles, candidates, filtered, pruned) = match r.stages {
+            Some(s) => (Some(RawPoles::new(s.poles, coords)), s.candidates, s.filtered, s.pruned),
+            None => (None, Vec::new(), Vec::new(), Vec::new()),
+        };
+        RawSurface3d {
+            vertices: r.surface.vertices,
+            triangles: r.surface.triangles,
+            unused: r.unused,
+            closed,
+            oriented_manifold,
+            components,
+            euler,
+            genus,
+            non_manifold_edges,
+            non_manifold_vertices,
+            loop_ids,
+            loop_offsets,
+            poles,
+            candidates,
+            filtered,
+            pruned,
+            has_stages,
+        }
+    }
+}
+
+#[wasm_bindgen]
+impl RawSurface3d {
+    /// x, y, z per sample (a copy of the input).
+    #[wasm_bindgen(js_name = takeVertices)]
+    pub fn take_vertices(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.vertices)
+    }
+    /// Three sample ids per triangle, outward by the right-hand rule on closed components.
+    #[wasm_bindgen(js_name = takeTriangles)]
+    pub fn take_triangles(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.triangles)
+    }
+    /// Sample ids in no triangle.
+    #[wasm_bindgen(js_name = takeUnused)]
+    pub fn take_unused(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.unused)
+    }
+    /// A closed, consistently oriented 2-manifold.
+    #[wasm_bindgen(getter)]
+    pub fn closed(&self) -> bool {
+        self.closed
+    }
+    /// A consistently oriented 2-manifold, possibly with boundary.
+    #[wasm_bindgen(getter, js_name = orientedManifold)]
+    pub fn oriented_manifold(&self) -> bool {
+        self.oriented_manifold
+    }
+    /// Connected components through shared edges.
+    #[wasm_bindgen(getter)]
+    pub fn components(&self) -> f64 {
+        self.components as f64
+    }
+    /// V - E + F.
+    #[wasm_bindgen(getter, js_name = eulerCharacteristic)]
+    pub fn euler_characteristic(&self) -> f64 {
+        self.euler as f64
+    }
+    /// The genus of a closed connected surface, else undefined.
+    #[wasm_bindgen(getter)]
+    pub fn genus(&self) -> Option<f64> {
+        self.genus.map(|g| g as f64)
+    }
+    /// Edges with three or more triangles.
+    #[wasm_bindgen(getter, js_name = nonManifoldEdges)]
+    pub fn non_manifold_edges(&self) -> f64 {
+        self.non_manifold_edges as f64
+    }
+    /// Vertices whose triangles form more than one fan.
+    #[wasm_bindgen(getter, js_name = nonManifoldVertices)]
+    pub fn non_manifold_vertices(&self) -> f64 {
+        self.non_manifold_vertices as f64
+    }
+    /// All boundary loops' vertex ids, one loop after the other.
+    #[wasm_bindgen(js_name = takeLoopIds)]
+    pub fn take_loop_ids(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.loop_ids)
+    }
+    /// Where each loop starts in the loop ids (one more than the loops).
+    #[wasm_bindgen(js_name = takeLoopOffsets)]
+    pub fn take_loop_offsets(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.loop_offsets)
+    }
+    /// Whether the stages were kept.
+    #[wasm_bindgen(getter, js_name = hasStages)]
+    pub fn has_stages(&self) -> bool {
+        self.has_stages
+    }
+    /// The stages' poles (taken once; undefined without stages).
+    #[wasm_bindgen(js_name = takePoles)]
+    pub fn take_poles(&mut self) -> Option<RawPoles> {
+        self.poles.take()
+    }
+    /// Candidate triangles.
+    #[wasm_bindgen(js_name = takeCandidates)]
+    pub fn take_candidates(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.candidates)
+    }
+    /// Candidates past the normal filter.
+    #[wasm_bindgen(js_name = takeFiltered)]
+    pub fn take_filtered(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.filtered)
+    }
+    /// What pruning sharp edges left.
+    #[wasm_bindgen(js_name = takePruned)]
+    pub fn take_pruned(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.pruned)
+    }
+}
+
+const CRUST_FIELDS: &[&str] = &["normalAngle", "sharpAngle", "closeHoles", "stages"];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
+struct JsCrust3dOptions {
+    normal_angle: f64,
+    sharp_angle: f64,
+    close_holes: f64,
+    stages: bool,
+}
+
+impl Default for JsCrust3dOptions {
+    fn default() -> Self {
+        let d = Crust3dOptions::default();
+        JsCrust3dOptions {
+            normal_angle: d.normal_angle,
+            sharp_angle: d.sharp_angle,
+            close_holes: d.close_holes as f64,
+            stages: d.stages,
+        }
+    }
+}
+
+/// `options.closeHoles`: a non-negative integer (the longest boundary loop closed).
+fn close_holes(v: f64) -> Result<usize, JsError> {
+    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 {
+        Ok(v.min(u32::MAX as f64) as usize)
+    } else {
+        Err(JsError::new(&format!("options.closeHoles: {v}: expected a non-negative integer (edges)")))
+    }
+}
+
+/// The 3D crust of `coords`; options `{ normalAngle?, sharpAngle?, closeHoles?, stages? }`
+/// (radians; edges).
+#[wasm_bindgen]
+pub fn crust3d(coords: &[f64], options_value: JsValue) -> Result<RawSurface3d, JsError> {
+    let o: JsCrust3dOptions = options(options_value, "options", CRUST_FIELDS)?;
+    let o = Crust3dOptions {
+        normal_angle: o.normal_angle,
+        sharp_angle: o.sharp_angle,
+        close_holes: close_holes(o.close_holes)?,
+        stages: o.stages,
+    };
+    let r = crustmesh::crust3d::crust3d(coords, &o).map_err(space_error)?;
+    Ok(RawSurface3d::new(r, coords))
+}
+
+const COCONE_FIELDS: &[&str] = &["theta", "sharpAngle", "closeHoles", "stages"];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
+struct JsCoconeOptions {
+    theta: f64,
+    sharp_angle: f64,
+    close_holes: f64,
+    stages: bool,
+}
+
+impl Default for JsCoconeOptions {
+    fn default() -> Self {
+        let d = CoconeOptions::default();
+        JsCoconeOptions {
+            theta: d.theta,
+            sharp_angle: SHARP_ANGLE,
+            close_holes: d.close_holes as f64,
+            stages: d.stages,
+        }
+    }
+}
+
+/// The cocone surface of `coords`; options `{ theta?, sharpAngle?, closeHoles?, stages? }`
+/// (radians; edges).
+#[wasm_bindgen]
+pub fn cocone(coords: &[f64], options_value: JsValue) -> Result<RawSurface3d, JsError> {
+    let o: JsCoconeOptions = options(options_value, "options", COCONE_FIELDS)?;
+    let o = CoconeOptions {
+        theta: o.theta,
+        sharp_angle: o.sharp_angle,
+        close_holes: close_holes(o.close_holes)?,
+        stages: o.stages,
+    };
+    let r = crustmesh::cocone::cocone(coords, &o).map_err(space_error)?;
+    Ok(RawSurface3d::new(r, coords))
+}
+
+// ---- surfaceSamples ----
+
+#[derive(Deserialize)]
+struct SphereSpec {
+    radius: f64,
+}
+
+#[derive(Deserialize)]
+struct EllipsoidSpec {
+    a: f64,
+    b: f64,
+    c: f64,
+}
+
+#[derive(Deserialize)]
+struct TorusSpec {
+    major: f64,
+    minor: f64,
+}
+
+fn read_spec<T: for<'de> Deserialize<'de>>(value: &JsValue, allowed: &[&str]) -> Result<T, JsError> {
+    check_fields(value, "shape", allowed)?;
+    // Without `kind`, so that the struct's own fields are all that serde sees.
+    let copy = js_sys::Object::new();
+    for key in allowed.iter().filter(|k| **k != "kind") {
+        let v = js_sys::Reflect::get(value, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
+        if v.is_undefined() {
+            return Err(JsError::new(&format!("shape.{key}: missing (expected a number)")));
+        }
+        if v.as_f64().is_none() {
+            return Err(JsError::new(&format!("shape.{key}: expected a number")));
+        }
+        let _ = js_sys::Reflect::set(&copy, &JsValue::from_str(key), &v);
+    }
+    serde_wasm_bindgen::from_value(copy.into()).map_err(|e| serde_error("shape", e))
+}
+
+fn shape(value: &JsValue) -> Result<Shape, JsError> {
+    if !value.is_object() || js_sys::Array::is_array(value) {
+        return Err(JsError::new("shape: expected an object { kind, ... }"));
+    }
+    let kind = js_sys::Reflect::get(value, &JsValue::from_str("kind")).unwrap_or(JsValue::UNDEFINED);
+    match kind.as_string().as_deref() {
+        Some("sphere") => {
+            let s: SphereSpec = read_spec(value, &["kind", "radius"])?;
+            Ok(Shape::Sphere { radius: s.radius })
+        }
+        Some("ellipsoid") => {
+            let s: EllipsoidSpec = read_spec(value, &["kind", "a", "b", "c"])?;
+            Ok(Shape::Ellipsoid { a: s.a, b: s.b, c: s.c })
+        }
+        Some("torus") => {
+            let s: TorusSpec = read_spec(value, &["kind", "major", "minor"])?;
+            Ok(Shape::Torus { major: s.major, minor: s.minor })
+        }
+        _ => Err(JsError::new("shape.kind: expected \"sphere\", \"ellipsoid\" or \"torus\"")),
+    }
+}
+
+/// A non-negative integer below 2^53 from a JS number.
+fn count(v: f64, what: &str) -> Result<u64, JsError> {
+    if !(v >= 0.0 && v.fract() == 0.0 && v <= 9_007_199_254_740_991.0) {
+        return Err(JsError::new(&format!("{what}: {v}: expected a non-negative integer")));
+    }
+    Ok(v as u64)
+}
+
+/// About `n` evenly spread samples of a sphere, ellipsoid or torus (a maximal Poisson-disk sample).
+#[wasm_bindgen(js_name = surfaceSamples)]
+pub fn surface_samples(shape_value: JsValue, n: f64, seed: f64) -> Result<Vec<f64>, JsError> {
+    let s = shape(&shape_value)?;
+    let n = count(n, "n")?;
+    let seed = count(seed, "seed")?;
+    let n = usize::try_from(n).unwrap_or(usize::MAX);
+    crustmesh::sampling3d::poisson_disk(&s, n, seed).map_err(|e| match e {
+        Error::TooManyPoints { count, limit } => {
+            JsError::new(&format!("n: {count} samples asked for; the limit is {limit}"))
+        }
+        e => js_error(e),
+    })
+}
+
+// ---- files ----
+
+/// A surface read from a file.
+#[wasm_bindgen]
+pub struct RawSurface {
+    vertices: Vec<f64>,
+    triangles: Vec<u32>,
+}
+
+#[wasm_bindgen]
+impl RawSurface {
+    /// x, y, z per vertex.
+    #[wasm_bindgen(js_name = takeVertices)]
+    pub fn take_vertices(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.vertices)
+    }
+    /// Three vertex ids per triangle, as the file orients them.
+    #[wasm_bindgen(js_name = takeTriangles)]
+    pub fn take_triangles(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.triangles)
+    }
+}
+
+/// Reads `bytes` as `format` ("xyz", "ply", "off" or "obj").
+#[wasm_bindgen(js_name = readSurface)]
+pub fn read_surface(bytes: &[u8], format: &str) -> Result<RawSurface, JsError> {
+    let surface = match format {
+        "xyz" => points3d::read(bytes, points3d::Format::Xyz),
+        "ply" => points3d::read(bytes, points3d::Format::Ply),
+        "off" => points3d::read(bytes, points3d::Format::Off),
+        "obj" => points3d::read(bytes, points3d::Format::Obj),
+        other => {
+            return Err(JsError::new(&format!("format: {other:?}: expected \"xyz\", \"ply\", \"off\" or \"obj\"")))
+        }
+    }
+    .map_err(js_error)?;
+    let Surface { vertices, triangles } = surface;
+    Ok(RawSurface { vertices, triangles })
+}
+
+/// Writes a surface as `format` ("off", "ply" (ASCII) or "obj").
+#[wasm_bindgen(js_name = writeSurface)]
+pub fn write_surface(vertices: &[f64], triangles: &[u32], format: &str) -> Result<String, JsError> {
+    if !vertices.len().is_multiple_of(3) {
+        return Err(JsError::new(&format!(
+            "surface.vertices: length {} is not a multiple of 3 (expected x, y, z per point)",
+            vertices.len()
+        )));
+    }
+    if !triangles.len().is_multiple_of(3) {
+        return Err(JsError::new(&format!(
+            "surface.triangles: length {} is not a multiple of 3 (expected three vertex ids per triangle)",
+            triangles.len()
+        )));
+    }
+    if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
+        let shown = match vertices[i] {
+            f64::INFINITY => "Infinity".to_string(),
+            f64::NEG_INFINITY => "-Infinity".to_string(),
+            v => v.to_string(),
+        };
+        return Err(JsError::new(&format!(
+            "surface.vertices[{i}] is {shown}: every coordinate must be a finite number"
+        )));
+    }
+    let n = vertices.len() / 3;
+    if let Some(k) = triangles.iter().position(|&v| v as usize >= n) {
+        return Err(JsError::new(&format!(
+            "surface.triangles[{k}] = {}: out of range, there are {n} vertices",
+            triangles[k]
+        )));
+    }
+    match format {
+        "off" => Ok(points3d::write_off(vertices, triangles)),
+        "ply" => Ok(points3d::write_ply(vertices, triangles)),
+        "obj" => Ok(points3d::write_obj(vertices, triangles)),
+        other => Err(JsError::new(&format!("format: {other:?}: expected \"off\", \"ply\" or \"obj\""))),
+    }
+}

@@ -1,0 +1,241 @@
+// Lessons "The crust in 3D, step by step", "The cocone" and "The bunny": surface reconstruction from
+// point clouds, with the stages of the algorithms and the manifold extraction's report.
+
+import { cocone, crust3d, fade, palette, readSurface, surfaceSamples, type Reconstruction3d, type SurfaceShape, type View3d } from 'crustmesh';
+import type { Lesson, LessonHost } from '../lesson.js';
+import { Stage3d, viewControls } from '../stage3d.js';
+
+const SHAPES: Record<string, SurfaceShape> = {
+  sphere: { kind: 'sphere', radius: 1 },
+  ellipsoid: { kind: 'ellipsoid', a: 1.2, b: 0.8, c: 0.5 },
+  torus: { kind: 'torus', major: 1, minor: 0.4 },
+};
+
+/** Shows a reconstruction's report as the lesson's numbers. */
+function report(host: LessonHost, r: Reconstruction3d): void {
+  host.setStat('triangles', 'triangles', r.triangles.length / 3);
+  host.setStat('closed', 'closed manifold', r.report.closed ? 'yes' : 'no');
+  host.setStat('genus', 'genus', r.report.genus ?? '-');
+  host.setStat('boundary-loops', 'boundary loops (holes)', r.report.boundaryLoops.length);
+  host.setStat('unused', 'unused samples', r.unused.length);
+}
+
+/** Boundary loops as segments (pairs of ids). */
+function loopSegments(r: Reconstruction3d): number[] {
+  const ids: number[] = [];
+  for (const loop of r.report.boundaryLoops) {
+    for (let i = 0; i < loop.length; i++) ids.push(loop[i], loop[(i + 1) % loop.length]);
+  }
+  return ids;
+}
+
+const CRUST_STEPS: [string, string][] = [
+  ['1', '1. the samples'],
+  ['2', '2. their poles'],
+  ['3', '3. Del(S u P): triangles of three samples'],
+  ['4', '4. normal filtering'],
+  ['5', '5. pruning sharp edges'],
+  ['6', '6. walking the outer surface'],
+];
+
+export const crust3dLesson: Lesson = {
+  id: 'crust-3d',
+  title: 'The crust in 3D, step by step',
+  chapter: 'reconstruction',
+  idea:
+    '<b>3D crust</b> (Amenta, Bern, Kamvysselis): compute the poles P of the samples S, tetrahedralize S and P ' +
+    'together, keep the triangles whose three vertices are samples (the poles block the ones that cut through the ' +
+    'shape), drop those whose normal is far from the pole vectors, then <b>extract a manifold</b>: remove triangles at ' +
+    'sharp edges (a fold of more than 3&pi;/2, or a single triangle) and walk the outer surface, orienting it ' +
+    'outward. Slivers put extra triangles among the candidates; the extraction chooses among them. Step through, ' +
+    'and thin the sample until the surface breaks.',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    const stage = new Stage3d(host);
+    let shape = 'torus';
+    let n = 2000;
+    let step = 6;
+    let samples: Float64Array = new Float64Array();
+    let result: Reconstruction3d | null = null;
+
+    function compute() {
+      samples = surfaceSamples(SHAPES[shape], n, 5);
+      result = crust3d(samples, { stages: true });
+      const s = result.stages!;
+      host.setStat('samples', 'samples', samples.length / 3);
+      host.setStat('poles', 'poles', s.poles.poleSet.length / 3);
+      host.setStat('candidates', 'candidate triangles', s.candidates.length / 3);
+      host.setStat('filtered', 'after normal filtering', s.filtered.length / 3);
+      host.setStat('pruned', 'after pruning', s.pruned.length / 3);
+      report(host, result);
+      stage.changed(true);
+    }
+
+    stage.onFill = (view: View3d) => {
+      if (!result?.stages) return;
+      const s = result.stages;
+      const wire = { back: colors.highlight, wireframe: fade(colors.ink, 0.35) };
+      if (step >= 3) {
+        const triangles = step === 3 ? s.candidates : step === 4 ? s.filtered : step === 5 ? s.pruned : result.triangles;
+        view.surface(samples, triangles, { color: colors.accent, ...wire, back: step === 6 ? colors.circle : null });
+        if (step === 6) view.segments(samples, loopSegments(result), { color: colors.point, width: 2.5 });
+      }
+      view.points(samples, { color: colors.ink, radius: step >= 3 ? 1.2 : 2 });
+      if (step === 2) {
+        const inner: number[] = [];
+        const q = s.poles.poleSet;
+        for (let i = 0; i < q.length; i += 3) if (Math.hypot(q[i], q[i + 1], q[i + 2]) < 2) inner.push(q[i], q[i + 1], q[i + 2]);
+        view.points(inner, { color: colors.point, radius: 2 });
+      }
+    };
+
+    host.select('step', 'step', CRUST_STEPS, String(step), (v) => {
+      step = Number(v);
+      stage.changed();
+    });
+    host.select('shape', 'surface', [['sphere', 'sphere'], ['ellipsoid', 'ellipsoid'], ['torus', 'torus']], shape, (v) => {
+      shape = v;
+      compute();
+    });
+    host.slider('samples', 'samples', 200, 8000, 100, n, (v) => {
+      n = v;
+      compute();
+    });
+    viewControls(host, stage);
+    compute();
+    return { unmount: () => stage.free() };
+  },
+};
+
+export const coconeLesson: Lesson = {
+  id: 'cocone',
+  title: 'The cocone',
+  chapter: 'reconstruction',
+  idea:
+    'The <b>cocone</b> of a sample p is the part of its Voronoi cell that makes an angle of at least &pi;/2 &minus; ' +
+    '&theta; with the pole line: the cell minus a double cone around the estimated normal, a slab around the tangent ' +
+    'plane. <b>Cocone</b> (Amenta, Choi, Dey, Leekha) keeps the Delaunay triangles whose dual Voronoi edge meets the ' +
+    'cocones of all three vertices, then extracts a manifold as the crust does: one tetrahedralization instead of two, ' +
+    'and the first algorithm with a proof that the result is homeomorphic to the surface. Widen &theta; (default ' +
+    '&pi;/8 = 22.5&deg;) to let in more candidates; narrow it until holes appear.',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    const stage = new Stage3d(host);
+    let shape = 'ellipsoid';
+    let n = 3000;
+    let theta = 22.5;
+    let candidates = false;
+    let samples: Float64Array = new Float64Array();
+    let result: Reconstruction3d | null = null;
+
+    function compute(resample: boolean) {
+      if (resample) samples = surfaceSamples(SHAPES[shape], n, 6);
+      result = cocone(samples, { theta: (theta * Math.PI) / 180, stages: true });
+      host.setStat('samples', 'samples', samples.length / 3);
+      host.setStat('candidates', 'candidate triangles', result.stages!.candidates.length / 3);
+      report(host, result);
+      stage.changed(resample);
+    }
+
+    stage.onFill = (view: View3d) => {
+      if (!result) return;
+      if (candidates) view.surface(samples, result.stages!.candidates, { color: colors.yellow, back: null, wireframe: fade(colors.ink, 0.3) });
+      else view.surface(samples, result.triangles, { color: colors.accent, wireframe: fade(colors.ink, 0.25) });
+      view.segments(samples, loopSegments(result), { color: colors.point, width: 2.5 });
+      view.points(samples, { color: colors.ink, radius: 1.2 });
+    };
+
+    host.select('shape', 'surface', [['sphere', 'sphere'], ['ellipsoid', 'ellipsoid'], ['torus', 'torus']], shape, (v) => {
+      shape = v;
+      compute(true);
+    });
+    host.slider('theta', 'theta (deg)', 1, 60, 0.5, theta, (v) => {
+      theta = v;
+      compute(false);
+    });
+    host.slider('samples', 'samples', 200, 8000, 100, n, (v) => {
+      n = v;
+      compute(true);
+    });
+    host.toggle('candidates', 'candidates before manifold extraction', candidates, (on) => {
+      candidates = on;
+      stage.changed();
+    });
+    viewControls(host, stage);
+    compute(true);
+    return { unmount: () => stage.free() };
+  },
+};
+
+/** The scans of ../shared/data/points3d, copied to web/data/points3d with their acknowledgment. */
+const SCANS: [string, string][] = [['bunny', 'the Stanford bunny (5,295 samples)'], ['horse', 'the horse (5,014 samples)']];
+
+export const bunnyLesson: Lesson = {
+  id: 'bunny',
+  title: 'The bunny',
+  chapter: 'reconstruction',
+  idea:
+    'A real scan: the <b>Stanford bunny</b>, 5,295 unorganized samples. Real scans have holes where the scanner did not ' +
+    'see (the bunny\u2019s base), noise and uneven density; the reconstruction interpolates the samples, keeps no ' +
+    'non-manifold edge and one orientation, and reports the holes it leaves (red). Compare the crust and the cocone. ' +
+    '<small>Data: the Stanford 3D Scanning Repository (Stanford University Computer Graphics Laboratory), decimated, as ' +
+    'distributed with the CLANN project; the horse model likewise.</small>',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    const stage = new Stage3d(host);
+    let scan = 'bunny';
+    let method = 'cocone';
+    let samples: Float64Array = new Float64Array();
+    let result: Reconstruction3d | null = null;
+    let alive = true;
+
+    async function load() {
+      host.message(`loading ${scan}...`);
+      const response = await fetch(`web/data/points3d/${scan}.xyz`);
+      if (!response.ok) throw new Error(`${scan}.xyz: ${response.status}`);
+      const text = await response.text();
+      if (!alive) return;
+      samples = readSurface(text, 'xyz').vertices;
+      host.message('');
+      compute();
+      stage.changed(true);
+    }
+
+    function compute() {
+      if (!samples.length) return;
+      const t0 = performance.now();
+      result = method === 'crust' ? crust3d(samples) : cocone(samples);
+      host.setStat('samples', 'samples', samples.length / 3);
+      host.setStat('ms', 'reconstruction (ms)', Math.round(performance.now() - t0));
+      report(host, result);
+      host.setStat('non-manifold-edges', 'non-manifold edges', result.report.nonManifoldEdges);
+      stage.changed();
+    }
+
+    stage.onFill = (view: View3d) => {
+      if (!result) return;
+      view.surface(samples, result.triangles, { color: colors.accent });
+      view.segments(samples, loopSegments(result), { color: colors.point, width: 2.5 });
+    };
+
+    host.select('scan', 'scan', SCANS, scan, (v) => {
+      scan = v;
+      load().catch((e) => host.message(String(e)));
+    });
+    host.select('method', 'method', [['cocone', 'cocone'], ['crust', 'crust']], method, (v) => {
+      method = v;
+      compute();
+    });
+    viewControls(host, stage);
+    load().catch((e) => host.message(String(e)));
+    return {
+      unmount: () => {
+        alive = false;
+        stage.free();
+      },
+    };
+  },
+};
