@@ -1,6 +1,6 @@
 //! `cargo bench -p crustmesh --bench reconstruct3d`: native timings of the 3D crust and the cocone
 //! (and their stages: the Delaunay tetrahedralization of the samples, the poles) on the two scans
-//! of `../shared/data/points3d` (bunny, horse) and on Poisson-disk samples of a torus (10k, 100k).
+//! of `web/data/points3d` (copies of `../shared/data/points3d`: bunny, horse) and on Poisson-disk samples of a torus (10k, 100k).
 //! Median of several runs (one run at 100k).
 
 use crustmesh::cocone::{cocone, CoconeOptions};
@@ -37,7 +37,7 @@ fn row(label: &str, coords: &[f64], runs: usize) {
 
 fn main() {
     for name in ["bunny", "horse"] {
-        let path = format!("{}/../../../shared/data/points3d/{name}.xyz", env!("CARGO_MANIFEST_DIR"));
+        let path = format!("{}/../../web/data/points3d/{name}.xyz", env!("CARGO_MANIFEST_DIR"));
         match std::fs::read_to_string(&path) {
             Ok(text) => row(name, &crustmesh::formats::points3d::read_xyz(&text).unwrap(), 5),
             Err(e) => println!("{name}: skipped ({path}: {e})"),

@@ -136,7 +136,7 @@ fn cocone_reconstructs_sphere_ellipsoid_and_torus() {
 }
 
 fn scan(name: &str) -> Vec<f64> {
-    let path = format!("{}/../../../shared/data/points3d/{name}.xyz", env!("CARGO_MANIFEST_DIR"));
+    let path = format!("{}/../../web/data/points3d/{name}.xyz", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     crustmesh::formats::points3d::read_xyz(&text).unwrap()
 }

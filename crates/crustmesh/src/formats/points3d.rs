@@ -1069,12 +1069,10 @@ mod tests {
 
     #[test]
     fn reads_the_shared_scans() {
-        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/data/points3d/");
+        // The repository's copies of ../shared/data/points3d (web/data/points3d/README.md).
+        let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../web/data/points3d/");
         for (name, count) in [("bunny.xyz", 5295), ("horse.xyz", 5014)] {
-            let Ok(bytes) = std::fs::read(format!("{root}{name}")) else {
-                eprintln!("skipping {name}: ../shared/data is not there");
-                continue;
-            };
+            let bytes = std::fs::read(format!("{root}{name}")).unwrap_or_else(|e| panic!("{root}{name}: {e}"));
             let s = read(&bytes, Format::from_path(name).unwrap()).unwrap();
             assert_eq!(s.len(), count, "{name}");
             assert!(s.triangles.is_empty());
