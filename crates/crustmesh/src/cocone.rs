@@ -55,6 +55,7 @@
 use crate::crust3d::{check_sharp_angle, face_vertices, faces, finish, Reconstruction3d, CLOSE_HOLES};
 use crate::delaunay3d::delaunay3d;
 use crate::error::{Error, Result};
+use crate::geometry::{cross3, sub3};
 use crate::manifold::SHARP_ANGLE;
 use crate::poles::poles_from_mesh;
 
@@ -89,7 +90,7 @@ type P3 = [f64; 3];
 
 /// `(y - p) . v / |y - p|` for a point `y` (`None`: `y` is `p`).
 fn cosine_at(p: P3, v: P3, y: P3) -> Option<f64> {
-    direction_cosine(v, [y[0] - p[0], y[1] - p[1], y[2] - p[2]])
+    direction_cosine(v, sub3(y, p))
 }
 
 /// `d . v / |d|` (`None` for `d = 0` or not finite).
@@ -135,8 +136,7 @@ pub fn cocone(coords: &[f64], options: &CoconeOptions) -> Result<Reconstruction3
         } else {
             // The ray leaves the hull along the face's outward normal.
             let (p, q, r) = (point(tri[0]), point(tri[1]), point(tri[2]));
-            let (u, w) = ([q[0] - p[0], q[1] - p[1], q[2] - p[2]], [r[0] - p[0], r[1] - p[1], r[2] - p[2]]);
-            ([u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]], true)
+            (cross3(sub3(q, p), sub3(r, p)), true)
         };
         let keep = tri.iter().all(|&v| {
             let vi = 3 * v as usize;

@@ -63,6 +63,7 @@
 use crate::delaunay3d::{delaunay3d, TetMesh, FACES};
 use crate::error::{Error, Result};
 use crate::formats::points3d::Surface;
+use crate::geometry::{cross3, dot3, sub3};
 use crate::manifold::{self, ManifoldReport, SHARP_ANGLE};
 use crate::poles::{poles_from_mesh, Poles};
 
@@ -159,9 +160,8 @@ pub(crate) fn face_vertices(mesh: &TetMesh, t: usize, k: usize) -> [u32; 3] {
 fn normal_agrees(coords: &[f64], tri: [u32; 3], normals: &[f64], cos_max: f64) -> bool {
     let p = |i: u32| [coords[3 * i as usize], coords[3 * i as usize + 1], coords[3 * i as usize + 2]];
     let (a, b, c) = (p(tri[0]), p(tri[1]), p(tri[2]));
-    let (u, v) = ([b[0] - a[0], b[1] - a[1], b[2] - a[2]], [c[0] - a[0], c[1] - a[1], c[2] - a[2]]);
-    let m = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
-    let len = (m[0] * m[0] + m[1] * m[1] + m[2] * m[2]).sqrt();
+    let m = cross3(sub3(b, a), sub3(c, a));
+    let len = dot3(m, m).sqrt();
     if !(len > 0.0 && len.is_finite()) {
         return false;
     }
@@ -170,7 +170,7 @@ fn normal_agrees(coords: &[f64], tri: [u32; 3], normals: &[f64], cos_max: f64) -
         if n == [0.0; 3] {
             return true;
         }
-        ((m[0] * n[0] + m[1] * n[1] + m[2] * n[2]) / len).abs() >= cos_max
+        (dot3(m, [n[0], n[1], n[2]]) / len).abs() >= cos_max
     })
 }
 

@@ -73,3 +73,33 @@ pub fn circumcenters(coords: &[f64], triangles: &[u32]) -> Vec<f64> {
     }
     out
 }
+
+/// `u - v` in 3D.
+#[inline]
+pub fn sub3(u: [f64; 3], v: [f64; 3]) -> [f64; 3] {
+    [u[0] - v[0], u[1] - v[1], u[2] - v[2]]
+}
+
+/// `u . v` in 3D.
+#[inline]
+pub fn dot3(u: [f64; 3], v: [f64; 3]) -> f64 {
+    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
+}
+
+/// `u x v` (right-hand rule).
+#[inline]
+pub fn cross3(u: [f64; 3], v: [f64; 3]) -> [f64; 3] {
+    [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
+}
+
+/// `u / |u|`, scaled first so that squaring neither overflows nor underflows; `None` for a zero
+/// or non-finite vector.
+pub fn normalized3(u: [f64; 3]) -> Option<[f64; 3]> {
+    let m = u[0].abs().max(u[1].abs()).max(u[2].abs());
+    if !(m > 0.0 && m.is_finite()) {
+        return None;
+    }
+    let s = [u[0] / m, u[1] / m, u[2] / m];
+    let len = dot3(s, s).sqrt();
+    Some([s[0] / len, s[1] / len, s[2] / len])
+}

@@ -65,6 +65,7 @@
 //! ```
 
 use crate::delaunay3d::orient3d;
+use crate::geometry::{cross3 as cross, dot3 as dot, sub3 as sub};
 use std::collections::VecDeque;
 
 /// The default gap (radians) above which an edge is sharp: `3 pi / 2`.
@@ -170,21 +171,6 @@ impl Complex {
         let [a, b] = self.edges[e as usize];
         *self.tris[t as usize].iter().find(|&&v| v != a && v != b).expect("a triangle has a vertex off each edge")
     }
-}
-
-#[inline]
-fn sub(u: P3, v: P3) -> P3 {
-    [u[0] - v[0], u[1] - v[1], u[2] - v[2]]
-}
-
-#[inline]
-fn dot(u: P3, v: P3) -> f64 {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-}
-
-#[inline]
-fn cross(u: P3, v: P3) -> P3 {
-    [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
 }
 
 /// Whether edge `e` is sharp among the `alive` triangles at it: one triangle, or a gap between

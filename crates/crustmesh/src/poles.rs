@@ -63,6 +63,7 @@
 
 use crate::delaunay3d::{delaunay3d, TetMesh};
 use crate::error::{Error, Result};
+use crate::geometry::{cross3 as cross, dot3 as dot, normalized3 as normalized, sub3 as sub};
 use std::collections::HashMap;
 
 /// The poles of every sample: x, y, z per sample in each array.
@@ -121,32 +122,6 @@ pub fn poles(coords: &[f64]) -> Result<Poles> {
 
 fn mesh_error(message: String) -> Error {
     Error::InvalidArgument { argument: "mesh", message }
-}
-
-#[inline]
-fn sub(u: [f64; 3], v: [f64; 3]) -> [f64; 3] {
-    [u[0] - v[0], u[1] - v[1], u[2] - v[2]]
-}
-
-#[inline]
-fn dot(u: [f64; 3], v: [f64; 3]) -> f64 {
-    u[0] * v[0] + u[1] * v[1] + u[2] * v[2]
-}
-
-#[inline]
-fn cross(u: [f64; 3], v: [f64; 3]) -> [f64; 3] {
-    [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]]
-}
-
-fn normalized(u: [f64; 3]) -> Option<[f64; 3]> {
-    // Scale first so that squaring neither overflows nor underflows.
-    let m = u[0].abs().max(u[1].abs()).max(u[2].abs());
-    if !(m > 0.0 && m.is_finite()) {
-        return None;
-    }
-    let s = [u[0] / m, u[1] / m, u[2] / m];
-    let len = dot(s, s).sqrt();
-    Some([s[0] / len, s[1] / len, s[2] / len])
 }
 
 /// The poles from a ready tetrahedralization (as [`delaunay3d`] returns it: positive tetrahedra,

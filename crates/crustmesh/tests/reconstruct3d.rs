@@ -20,30 +20,53 @@ fn dist2(a: P3, b: P3) -> f64 {
     (a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)
 }
 
-/// Mean distance from each sample to its nearest other sample (a grid of cells of size `h`).
-fn mean_spacing(coords: &[f64], h: f64) -> f64 {
-    let n = coords.len() / 3;
-    let cell = |p: P3| [(p[0] / h).floor() as i64, (p[1] / h).floor() as i64, (p[2] / h).floor() as i64];
-    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
-    for i in 0..n as u32 {
-        grid.entry(cell(point(coords, i))).or_default().push(i);
+/// The samples bucketed in cubic cells of side `h`, for nearest-sample queries within `h`.
+struct Grid<'a> {
+    coords: &'a [f64],
+    h: f64,
+    cells: HashMap<[i64; 3], Vec<u32>>,
+}
+
+impl<'a> Grid<'a> {
+    fn new(coords: &'a [f64], h: f64) -> Grid<'a> {
+        let mut grid = Grid { coords, h, cells: HashMap::new() };
+        for i in 0..coords.len() as u32 / 3 {
+            grid.cells.entry(grid.cell(point(coords, i))).or_default().push(i);
+        }
+        grid
     }
-    let mut sum = 0.0;
-    for i in 0..n as u32 {
-        let p = point(coords, i);
-        let c = cell(p);
+
+    fn cell(&self, p: P3) -> [i64; 3] {
+        p.map(|x| (x / self.h).floor() as i64)
+    }
+
+    /// The squared distance from `q` to the nearest sample other than `skip` in the 27 cells
+    /// around it (infinite when there is none).
+    fn nearest2(&self, q: P3, skip: Option<u32>) -> f64 {
+        let c = self.cell(q);
         let mut best = f64::INFINITY;
         for dx in -1..=1 {
             for dy in -1..=1 {
                 for dz in -1..=1 {
-                    for &j in grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]).into_iter().flatten() {
-                        if j != i {
-                            best = best.min(dist2(p, point(coords, j)));
+                    for &j in self.cells.get(&[c[0] + dx, c[1] + dy, c[2] + dz]).into_iter().flatten() {
+                        if Some(j) != skip {
+                            best = best.min(dist2(q, point(self.coords, j)));
                         }
                     }
                 }
             }
         }
+        best
+    }
+}
+
+/// Mean distance from each sample to its nearest other sample (a grid of cells of size `h`).
+fn mean_spacing(coords: &[f64], h: f64) -> f64 {
+    let n = coords.len() / 3;
+    let grid = Grid::new(coords, h);
+    let mut sum = 0.0;
+    for i in 0..n as u32 {
+        let best = grid.nearest2(point(coords, i), Some(i));
         assert!(best.is_finite(), "sample {i} has no neighbour within {h}");
         sum += best.sqrt();
     }
@@ -64,26 +87,9 @@ fn hausdorff(shape: &Shape, coords: &[f64], triangles: &[u32], spacing: f64) -> 
         }
     }
     let dense = poisson_disk(shape, 4 * coords.len() / 3, 99).unwrap();
-    let h = 4.0 * spacing;
-    let cell = |p: P3| [(p[0] / h).floor() as i64, (p[1] / h).floor() as i64, (p[2] / h).floor() as i64];
-    let mut grid: HashMap<[i64; 3], Vec<u32>> = HashMap::new();
-    for i in 0..coords.len() as u32 / 3 {
-        grid.entry(cell(point(coords, i))).or_default().push(i);
-    }
+    let grid = Grid::new(coords, 4.0 * spacing);
     for q in dense.chunks_exact(3) {
-        let q = [q[0], q[1], q[2]];
-        let c = cell(q);
-        let mut best = f64::INFINITY;
-        for dx in -1..=1 {
-            for dy in -1..=1 {
-                for dz in -1..=1 {
-                    for &j in grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]).into_iter().flatten() {
-                        best = best.min(dist2(q, point(coords, j)));
-                    }
-                }
-            }
-        }
-        worst = worst.max(best.sqrt());
+        worst = worst.max(grid.nearest2([q[0], q[1], q[2]], None).sqrt());
     }
     worst
 }
