@@ -8,10 +8,10 @@ use crustmesh::check::check_mesh;
 use crustmesh::optimize::{optimize, OptimizeOptions, Smoothing};
 use crustmesh::smoothing::{Boundary, Density, SmoothOptions};
 use crustmesh::{Mesh2D, RefineOptions};
-use crustmesh_fuzz::{ensure, has_ulp_segment, pslg, Bytes};
+use crustmesh_fuzz::{ensure, pslg, Bytes};
 use libfuzzer_sys::fuzz_target;
 
-/// Degrees: the guard measures angles through cosines, the statistics through atan2, and sliding
+/// Degrees: the guard and the statistics measure angles by different formulas, and sliding
 /// vertices are rounded onto their segments, so the two agree to rounding only (the project's own
 /// tests use the same tolerance, tests/optimize.rs).
 const ANGLE_TOLERANCE: f64 = 1e-9;
@@ -53,8 +53,6 @@ fuzz_target!(|data: &[u8]| {
     let refine = RefineOptions { min_angle, max_steiner: 300, ..Default::default() };
     let Ok(mesh) = crustmesh::refine(&d.pslg, &refine) else { return };
     let valid = d.pslg.validated().expect("refine accepted an invalid PSLG");
-    // Known, not fixed (ROBUSTNESS.md F10): segments a few ulps long fail the checker.
-    let checkable = !has_ulp_segment(&valid);
     let options = SmoothOptions {
         iterations,
         tolerance: 0.0,
@@ -68,9 +66,7 @@ fuzz_target!(|data: &[u8]| {
         [("lloyd", crustmesh::lloyd::lloyd(&mesh, &options)), ("odt", crustmesh::odt::odt(&mesh, &options))]
     {
         let Ok((smoothed, _history)) = result else { continue };
-        if checkable {
-            ensure(check_mesh(&valid, &smoothed), name, &smoothed);
-        }
+        ensure(check_mesh(&valid, &smoothed), name, &smoothed);
         if options.keep_angle_range && !mesh.is_empty() {
             assert!(
                 smoothed.stats.min_angle >= mesh.stats.min_angle - ANGLE_TOLERANCE,
@@ -100,9 +96,7 @@ fuzz_target!(|data: &[u8]| {
             smooth: options.clone(),
         };
         if let Ok((m, _phases)) = optimize(&d.pslg, &opt) {
-            if checkable {
-                ensure(check_mesh(&valid, &m), "optimize", &m);
-            }
+            ensure(check_mesh(&valid, &m), "optimize", &m);
         }
     }
 });

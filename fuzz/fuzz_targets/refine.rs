@@ -5,7 +5,7 @@
 use crustmesh::check::check_mesh;
 use crustmesh::ruppert::{Encroachment, Order};
 use crustmesh::{Pslg, RefineOptions};
-use crustmesh_fuzz::{ensure, has_ulp_segment, pslg, Bytes};
+use crustmesh_fuzz::{ensure, pslg, Bytes};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -29,10 +29,7 @@ fuzz_target!(|data: &[u8]| {
     let run = |what: &str, result: crustmesh::Result<crustmesh::Mesh2D>, against: &Pslg| match result {
         Ok(mesh) => {
             let v = against.validated().unwrap_or_else(|e| panic!("{what} accepted an invalid PSLG ({e})"));
-            // Known, not fixed (ROBUSTNESS.md F10): segments a few ulps long fail the checker.
-            if !has_ulp_segment(&v) {
-                ensure(check_mesh(&v, &mesh), what, &mesh);
-            }
+            ensure(check_mesh(&v, &mesh), what, &mesh);
         }
         Err(e) => assert!(!e.to_string().is_empty()),
     };

@@ -90,8 +90,14 @@ fuzz_target!(|data: &[u8]| {
         assert!(a >= -1e-9 * box_area, "cell {i} has negative area {a}: {cell:?}");
         total += a;
     }
+    // Cell corners are rounded constructions: each may move by an ulp of the coordinates, which
+    // changes a cell's area by up to an ulp times its perimeter. Beside 1e-9 of the box's area,
+    // allow that for every cell (it matters only for boxes a few ulps wide, where the corners can
+    // only be the box's own: F15).
+    let scale = bounds.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let rounding = 4.0 * f64::EPSILON * scale * 2.0 * ((bounds[2] - bounds[0]) + (bounds[3] - bounds[1]));
     assert!(
-        (total - box_area).abs() <= 1e-9 * box_area,
+        (total - box_area).abs() <= 1e-9 * box_area + rounding * v.len() as f64,
         "cells' areas add up to {total}, the box's is {box_area}\ncoords: {coords:?}\nbounds: {bounds:?}"
     );
 });

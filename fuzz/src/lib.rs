@@ -302,17 +302,3 @@ pub fn ensure(result: Result<(), String>, what: &str, mesh: &Mesh2D) {
         );
     }
 }
-
-/// Whether the (validated) graph has a segment only a few ulps long (below 64 ulps of its largest
-/// coordinate): the refiner splits such segments and their rounded split points lie farther off
-/// the line than `check::SEGMENT_TOLERANCE` allows (ROBUSTNESS.md, F10, not fixed). The meshing
-/// targets still run those inputs (no panic allowed) but skip the mesh checker on them.
-pub fn has_ulp_segment(pslg: &Pslg) -> bool {
-    let v = &pslg.vertices;
-    let big = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    pslg.segments.chunks_exact(2).any(|s| {
-        let (a, b) = (s[0] as usize, s[1] as usize);
-        let len = (v[2 * a] - v[2 * b]).hypot(v[2 * a + 1] - v[2 * b + 1]);
-        len < 64.0 * f64::EPSILON * big
-    })
-}

@@ -86,11 +86,18 @@ pub fn check_triangulation(coords: &[f64], t: &Triangulation) -> Result<(), Stri
 /// rounded constructions.
 pub const SEGMENT_TOLERANCE: f64 = 1e-9;
 
+/// How far, in units of the segment's coordinates' rounding (`f64::EPSILON` times the largest
+/// coordinate magnitude of its two ends), a split point may lie off its input segment whatever the
+/// segment's length: a point constructed on a segment a few ulps long is still rounded to the
+/// coordinates' grid, an ulp off the line, which is a large fraction of such a segment's length.
+pub const SEGMENT_ROUNDING_ULPS: f64 = 4.0;
+
 /// Checks a [`Mesh2D`](crate::Mesh2D) of a validated [`Pslg`](crate::Pslg):
 /// - every triangle counter-clockwise and non-degenerate (exact orient2d), ids in range;
 /// - every edge in at most two triangles, with opposite directions (an oriented manifold);
 /// - every input segment is a chain of mesh segment edges joining its two ends, every chain vertex
-///   within [`SEGMENT_TOLERANCE`] of the segment;
+///   within [`SEGMENT_TOLERANCE`] of the segment's length, or [`SEGMENT_ROUNDING_ULPS`] of its
+///   coordinates' rounding, of the segment;
 /// - constrained Delaunay: across every interior edge that is not a mesh segment, the opposite
 ///   vertex is not inside the circumcircle (exact incircle).
 pub fn check_mesh(pslg: &crate::Pslg, mesh: &crate::Mesh2D) -> Result<(), String> {
@@ -146,10 +153,12 @@ pub fn check_mesh(pslg: &crate::Pslg, mesh: &crate::Mesh2D) -> Result<(), String
         let (a, b) = (s[0], s[1]);
         let (pa, pb) = ([v[2 * a as usize], v[2 * a as usize + 1]], [v[2 * b as usize], v[2 * b as usize + 1]]);
         let len = (pb[0] - pa[0]).hypot(pb[1] - pa[1]);
+        let scale = pa.iter().chain(&pb).fold(0.0f64, |m, x| m.max(x.abs()));
+        let tolerance = (SEGMENT_TOLERANCE * len).max(SEGMENT_ROUNDING_ULPS * f64::EPSILON * scale);
         let on_segment = |q: [f64; 2]| {
             let t = ((q[0] - pa[0]) * (pb[0] - pa[0]) + (q[1] - pa[1]) * (pb[1] - pa[1])) / (len * len);
             let d = (q[0] - pa[0] - t * (pb[0] - pa[0])).hypot(q[1] - pa[1] - t * (pb[1] - pa[1]));
-            (-SEGMENT_TOLERANCE..=1.0 + SEGMENT_TOLERANCE).contains(&t) && d <= SEGMENT_TOLERANCE * len
+            (-tolerance / len..=1.0 + tolerance / len).contains(&t) && d <= tolerance
         };
         // Search from a along segment edges whose vertices lie on the segment for b: depth first,
         // nearest to b first. (A greedy walk is not enough: an input vertex within the tolerance of

@@ -40,9 +40,14 @@
 //!   cover the domain exactly.
 //!
 //! # Limitations
-//! Split points are computed in floating point, so a split vertex lies on its segment only up to
-//! rounding (about 1e-16 relative). Crossing input segments are rejected, not split
-//! ([`crate::pslg::Pslg::validated`]).
+//! Split points are computed in floating point, on the input segment's line from its two ends, so
+//! a split vertex lies on its segment only up to one rounding (a few ulps of its coordinates:
+//! [`crate::check::SEGMENT_ROUNDING_ULPS`]). A split whose rounded point would land on a vertex
+//! or on another segment, or pass a vertex that lies within rounding distance of the subsegment
+//! (found in degenerate inputs, segments an ulp apart or a few ulps long), is taken back: that
+//! subsegment stays unsplit, a Steiner point that encroaches only such subsegments is not
+//! inserted, and the triangles left are reported in `stats.unfixed`. Crossing input segments are
+//! rejected, not split ([`crate::pslg::Pslg::validated`]).
 
 use crate::error::{Error, Result};
 use crate::mesh::{sin2_min_angle, Mesh2D, MeshStats, Unfixed};
@@ -342,7 +347,8 @@ pub struct Refiner {
     scratch_stack: Vec<FixedFaceHandle<InnerTag>>,
     /// Bad triangles left because their Steiner point had nowhere to go.
     skipped: Vec<[u32; 3]>,
-    /// Subsegments too short to split in floating point.
+    /// Subsegments that cannot be split in floating point (too short, or their split point taken
+    /// back).
     unsplittable: HashSet<(u32, u32)>,
     stats: MeshStats,
     done: bool,
@@ -821,18 +827,48 @@ impl Refiner {
         self.segment_of.get(&(a.min(b), a.max(b))).map(|&k| k as usize)
     }
 
+    /// The ends of the input segment a subsegment lies on (mesh ids), or None for a subsegment
+    /// that lies on no input segment.
+    fn parent_ends(&self, a: u32, b: u32) -> Option<([f64; 2], [f64; 2])> {
+        let k = self.parent(a, b)?;
+        let s = self.input_segments[k];
+        let (p, q) = (self.input_to_mesh[s[0] as usize], self.input_to_mesh[s[1] as usize]);
+        Some((self.position(p), self.position(q)))
+    }
+
     /// The split point of subsegment a-b: the midpoint, or a concentric-shell point next to an
     /// input vertex where segments meet.
+    ///
+    /// Both are constructed on the input segment's line from its two ends (p + t (q - p)), not
+    /// from a and b: a split point is then a single rounding away from the input segment, however
+    /// many generations of splits lie between them (a midpoint of two rounded points would add
+    /// the roundings up).
     fn split_point(&self, a: u32, b: u32) -> ([f64; 2], bool) {
         let (pa, pb) = (self.position(a), self.position(b));
+        let on = self.parent_ends(a, b);
+        let along = |t: f64| match on {
+            Some((p, q)) => [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])],
+            None => [pa[0] + t * (pb[0] - pa[0]), pa[1] + t * (pb[1] - pa[1])],
+        };
+        // The parameter of a point along the input segment (a and b on it: 0 and 1 without one).
+        let param = |x: [f64; 2], own: f64| match on {
+            Some((p, _)) if x == p => 0.0,
+            Some((_, q)) if x == q => 1.0,
+            Some((p, q)) => {
+                let d = [q[0] - p[0], q[1] - p[1]];
+                ((x[0] - p[0]) * d[0] + (x[1] - p[1]) * d[1]) / (d[0] * d[0] + d[1] * d[1])
+            }
+            None => own,
+        };
+        let (ta, tb) = (param(pa, 0.0), param(pb, 1.0));
         let corner = |v: u32| {
             let i = self.info[v as usize];
             i.input != u32::MAX && self.small_corner.get(v as usize).copied().unwrap_or(false)
         };
-        let mid = [0.5 * (pa[0] + pb[0]), 0.5 * (pa[1] + pb[1])];
-        let (apex, other) = match (corner(a), corner(b)) {
-            (true, false) => (pa, pb),
-            (false, true) => (pb, pa),
+        let mid = along(0.5 * (ta + tb));
+        let (apex, t_apex, t_other, other) = match (corner(a), corner(b)) {
+            (true, false) => (pa, ta, tb, pb),
+            (false, true) => (pb, tb, ta, pa),
             _ => return (mid, false),
         };
         let len = (other[0] - apex[0]).hypot(other[1] - apex[1]);
@@ -846,31 +882,7 @@ impl Refiner {
             d *= 2.0;
         }
         let s = d / len;
-        ([apex[0] + s * (other[0] - apex[0]), apex[1] + s * (other[1] - apex[1])], d != 0.5 * len)
-    }
-
-    /// Whether the split point `m` of subsegment a-b, rounded off the line a-b, keeps the vertex
-    /// next to the subsegment on m's side where it is: the apex of the triangle on that side must
-    /// not lie in the closed sliver triangle a, m, b (exact orient2d). Otherwise that apex is a
-    /// vertex within rounding distance of the subsegment, and the chain a -> m -> b would pass on
-    /// its other side: the vertex would change sides of the boundary (fuzzing found an outside
-    /// vertex 5e-15 from a segment ending up inside the domain). Only the apex is tested: another
-    /// vertex in the sliver would have to lie within rounding distance of a-b as well, behind an
-    /// apex that does too.
-    fn split_point_fits(&self, a: u32, b: u32, m: [f64; 2]) -> bool {
-        let (pa, pb) = (self.position(a), self.position(b));
-        let side = orient2d(pa, pb, m);
-        if side == 0.0 {
-            return true;
-        }
-        let (va, vb) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
-        let Some(e) = self.cdt.get_edge_from_neighbors(va, vb) else { return true };
-        // The directed edge with m's side on its left (a -> b when m is left of it, else b -> a),
-        // and the sliver from -> to -> m counter-clockwise.
-        let (e, from, to) = if side > 0.0 { (e, pa, pb) } else { (e.rev(), pb, pa) };
-        let Some(apex) = e.opposite_vertex() else { return true }; // a hull edge: nothing beyond
-        let c = pt(apex.position());
-        !(orient2d(from, to, c) >= 0.0 && orient2d(to, m, c) >= 0.0 && orient2d(m, from, c) >= 0.0)
+        (along(t_apex + s * (t_other - t_apex)), d != 0.5 * len)
     }
 
     fn budget_left(&self) -> bool {
@@ -1027,15 +1039,10 @@ impl Refiner {
     /// Splits subsegment a-b.
     fn split(&mut self, a: u32, b: u32) -> Event {
         let (point, shell) = self.split_point(a, b);
-        if point == self.position(a)
-            || point == self.position(b)
-            || !representable(point)
-            || !self.split_point_fits(a, b, point)
-        {
+        if point == self.position(a) || point == self.position(b) || !representable(point) {
             // Too short to split in floating point, or the split point has a coordinate outside
             // the exact predicates' range (spade would refuse it after the constraint was removed,
-            // losing the segment), or the rounded split point would pass a vertex that lies within
-            // rounding distance of the subsegment: leave it (and what it encroaches) alone.
+            // losing the segment): leave it (and what it encroaches) alone.
             self.unsplittable.insert((a.min(b), a.max(b)));
             return self.advance();
         }
@@ -1057,6 +1064,22 @@ impl Refiner {
             let u = self.cdt.directed_edge(e).as_undirected().fix();
             self.cdt.remove_constraint_edge(u);
         }
+        // A split point that rounded onto a vertex or onto another segment's edge would join the
+        // two: leave the subsegment.
+        let landing = self.cdt.locate_with_hint(Point2::new(point[0], point[1]), va);
+        let on_constraint = match landing {
+            PositionInTriangulation::OnEdge(x) => self.cdt.directed_edge(x).is_constraint_edge(),
+            PositionInTriangulation::OnVertex(_) | PositionInTriangulation::NoTriangulation => true,
+            _ => false,
+        };
+        if on_constraint {
+            if self.cdt.try_add_constraint(va, vb).len() != 1 {
+                return self.finish(false);
+            }
+            self.relabel();
+            self.unsplittable.insert((a.min(b), a.max(b)));
+            return self.advance();
+        }
         let Ok(m) = self.cdt.insert_with_hint(Point2::new(point[0], point[1]), va) else {
             // Cannot happen for a point between two valid vertices; keep the segment and stop.
             return self.finish(false);
@@ -1065,12 +1088,36 @@ impl Refiner {
         if mi as usize >= self.info.len() {
             self.info.push(VertexInfo { input: u32::MAX, segment: parent });
         }
-        // Rounding can leave m just off the line a-b, and then an edge a-m or m-b may be missing:
-        // adding it as a constraint retriangulates faces away from m, whose labels are then stale.
+        // Edges a-m and m-b may be missing (the halves of an encroached subsegment need not be
+        // Delaunay): constraining them flips the edges in the way, which must be unconstrained
+        // and with no vertex on the way (spade would route the constraint through it).
+        let clear = self.clear_path(va, m) && self.clear_path(m, vb);
         let retriangulated =
             self.cdt.get_edge_from_neighbors(va, m).is_none() || self.cdt.get_edge_from_neighbors(m, vb).is_none();
-        self.cdt.try_add_constraint(va, m);
-        self.cdt.try_add_constraint(m, vb);
+        let added: Vec<_> = if clear {
+            [self.cdt.try_add_constraint(va, m), self.cdt.try_add_constraint(m, vb)].concat()
+        } else {
+            Vec::new()
+        };
+        if !clear || !self.chain_holds(va, m, vb) {
+            // The rounded split point passed a vertex within rounding distance of the subsegment,
+            // or an edge of another segment: take it back, restore the subsegment, leave it (and
+            // what it encroaches) alone. (The constraints added are the new edges a-m and m-b.)
+            for e in added {
+                let u = self.cdt.directed_edge(e).as_undirected().fix();
+                self.cdt.remove_constraint_edge(u);
+            }
+            self.cdt.remove(m);
+            self.info.truncate(self.cdt.num_vertices());
+            if self.cdt.try_add_constraint(va, vb).len() != 1 {
+                // Cannot happen: nothing crossed a-b before m came; stop with what is sound.
+                return self.finish(false);
+            }
+            self.relabel();
+            self.hint = va;
+            self.unsplittable.insert((a.min(b), a.max(b)));
+            return self.advance();
+        }
         self.hint = m;
         self.stats.steiner_points += 1;
         self.stats.segment_splits += 1;
@@ -1107,19 +1154,75 @@ impl Refiner {
             *self.cdt.face_data_mut(f) = label;
         }
         if retriangulated {
-            // Label again from the seeds (they were valid at the start and stay so).
-            let seeds = self.seeds.clone();
-            let parity = self.parity;
-            let _ = self.carve(&seeds, parity);
-            // The faces made away from m are queued with the rest.
-            let all: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
-            for f in all {
-                self.consider(f);
-            }
+            // Constraining flipped faces away from m: their labels are stale.
+            self.relabel();
         }
         let faces: Vec<FixedFaceHandle<InnerTag>> = faces.into_iter().map(|(f, _)| f).collect();
         self.after_insert(m, &faces);
         Event::SplitSegment { segment: [a, b], point, shell }
+    }
+
+    /// Labels every face again from the seeds (they were valid at the start and stay so) and
+    /// queues them all: after faces away from a new vertex were retriangulated.
+    fn relabel(&mut self) {
+        let seeds = self.seeds.clone();
+        let parity = self.parity;
+        let _ = self.carve(&seeds, parity);
+        let all: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
+        for f in all {
+            self.consider(f);
+        }
+    }
+
+    /// Whether the segment from one vertex to another meets no other vertex and crosses no
+    /// constraint edge (exact predicates, spade's line walk).
+    fn clear_path(&self, from: FixedVertexHandle, to: FixedVertexHandle) -> bool {
+        spade::LineIntersectionIterator::new_from_handles(&self.cdt, from, to).all(|x| match x {
+            spade::Intersection::VertexIntersection(v) => v.fix() == from || v.fix() == to,
+            spade::Intersection::EdgeIntersection(e) => !e.is_constraint_edge(),
+            spade::Intersection::EdgeOverlap(e) => !e.is_constraint_edge(),
+        })
+    }
+
+    /// Whether the split a -> m -> b of a subsegment is sound: a-m and m-b are constraint edges
+    /// of the triangulation, and the closed triangle a, m, b (a sliver: m is a rounding away from
+    /// the line a-b) holds no other vertex, so the chain passes every vertex on the side the
+    /// subsegment did (exact orient2d). Fuzzing found both failures: an outside vertex 5e-15
+    /// from a segment that would have ended up inside the domain, and two input segments 3e-16
+    /// apart whose split points landed beyond each other, losing a subsegment.
+    ///
+    /// Checking the neighbours of m between m -> b and m -> a on the sliver's side is enough: no
+    /// edge crosses a-m or m-b, and no edge joining two of them can cross the sliver (it would
+    /// cross a-b twice), so a vertex inside would be one of them.
+    fn chain_holds(&self, va: FixedVertexHandle, m: FixedVertexHandle, vb: FixedVertexHandle) -> bool {
+        let constrained = |x, y| self.cdt.get_edge_from_neighbors(x, y).is_some_and(|e| e.is_constraint_edge());
+        if !constrained(va, m)
+            || !constrained(m, vb)
+            || self.cdt.vertex(m).out_edges().filter(|e| e.is_constraint_edge()).count() != 2
+        {
+            return false;
+        }
+        let [pa, pm, pb] = [va, m, vb].map(|v| pt(self.cdt.vertex(v).position()));
+        let s = orient2d(pa, pm, pb);
+        if s == 0.0 {
+            return true; // m on the segment: a -> m -> b is a-b
+        }
+        let inside =
+            |w: [f64; 2]| [orient2d(pa, pm, w), orient2d(pm, pb, w), orient2d(pb, pa, w)].iter().all(|&o| o * s >= 0.0);
+        // The sliver's corner at m turns from m -> b to m -> a counter-clockwise when a, m, b is
+        // counter-clockwise (s > 0), else clockwise.
+        let Some(start) = self.cdt.get_edge_from_neighbors(m, vb) else { return false };
+        let mut e = start;
+        for _ in 0..self.cdt.vertex(m).out_edges().count() {
+            e = if s > 0.0 { e.ccw() } else { e.cw() };
+            if e.to().fix() == va {
+                return true;
+            }
+            if inside(pt(e.to().position())) {
+                return false;
+            }
+        }
+        false
     }
 
     /// After a vertex was inserted: queue the subsegments it may encroach and the new faces.
@@ -1175,9 +1278,12 @@ impl Refiner {
             self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }
+        let any = !encroached.is_empty();
         let encroached: Vec<[u32; 2]> =
             encroached.into_iter().filter(|s| !self.unsplittable.contains(&(s[0].min(s[1]), s[0].max(s[1])))).collect();
-        if located.is_none() && encroached.is_empty() {
+        if (located.is_none() || any) && encroached.is_empty() {
+            // Beyond the domain, or encroaching only subsegments that cannot be split (the point
+            // could lie on one, or across it by rounding): leave the triangle and report it.
             self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }

@@ -231,8 +231,10 @@ pub(crate) struct Smoother {
     /// The used vertices in insertion order (BRIO of the input positions).
     order: Vec<u32>,
     pub options: SmoothOptions,
-    cos_floor: f64,
-    cos_ceiling: f64,
+    /// The guard's range: the input's smallest and largest angle (radians), measured the way the
+    /// guard tests them.
+    floor: f64,
+    ceiling: f64,
     start_ms: f64,
 }
 
@@ -385,8 +387,8 @@ impl Smoother {
             constraints,
             order,
             options: options.clone(),
-            cos_floor: 1.0,
-            cos_ceiling: -1.0,
+            floor: 0.0,
+            ceiling: std::f64::consts::PI,
             start_ms,
         };
         s.mesh.triangle_attributes = mesh.triangle_attributes.clone();
@@ -408,16 +410,8 @@ impl Smoother {
             constrained,
             at,
         };
-        // The guard's range, as cosines measured the way it will test them.
-        let (mut hi_cos, mut lo_cos) = (-1.0f64, 1.0f64);
-        for f in (0..s.tris.len()).filter(|&f| s.tris.inside[f]) {
-            let [a, b, c] = [0, 1, 2].map(|k| s.pos[s.tris.v[3 * f + k] as usize]);
-            for x in cosines(a, b, c) {
-                hi_cos = hi_cos.max(x);
-                lo_cos = lo_cos.min(x);
-            }
-        }
-        (s.cos_floor, s.cos_ceiling) = (hi_cos, lo_cos);
+        // The guard's range, measured the way it will test it.
+        (s.floor, s.ceiling) = range(&s.tris, &s.pos).unwrap_or((0.0, std::f64::consts::PI));
         Ok(s)
     }
 
@@ -506,14 +500,16 @@ impl Smoother {
         let mut last: Option<FixedVertexHandle> = None;
         let n = pos.len();
         let mut spade_of = vec![NONE; n];
-        for &x in &self.order {
+        for (k, &x) in self.order.iter().enumerate() {
             let p = Point2::new(pos[x as usize][0], pos[x as usize][1]);
             let h = match last {
                 None => cdt.insert(p),
                 Some(h) => cdt.insert_with_hint(p, h),
             }
             .map_err(|e| Error::InvalidArgument { argument: "vertices", message: format!("{e:?}") })?;
-            if h.index() != cdt.num_vertices() - 1 {
+            // A point equal to one inserted before merges with it (spade returns that vertex, also
+            // when it is the last one): the positions are not valid.
+            if cdt.num_vertices() != k + 1 || h.index() != k {
                 return Ok(None);
             }
             spade_of[x as usize] = h.index() as u32;
@@ -590,23 +586,7 @@ impl Smoother {
 
     /// Smallest and largest angle of the domain triangles (degrees).
     pub(crate) fn angle_range(&self, t: &Tris, pos: &[[f64; 2]]) -> (f64, f64) {
-        // Through the cosines (one square root per corner, one arc cosine at the end).
-        let (mut hi_cos, mut lo_cos) = (-1.0f64, 1.0f64);
-        let mut any = false;
-        for f in 0..t.len() {
-            if t.inside[f] {
-                any = true;
-                let [a, b, c] = [0, 1, 2].map(|k| pos[t.v[3 * f + k] as usize]);
-                for x in cosines(a, b, c) {
-                    hi_cos = hi_cos.max(x);
-                    lo_cos = lo_cos.min(x);
-                }
-            }
-        }
-        if !any {
-            return (0.0, 0.0);
-        }
-        (hi_cos.acos().to_degrees(), lo_cos.acos().to_degrees())
+        range(t, pos).map_or((0.0, 0.0), |(lo, hi)| (lo.to_degrees(), hi.to_degrees()))
     }
 
     fn now(&self) -> f64 {
@@ -679,7 +659,7 @@ impl Smoother {
             if orient2d(a, b, c) <= 0.0 {
                 return false;
             }
-            within(a, b, c, self.cos_floor, self.cos_ceiling)
+            angles(a, b, c).iter().all(|&x| x >= self.floor && x <= self.ceiling)
         };
         let mut suspects: Vec<usize> = (0..t.len()).filter(|&f| t.inside[f]).collect();
         let mut reverted = 0;
@@ -750,7 +730,7 @@ impl Smoother {
                 };
                 let widest = (0..t.len()).filter(|&f| t.inside[f]).all(|f| {
                     let [a, b, d] = [0, 1, 2].map(|k| next[t.v[3 * f + k] as usize]);
-                    cosines(a, b, d).iter().all(|&x| x >= self.cos_ceiling)
+                    angles(a, b, d).iter().all(|&x| x <= self.ceiling)
                 });
                 if !self.options.keep_angle_range || widest {
                     tris = Some(t);
@@ -761,7 +741,7 @@ impl Smoother {
                 for f in (0..t.len()).filter(|&f| t.inside[f]) {
                     let c = [0, 1, 2].map(|k| t.v[3 * f + k]);
                     let [a, b, d] = c.map(|x| next[x as usize]);
-                    if cosines(a, b, d).iter().any(|&x| x < self.cos_ceiling) {
+                    if angles(a, b, d).iter().any(|&x| x > self.ceiling) {
                         for x in c {
                             if next[x as usize] != self.pos[x as usize] {
                                 next[x as usize] = self.pos[x as usize];
@@ -810,23 +790,29 @@ impl Smoother {
     }
 }
 
-/// The cosines of a triangle's three angles (1 at a corner of zero length edges).
-fn cosines(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 3] {
+/// A triangle's three angles (radians; 0 at a corner with a zero-length edge), each as the atan2
+/// of the cross and dot products of its edges: accurate to a few ulps from angles of 1e-300 to
+/// angles next to pi, where arc cosines round to 0 below about 1e-8 radians and arc sines lose
+/// digits near a right angle.
+fn angles(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> [f64; 3] {
     let corner = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
         let (u, v) = ([q[0] - p[0], q[1] - p[1]], [r[0] - p[0], r[1] - p[1]]);
-        let n = ((u[0] * u[0] + u[1] * u[1]) * (v[0] * v[0] + v[1] * v[1])).sqrt();
-        if n == 0.0 {
-            1.0
-        } else {
-            ((u[0] * v[0] + u[1] * v[1]) / n).clamp(-1.0, 1.0)
-        }
+        (u[0] * v[1] - u[1] * v[0]).abs().atan2(u[0] * v[0] + u[1] * v[1])
     };
     [corner(a, b, c), corner(b, c, a), corner(c, a, b)]
 }
 
-/// Whether every angle of the triangle lies in [floor, ceiling] (given as their cosines).
-fn within(a: [f64; 2], b: [f64; 2], c: [f64; 2], cos_floor: f64, cos_ceiling: f64) -> bool {
-    cosines(a, b, c).iter().all(|&x| x <= cos_floor && x >= cos_ceiling)
+/// The smallest and largest angle (radians) of the domain triangles, None without any.
+fn range(t: &Tris, pos: &[[f64; 2]]) -> Option<(f64, f64)> {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for f in (0..t.len()).filter(|&f| t.inside[f]) {
+        let [a, b, c] = [0, 1, 2].map(|k| pos[t.v[3 * f + k] as usize]);
+        for x in angles(a, b, c) {
+            lo = lo.min(x);
+            hi = hi.max(x);
+        }
+    }
+    (lo <= hi).then_some((lo, hi))
 }
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -839,4 +825,26 @@ fn system_ms() -> f64 {
 fn system_ms() -> f64 {
     // No clock without the host's: a time limit needs `clock` (the binding passes Date.now).
     0.0
+}
+
+#[cfg(test)]
+mod tests {
+    use super::angles;
+
+    #[test]
+    fn the_guard_resolves_angles_that_cosines_cannot() {
+        // Two triangles with corners at a of 1e-9 and 1.1e-9 radians: their cosines both round to
+        // 1, their angles as the guard measures them keep their order and their values.
+        let (a, b) = ([0.0, 0.0], [1.0, 0.0]);
+        let (thin, less_thin) = ([1.0, 1e-9], [1.0, 1.1e-9]);
+        let cos = |c: [f64; 2]| (b[0] * c[0] + b[1] * c[1]) / (c[0] * c[0] + c[1] * c[1]).sqrt();
+        assert_eq!(cos(thin), cos(less_thin), "the case needs angles whose cosines round equal");
+        let (x, y) = (angles(a, b, thin)[0], angles(a, b, less_thin)[0]);
+        assert!(x < y);
+        assert!((x - 1e-9).abs() <= 1e-24 && (y - 1.1e-9).abs() <= 1e-24, "{x} {y}");
+        // Next to pi: the three angles of a flat triangle sum to pi, its widest just below.
+        let flat = angles([0.0, 0.0], [2.0, 0.0], [1.0, 1e-9]);
+        assert!((flat.iter().sum::<f64>() - std::f64::consts::PI).abs() <= 1e-15);
+        assert!(flat[2] < std::f64::consts::PI && flat[2] > std::f64::consts::PI - 3e-9);
+    }
 }

@@ -96,8 +96,8 @@ fn split_points_do_not_pass_vertices_next_to_a_segment() {
 /// quadrilateral whose smallest angle is the input corner at vertex 0 (15.8 degrees). The two
 /// vertices next to the corner slide along its segments, so the corner angle is recomputed from
 /// rounded positions: `stats.min_angle` went down by 4e-15 degrees, and the fuzz target, which
-/// demanded `>=` exactly, failed. The guard measures its range through cosines, the statistics
-/// through atan2: they agree to rounding, which is the project's tolerance (1e-9 degrees,
+/// demanded `>=` exactly, failed. The guard and the statistics measure angles by different
+/// formulas: they agree to rounding, which is the project's tolerance (1e-9 degrees,
 /// tests/optimize.rs) and now the target's.
 #[test]
 fn sliding_next_to_a_small_corner_keeps_the_angle_floor_up_to_rounding() {
@@ -267,15 +267,13 @@ fn advancing_front_emits_each_triangle_once_next_to_nearly_coincident_vertices()
     assert_eq!(directed.len(), before, "a directed edge is used twice: {:?}", mesh.triangles);
 }
 
-/// fuzz target `refine`, NOT FIXED (ROBUSTNESS.md, F10): a hole ring whose segment 9-10 is a few
-/// ulps long (vertices 1e-55 apart at coordinates of 1.8e-39). The refiner splits it; each split
-/// point is a rounded midpoint, an ulp off the segment's line, which is a fifth of the segment's
-/// length, far beyond `check::SEGMENT_TOLERANCE` (1e-9 of the length): `check_mesh` reports "input
-/// segment 9 (9-10) is not a chain". Either the refiner should not split subsegments a few ulps
-/// long, or the checker's tolerance should include the coordinates' rounding; both change
-/// documented behaviour and are left for a decision.
+/// fuzz target `refine` (F10): a hole ring whose segment 9-10 is a few ulps long (vertices 1e-55
+/// apart at coordinates of 1.8e-39). Its split points are rounded to the coordinates' grid, an ulp
+/// off the segment's line: a fifth of the segment's length, far beyond `check::SEGMENT_TOLERANCE`
+/// (1e-9 of the length), and `check_mesh` reported "input segment 9 (9-10) is not a chain". The
+/// checker's tolerance now includes the coordinates' rounding (`check::SEGMENT_ROUNDING_ULPS`), and
+/// split points are constructed from the input segment's ends, one rounding off its line.
 #[test]
-#[ignore = "known: subsegments a few ulps long are split, and their split points fail the checker's tolerance"]
 fn segments_a_few_ulps_long_stay_chains_after_splitting() {
     let coords = vec![
         -8e-40,
@@ -318,6 +316,348 @@ fn segments_a_few_ulps_long_stay_chains_after_splitting() {
         .unwrap();
     check_mesh(&valid, &crustmesh::conforming(&pslg, 2000).unwrap()).unwrap();
     check_mesh(&valid, &crustmesh::ruppert::triangulate_polygon(&coords, &[6]).unwrap()).unwrap();
+}
+
+/// fuzz target `refine` (F11): two rings, the inner a scaled copy of the outer, whose segments 3-4
+/// and 14-15 run 3e-16 apart over most of their length (vertex 15 lies that close to segment 3-4).
+/// A split point of one, rounded, landed beyond the other; the subsegments to it could not be
+/// added as constraints and a chain lost a link ("input segment 3 (3-4) is not a chain of mesh
+/// segments"). A split point now has to lie on its subsegment or inside a triangle beside it
+/// (located with exact predicates), or the subsegment is left unsplit.
+#[test]
+fn split_points_of_segments_a_rounding_apart_stay_on_their_own_side() {
+    let pslg = Pslg {
+        vertices: vec![
+            -2.0,
+            10.0,
+            3.0,
+            9.0,
+            1.0,
+            4.0,
+            3.0,
+            4.0,
+            -8.0,
+            -8.0,
+            4.0,
+            3.0,
+            9.0,
+            1.0,
+            20.0,
+            3.0,
+            20.0,
+            20.0,
+            23.0,
+            23.000000000000004,
+            4.0,
+            23.000000000000004,
+            -0.875,
+            9.795454545454545,
+            3.5,
+            8.920454545454545,
+            1.75,
+            4.545454545454545,
+            3.5,
+            4.545454545454545,
+            -6.125,
+            -5.954545454545455,
+            4.375,
+            3.670454545454545,
+            8.75,
+            1.920454545454545,
+            18.375,
+            3.670454545454545,
+            18.375,
+            18.545454545454547,
+            21.0,
+            21.170454545454547,
+            4.375,
+            21.170454545454547,
+            4.0,
+            -5.0,
+            4.0,
+            11.0,
+            3.0,
+            3.0,
+        ],
+        segments: vec![
+            0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 8, 8, 9, 9, 10, 10, 0, 11, 12, 12, 13, 13, 14, 14, 15, 15, 16,
+            16, 17, 17, 18, 18, 19, 19, 20, 20, 21, 21, 11,
+        ],
+        holes: vec![],
+        regions: vec![],
+    };
+    let valid = pslg.validated().unwrap();
+    // The options the fuzzer decoded (no angle bound: only encroached subsegments are split).
+    let options = RefineOptions {
+        min_angle: 0.0,
+        off_centers: false,
+        encroachment: Encroachment::Circle,
+        order: Order::WorstFirst,
+        max_steiner: 2000,
+        ..Default::default()
+    };
+    check_mesh(&valid, &crustmesh::refine(&pslg, &options).unwrap()).unwrap();
+    let quality = crustmesh::refine(&pslg, &RefineOptions { max_steiner: 2000, ..Default::default() }).unwrap();
+    check_mesh(&valid, &quality).unwrap();
+    check_mesh(&valid, &crustmesh::conforming(&pslg, 2000).unwrap()).unwrap();
+}
+
+/// fuzz target `refine` (F11, first input): two "triangles" a few ulps wide along y = x, one inside
+/// the other, and two free vertices: "input segment 4 (4-5) is not a chain (stuck at 38)". The
+/// same family as the rings of `split_points_of_segments_a_rounding_apart_stay_on_their_own_side`.
+#[test]
+fn nested_slivers_along_a_diagonal_keep_their_chains() {
+    let pslg = Pslg::new(
+        vec![
+            -8.0,
+            -7.999999999999999,
+            19.00000000000001,
+            19.00000000000001,
+            22.999999999999996,
+            23.00000000000001,
+            1.6666666666666679,
+            1.6666666666666714,
+            15.166666666666673,
+            15.166666666666675,
+            17.166666666666664,
+            17.166666666666675,
+            4.0,
+            6.0,
+            1.0,
+            10.0,
+        ],
+        vec![0, 1, 1, 2, 2, 0, 3, 4, 4, 5, 5, 3],
+    );
+    let valid = pslg.validated().unwrap();
+    let options = RefineOptions {
+        min_angle: 0.0,
+        off_centers: false,
+        encroachment: Encroachment::Circle,
+        order: Order::WorstFirst,
+        max_steiner: 2000,
+        ..Default::default()
+    };
+    check_mesh(&valid, &crustmesh::refine(&pslg, &options).unwrap()).unwrap();
+    check_mesh(&valid, &crustmesh::refine(&pslg, &RefineOptions { max_steiner: 2000, ..Default::default() }).unwrap())
+        .unwrap();
+    check_mesh(&valid, &crustmesh::conforming(&pslg, 2000).unwrap()).unwrap();
+}
+
+/// fuzz target `refine` (F13, found while mending F11): a quadrilateral whose right side bends by
+/// an ulp at vertex 1 (x = 23.00000000000001 between two vertices at x = 23) and ends in a segment
+/// 1e-14 long. Subsegments there cannot all be split (their rounded split points would pass
+/// vertices), and a circumcentre that encroached only such subsegments was inserted anyway: it
+/// landed on one, spade split it, and the faces beyond took the inside label ("boundary edge
+/// 65-115 is not a segment"). Such a circumcentre is now left, and its triangle reported.
+#[test]
+fn circumcentres_that_encroach_only_unsplittable_subsegments_are_left() {
+    let pslg = Pslg {
+        vertices: vec![23.0, 1.0, 23.00000000000001, 2.0, 23.0, 22.99999999999999, 23.0, 23.0, 2.0, 23.0],
+        segments: vec![0, 1, 1, 2, 2, 3, 3, 4, 4, 0],
+        holes: vec![],
+        regions: vec![],
+    };
+    let valid = pslg.validated().unwrap();
+    for encroachment in [Encroachment::Circle, Encroachment::Lens] {
+        for order in [Order::ShortestEdgeFirst, Order::WorstFirst] {
+            let options = RefineOptions {
+                min_angle: 34.0,
+                off_centers: false,
+                encroachment,
+                order,
+                max_steiner: 2000,
+                ..Default::default()
+            };
+            let mesh = crustmesh::refine(&pslg, &options).unwrap();
+            check_mesh(&valid, &mesh).unwrap();
+            // The domain's area, to rounding: no triangle outside, none missing.
+            let area = 0.5 * 21.0 * 22.0;
+            assert!((mesh.area() - area).abs() <= 1e-9 * area, "area {} against {area}", mesh.area());
+        }
+    }
+}
+
+/// fuzz target `optimize` (F7): a domain at coordinates about 2e-8 with vertices 1e-20 apart,
+/// refined to a smallest angle of 1.8e-7 degrees (1.5e-5 degrees since split points are built on
+/// their input segments). The angle guard of Lloyd and ODT measured angles by their cosines, which
+/// round to 1 below about 1e-6 degrees and resolve 1e-5 degrees to a few parts in a thousand, so
+/// Lloyd lowered that floor to 1.55e-7 degrees. The guard now measures angles by atan2 (see also
+/// the unit test `smoothing::tests::the_guard_resolves_angles_that_cosines_cannot`); here the
+/// floor holds to a relative 1e-9.
+#[test]
+fn the_angle_guard_holds_floors_below_a_millionth_of_a_degree() {
+    use crustmesh::smoothing::{Boundary, Density, SmoothOptions};
+    let pslg = Pslg {
+        vertices: vec![
+            -8e-9,
+            -6.000000000000001e-9,
+            -8e-9,
+            -7.0000000000000015e-9,
+            -8e-9,
+            -8e-9,
+            2.1000000000000003e-8,
+            -4.000000000000001e-9,
+            2.3e-8,
+            2.2999999999999988e-8,
+            2.3e-8,
+            2.3e-8,
+            -8e-9,
+            1.8000000000000002e-8,
+            0.0,
+            1e-8,
+            -4.906249999999999e-9,
+            -2.9687500000000014e-9,
+            -4.906249999999999e-9,
+            -3.7187500000000015e-9,
+            -4.906249999999999e-9,
+            -4.46875e-9,
+            1.684375e-8,
+            -1.4687500000000012e-9,
+            1.8343750000000002e-8,
+            1.878124999999999e-8,
+            1.8343750000000002e-8,
+            1.878125e-8,
+            -4.906249999999999e-9,
+            1.503125e-8,
+            1.0937500000000003e-9,
+            9.03125e-9,
+        ],
+        segments: vec![
+            0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 7, 7, 0, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 14, 14, 15, 15, 8,
+        ],
+        holes: vec![],
+        regions: vec![],
+    };
+    let valid = pslg.validated().unwrap();
+    let mesh =
+        crustmesh::refine(&pslg, &RefineOptions { min_angle: 20.0, max_steiner: 300, ..Default::default() }).unwrap();
+    check_mesh(&valid, &mesh).unwrap();
+    assert!(mesh.stats.min_angle < 1e-4, "the case needs a floor below 1e-4 degrees: {}", mesh.stats.min_angle);
+    let options = SmoothOptions {
+        iterations: 4,
+        tolerance: 0.0,
+        boundary: Boundary::Fixed,
+        keep_angle_range: true,
+        density: Density::MeshSize,
+        ..Default::default()
+    };
+    for (name, (smooth, _)) in [
+        ("lloyd", crustmesh::lloyd::lloyd(&mesh, &options).unwrap()),
+        ("odt", crustmesh::odt::odt(&mesh, &options).unwrap()),
+    ] {
+        check_mesh(&valid, &smooth).unwrap();
+        // Relative to the floor itself: the statistics and the guard round differently.
+        let floor = mesh.stats.min_angle;
+        assert!(
+            smooth.stats.min_angle >= floor * (1.0 - 1e-9),
+            "{name}: smallest angle {floor} -> {}",
+            smooth.stats.min_angle
+        );
+        assert!(smooth.stats.max_angle <= mesh.stats.max_angle + 1e-9, "{name}: largest angle went up");
+    }
+}
+
+/// fuzz target `optimize` (F14): ODT with sliding vertices on a refined domain between two rings
+/// (the inner a hole, each with a segment an ulp long at a corner). In the second iteration two
+/// vertices came to the same position one after the other in the re-triangulation's insertion
+/// order; spade merged them (returning the last vertex, which the check for merges missed), every
+/// later vertex id was off by one, and the smoothed mesh had clockwise triangles ("triangle 27
+/// ([203, 91, 217]) is not counter-clockwise"). Merged positions are now detected by the vertex
+/// count, and such an iteration's moves are not taken.
+#[test]
+fn smoothing_detects_two_vertices_moved_onto_one_point() {
+    use crustmesh::smoothing::{Boundary, Density, SmoothOptions};
+    let pslg = Pslg {
+        vertices: vec![
+            -8.0,
+            -7.0,
+            -8.0,
+            -8.0,
+            -6.0,
+            -8.0,
+            23.0,
+            0.0,
+            23.0,
+            19.0,
+            23.0,
+            23.0,
+            23.0,
+            23.000000000000004,
+            -5.75,
+            -5.375,
+            -5.75,
+            -6.25,
+            -4.0,
+            -6.25,
+            21.375,
+            0.75,
+            21.375,
+            17.375,
+            21.375,
+            20.875,
+            21.375,
+            20.875000000000004,
+        ],
+        segments: vec![0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6, 0, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13, 7],
+        holes: vec![11.499999999999996, 3.5],
+        regions: vec![],
+    };
+    let valid = pslg.validated().unwrap();
+    let refine = RefineOptions { min_angle: 29.647058823529413, max_steiner: 300, ..Default::default() };
+    let mesh = crustmesh::refine(&pslg, &refine).unwrap();
+    check_mesh(&valid, &mesh).unwrap();
+    for iterations in 1..=4 {
+        let options = SmoothOptions {
+            iterations,
+            tolerance: 0.0,
+            boundary: Boundary::Slide,
+            keep_angle_range: false,
+            density: Density::Uniform,
+            ..Default::default()
+        };
+        let (odt, _) = crustmesh::odt::odt(&mesh, &options).unwrap();
+        check_mesh(&valid, &odt).unwrap_or_else(|e| panic!("odt, {iterations} iterations: {e}"));
+        let (lloyd, _) = crustmesh::lloyd::lloyd(&mesh, &options).unwrap();
+        check_mesh(&valid, &lloyd).unwrap_or_else(|e| panic!("lloyd, {iterations} iterations: {e}"));
+    }
+}
+
+/// fuzz target `triangulate` (F15): the Voronoi cells of four distinct points (24 with copies) in
+/// a box one ulp wide at -8. Only the box's corners are representable inside it, so the cells'
+/// corners round onto them and their areas added up to half the box's: the target demanded 1e-9
+/// of the box's area, which rounding cannot give at that scale. The target, not the library: it now
+/// allows each cell an ulp of the coordinates times the box's perimeter, beside 1e-9 of the area.
+/// What holds at every scale is checked here: every corner inside the box, no negative cell, and
+/// the total within that rounding bound.
+#[test]
+fn voronoi_cells_in_a_box_one_ulp_wide_stay_inside_and_add_up_to_rounding() {
+    let (a, b, c) = (-8.0, -8.000000000000005, -8.000000000000002);
+    let mut coords = vec![a, a, a, a, a, a, a, a, a, b];
+    for _ in 0..18 {
+        coords.extend([b, b]);
+    }
+    coords.extend([b, c]);
+    assert_eq!(coords.len(), 48);
+    let t = crustmesh::triangulate(&coords).unwrap();
+    check_triangulation(&coords, &t).unwrap();
+    let bounds = [-8.000000000000004, -8.000000000000004, -8.000000000000002, -8.000000000000002];
+    let v = crustmesh::voronoi(&coords, &t, bounds).unwrap();
+    let (w, h) = (bounds[2] - bounds[0], bounds[3] - bounds[1]);
+    let sign = if v.orientation() == crustmesh::Orientation::Clockwise { -1.0 } else { 1.0 };
+    let mut total = 0.0;
+    for i in 0..v.len() {
+        let cell = v.cell(i);
+        let mut twice = 0.0;
+        for k in 0..cell.len() {
+            let (p, q) = (cell[k], cell[(k + 1) % cell.len()]);
+            assert!(p[0] >= bounds[0] && p[0] <= bounds[2] && p[1] >= bounds[1] && p[1] <= bounds[3], "{p:?}");
+            twice += (p[0] - bounds[0]) * (q[1] - bounds[1]) - (q[0] - bounds[0]) * (p[1] - bounds[1]);
+        }
+        assert!(sign * twice >= 0.0, "cell {i} has a negative area");
+        total += 0.5 * sign * twice;
+    }
+    let rounding = 4.0 * f64::EPSILON * 8.000000000000004 * 2.0 * (w + h);
+    assert!((total - w * h).abs() <= 1e-9 * w * h + rounding * v.len() as f64, "{total} against {}", w * h);
 }
 
 /// fuzz target `parsers3d` (F12): a `.ply` header listing 69,684,511,646,614 elements of a kind
