@@ -43,6 +43,7 @@ pub mod odt;
 pub mod off_center;
 pub mod optimize;
 pub mod poles;
+pub mod polyhedron;
 pub mod predicates;
 pub mod pslg;
 pub mod quality;
