@@ -133,3 +133,13 @@ header = "ply\nformat {} 1.0\nelement vertex 3\nproperty float x\nproperty float
 write("parsers3d", "tri-ascii.ply", b"\x03" + header.format("ascii").encode() + b"0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
 body = b"".join(struct.pack("<fff", *p) for p in [(0, 0, 0), (1, 0, 0), (0, 1, 0)]) + struct.pack("<B3i", 3, 0, 1, 2)
 write("parsers3d", "tri-binary.ply", b"\x03" + header.format("binary_little_endian").encode() + body)
+
+# polyhedron: the three test domains untouched and with a few mutations (first byte: 0 cube,
+# 1 octahedron, 2 icosphere, 3 the tetrahedral-mesh readers on the rest as text)
+for k, name in enumerate(["cube", "octahedron", "icosphere"]):
+    write("polyhedron", name, bytes([k, 0]))
+    write("polyhedron", name + "-mutated", bytes([k, 3, 0, 5, 2, 2, 7, 1, 4, 9, 5, 3, 1]))
+medit = b"MeshVersionFormatted 2\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\nTriangles\n1\n1 2 3 1\nTetrahedra\n1\n1 2 3 4 1\nEnd\n"
+write("polyhedron", "tetra.mesh", b"\x03" + medit)
+write("polyhedron", "tetra.node", b"\x03" + b"4 3 0 0\n1 0 0 0\n2 1 0 0\n3 0 1 0\n4 0 0 1\n")
+write("polyhedron", "tetra.ele", b"\x03" + b"1 4 0\n1 1 2 3 4\n")
