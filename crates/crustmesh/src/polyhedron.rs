@@ -342,10 +342,9 @@ fn pinched_vertex(tris: &[[u32; 3]]) -> Option<(u32, usize)> {
     None
 }
 
-/// The error naming the first edge or vertex that keeps the triangles from being a closed
-/// oriented 2-manifold.
-fn manifold_error(tris: &[[u32; 3]], report: &ManifoldReport) -> Error {
-    // Directed edges (smaller id, larger id, from, triangle), grouped by undirected edge.
+/// The directed edges of the triangles as (smaller id, larger id, from, triangle), sorted: the
+/// two sides of an undirected edge are next to each other.
+fn directed_edges(tris: &[[u32; 3]]) -> Vec<(u32, u32, u32, u32)> {
     let mut directed: Vec<(u32, u32, u32, u32)> = Vec::with_capacity(3 * tris.len());
     for (t, tri) in tris.iter().enumerate() {
         for k in 0..3 {
@@ -354,6 +353,13 @@ fn manifold_error(tris: &[[u32; 3]], report: &ManifoldReport) -> Error {
         }
     }
     directed.sort_unstable();
+    directed
+}
+
+/// The error naming the first edge or vertex that keeps the triangles from being a closed
+/// oriented 2-manifold.
+fn manifold_error(tris: &[[u32; 3]], report: &ManifoldReport) -> Error {
+    let directed = directed_edges(tris);
     let mut open = None;
     let mut flipped = None;
     let mut i = 0;
@@ -532,14 +538,7 @@ impl Polyhedron {
         let tris: Vec<[u32; 3]> = self.triangles.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect();
         let p = |i: u32| point(&self.vertices, i);
         let normal = |t: [u32; 3]| cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])));
-        let mut directed: Vec<(u32, u32, u32, u32)> = Vec::with_capacity(3 * tris.len());
-        for (t, tri) in tris.iter().enumerate() {
-            for k in 0..3 {
-                let (a, b) = (tri[k], tri[(k + 1) % 3]);
-                directed.push((a.min(b), a.max(b), a, t as u32));
-            }
-        }
-        directed.sort_unstable();
+        let directed = directed_edges(&tris);
         let mut out = Vec::new();
         let mut i = 0;
         while i < directed.len() {

@@ -386,8 +386,13 @@ fn split_points_of_segments_a_rounding_apart_stay_on_their_own_side() {
         holes: vec![],
         regions: vec![],
     };
+    chains_hold_without_angle_bound_with_defaults_and_conforming(&pslg);
+}
+/// The F11 inputs' checks: the options the fuzzer decoded (no angle bound: only encroached
+/// subsegments are split), the defaults, and a conforming triangulation, each under the exact mesh
+/// checker.
+fn chains_hold_without_angle_bound_with_defaults_and_conforming(pslg: &Pslg) {
     let valid = pslg.validated().unwrap();
-    // The options the fuzzer decoded (no angle bound: only encroached subsegments are split).
     let options = RefineOptions {
         min_angle: 0.0,
         off_centers: false,
@@ -396,10 +401,10 @@ fn split_points_of_segments_a_rounding_apart_stay_on_their_own_side() {
         max_steiner: 2000,
         ..Default::default()
     };
-    check_mesh(&valid, &crustmesh::refine(&pslg, &options).unwrap()).unwrap();
-    let quality = crustmesh::refine(&pslg, &RefineOptions { max_steiner: 2000, ..Default::default() }).unwrap();
+    check_mesh(&valid, &crustmesh::refine(pslg, &options).unwrap()).unwrap();
+    let quality = crustmesh::refine(pslg, &RefineOptions { max_steiner: 2000, ..Default::default() }).unwrap();
     check_mesh(&valid, &quality).unwrap();
-    check_mesh(&valid, &crustmesh::conforming(&pslg, 2000).unwrap()).unwrap();
+    check_mesh(&valid, &crustmesh::conforming(pslg, 2000).unwrap()).unwrap();
 }
 
 /// fuzz target `refine` (F11, first input): two "triangles" a few ulps wide along y = x, one inside
@@ -428,19 +433,7 @@ fn nested_slivers_along_a_diagonal_keep_their_chains() {
         ],
         vec![0, 1, 1, 2, 2, 0, 3, 4, 4, 5, 5, 3],
     );
-    let valid = pslg.validated().unwrap();
-    let options = RefineOptions {
-        min_angle: 0.0,
-        off_centers: false,
-        encroachment: Encroachment::Circle,
-        order: Order::WorstFirst,
-        max_steiner: 2000,
-        ..Default::default()
-    };
-    check_mesh(&valid, &crustmesh::refine(&pslg, &options).unwrap()).unwrap();
-    check_mesh(&valid, &crustmesh::refine(&pslg, &RefineOptions { max_steiner: 2000, ..Default::default() }).unwrap())
-        .unwrap();
-    check_mesh(&valid, &crustmesh::conforming(&pslg, 2000).unwrap()).unwrap();
+    chains_hold_without_angle_bound_with_defaults_and_conforming(&pslg);
 }
 
 /// fuzz target `refine` (F13, found while mending F11): a quadrilateral whose right side bends by
