@@ -104,6 +104,9 @@
 
 use crate::error::{Error, Result};
 
+mod incremental;
+pub use incremental::{Delaunay3d, Location};
+
 /// The face opposite vertex `k` of a positive tetrahedron, as positions `0..4`, counter-clockwise
 /// seen from outside (outward normal by the right-hand rule).
 pub const FACES: [[usize; 3]; 4] = [[1, 2, 3], [0, 3, 2], [0, 1, 3], [0, 2, 1]];
