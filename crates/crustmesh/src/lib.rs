@@ -38,6 +38,7 @@ pub mod lloyd;
 pub mod manifold;
 pub mod medial_axis;
 pub mod mesh;
+pub mod mesh3d;
 pub mod nn_crust;
 pub mod odt;
 pub mod off_center;

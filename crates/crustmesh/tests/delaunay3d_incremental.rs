@@ -226,6 +226,14 @@ fn locate_and_adjacency_queries() {
     for f in faces.iter().take(500) {
         assert!(dt.has_face(f[2], f[0], f[1]));
     }
+    for a in [0u32, 17, 250, 399] {
+        let mut around = dt.tetrahedra_around(a);
+        around.sort_unstable();
+        let mut expected: Vec<[u32; 4]> = tets.iter().filter(|t| t.contains(&a)).copied().collect();
+        expected.sort_unstable();
+        assert_eq!(around, expected);
+    }
+    assert!(dt.tetrahedra_around(9999).is_empty());
     assert!(!dt.has_edge(0, 0));
     assert!(!dt.has_edge(0, 9999));
     // Location: a containing tetrahedron (exact), vertices, outside.

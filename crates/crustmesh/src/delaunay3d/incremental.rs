@@ -303,6 +303,18 @@ impl Delaunay3d {
         out
     }
 
+    /// The finite tetrahedra incident to the vertex `a` (public ids, positively oriented); empty
+    /// when `a` is out of range or there are no tetrahedra. A merged duplicate id answers for the
+    /// kept copy (with the kept id).
+    pub fn tetrahedra_around(&self, a: u32) -> Vec<[u32; 4]> {
+        let b = &self.builder;
+        self.star(a)
+            .into_iter()
+            .filter(|&t| b.tets[t as usize].v[3] != INF)
+            .map(|t| b.tets[t as usize].v.map(|x| b.orig[x as usize]))
+            .collect()
+    }
+
     /// Whether `a`-`b` (public ids) is an edge of a finite tetrahedron.
     pub fn has_edge(&self, a: u32, b: u32) -> bool {
         self.has_simplex(&[a, b])
