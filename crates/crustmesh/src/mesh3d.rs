@@ -383,7 +383,7 @@ impl State {
                     for w in self.edge_points[e as usize].windows(2) {
                         let m = [0, 1, 2].map(|k| 0.5 * (self.p(w[0].1)[k] + self.p(w[1].1)[k]));
                         let d = norm2(sub3(m, cc));
-                        if best.is_none_or(|b| d < b.0) {
+                        if best.map_or(true, |b| d < b.0) {
                             best = Some((d, (e as usize, w[0].1, w[1].1)));
                         }
                     }
@@ -500,13 +500,13 @@ pub fn conforming(poly: &Polyhedron, options: &ConformOptions) -> Result<Conform
     let mut inside: Vec<Option<bool>> = vec![None; m];
     let mut queue = Vec::new();
     let mut inconsistent = 0usize;
-    for t in 0..m {
+    for (t, slot) in inside.iter_mut().enumerate() {
         for k in 0..4 {
             if mesh.neighbors[4 * t + k] == -1 {
                 let v = sub_of.contains_key(&key_of(t, k));
-                match inside[t] {
+                match *slot {
                     None => {
-                        inside[t] = Some(v);
+                        *slot = Some(v);
                         queue.push(t);
                     }
                     Some(x) if x != v => inconsistent += 1,
@@ -542,10 +542,10 @@ pub fn conforming(poly: &Polyhedron, options: &ConformOptions) -> Result<Conform
             continue;
         }
         tetrahedra.extend_from_slice(&mesh.tetrahedra[4 * t..4 * t + 4]);
-        for k in 0..4 {
+        for (k, face) in FACES.iter().enumerate() {
             let nb = mesh.neighbors[4 * t + k];
             if nb < 0 || inside[nb as usize] != Some(true) {
-                boundary.extend(FACES[k].map(|j| mesh.tetrahedra[4 * t + j]));
+                boundary.extend(face.map(|j| mesh.tetrahedra[4 * t + j]));
                 let f = sub_of.get(&key_of(t, k)).copied().unwrap_or(u32::MAX);
                 inconsistent += usize::from(f == u32::MAX);
                 boundary_faces.push(f);
