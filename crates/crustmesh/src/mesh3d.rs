@@ -84,18 +84,24 @@ pub enum Feature {
 pub struct ConformOptions {
     /// The most Steiner points to add (default 100 000).
     pub max_steiner: usize,
+    /// Whether an encroached subface is refined too (default `true`, Shewchuk's rule, which the
+    /// later quality stage relies on). With `false` only subfaces missing from the
+    /// tetrahedralization are refined: the boundary still conforms, with fewer points, and domains
+    /// with acute dihedral angles (where the encroachment rule cascades) can complete.
+    pub split_encroached_subfaces: bool,
 }
 
 impl Default for ConformOptions {
     fn default() -> Self {
-        ConformOptions { max_steiner: 100_000 }
+        ConformOptions { max_steiner: 100_000, split_encroached_subfaces: true }
     }
 }
 
 /// What [`conforming`] did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct ConformReport {
-    /// Every subsegment and subface recovered and unencroached, and the inside consistent.
+    /// Every subsegment and subface recovered and unencroached (subfaces: when
+    /// [`ConformOptions::split_encroached_subfaces`]), and the inside consistent.
     pub complete: bool,
     /// Steiner points on input edges.
     pub edge_points: usize,
@@ -103,7 +109,8 @@ pub struct ConformReport {
     pub face_points: usize,
     /// At the end: subsegments missing from the tetrahedralization or encroached.
     pub bad_subsegments: usize,
-    /// At the end: subfaces missing from the tetrahedralization or encroached.
+    /// At the end: subfaces missing from the tetrahedralization or (when
+    /// [`ConformOptions::split_encroached_subfaces`]) encroached.
     pub bad_subfaces: usize,
     /// Of those, the subfaces missing from the tetrahedralization.
     pub missing_subfaces: usize,
@@ -186,6 +193,7 @@ struct State {
     face_points: Vec<Vec<u32>>,
     steiner: usize,
     max_steiner: usize,
+    encroachment: bool,
     report: ConformReport,
     /// Set when a point could not be added (budget, or it rounded onto a vertex).
     stuck: bool,
@@ -328,6 +336,9 @@ impl State {
         if around.is_empty() {
             return true;
         }
+        if !self.encroachment {
+            return false;
+        }
         let Some(cc) = circumcenter3(self.p(a), self.p(b), self.p(c)) else {
             return false;
         };
@@ -456,6 +467,7 @@ pub fn conforming(poly: &Polyhedron, options: &ConformOptions) -> Result<Conform
         edge_points,
         steiner: 0,
         max_steiner: options.max_steiner,
+        encroachment: options.split_encroached_subfaces,
         report: ConformReport::default(),
         stuck: false,
     };

@@ -41,7 +41,11 @@ fn winding(poly: &Polyhedron, q: [f64; 3]) -> f64 {
 }
 
 fn verify(poly: &Polyhedron, name: &str) -> ConformingMesh {
-    let mesh = conforming(poly, &ConformOptions::default()).unwrap();
+    verify_with(poly, name, &ConformOptions::default())
+}
+
+fn verify_with(poly: &Polyhedron, name: &str, options: &ConformOptions) -> ConformingMesh {
+    let mesh = conforming(poly, options).unwrap();
     let r = mesh.report;
     assert!(r.complete, "{name}: {r:?}");
     let v = &mesh.vertices;
@@ -123,6 +127,12 @@ fn icosphere_is_recovered() {
 #[test]
 fn wedge_is_recovered() {
     verify(&wedge(30.0), "wedge(30)");
+    // Acute dihedral angles: only missing subfaces refined.
+    let missing_only = ConformOptions { max_steiner: 5000, split_encroached_subfaces: false };
+    for angle in [90.0, 120.0, 150.0] {
+        verify_with(&wedge(angle), &format!("wedge({angle}), missing subfaces only"), &missing_only);
+    }
+    verify_with(&torus(2.0, 0.7, 8, 5), "torus, missing subfaces only", &missing_only);
 }
 
 #[test]
@@ -133,7 +143,7 @@ fn torus_is_recovered() {
 
 #[test]
 fn budget_is_respected() {
-    let m = conforming(&torus(2.0, 0.7, 8, 5), &ConformOptions { max_steiner: 3 }).unwrap();
+    let m = conforming(&torus(2.0, 0.7, 8, 5), &ConformOptions { max_steiner: 3, ..Default::default() }).unwrap();
     assert!(!m.report.complete);
     assert!(m.features.len() <= 8 * 5 + 3);
 }
@@ -159,7 +169,23 @@ fn bad_polyhedra_are_errors() {
 #[ignore]
 fn acute_dihedral_angles_cascade() {
     for budget in [100, 1000, 4000] {
-        let m = conforming(&wedge(120.0), &ConformOptions { max_steiner: budget }).unwrap();
+        let m = conforming(&wedge(120.0), &ConformOptions { max_steiner: budget, ..Default::default() }).unwrap();
         println!("wedge(120), budget {budget}: {:?}", m.report);
     }
+}
+
+#[test]
+fn more_domains() {
+    use crustmesh::polyhedron::octahedron;
+    verify(&octahedron(1.0), "octahedron");
+    verify(&icosphere(2.0, 2), "icosphere(2, 2)");
+    verify(&torus(3.0, 1.0, 12, 6), "torus(3, 1, 12, 6)");
+    // A thin slab: each big face's vertices encroach the other's subfaces, so the face stage
+    // inserts circumcentres.
+    let mut slab = cube(1.0);
+    for z in slab.vertices.iter_mut().skip(2).step_by(3) {
+        *z *= 0.125;
+    }
+    let m = verify(&slab, "slab 1 x 1 x 0.125");
+    assert!(m.report.face_points > 0);
 }
