@@ -32,6 +32,9 @@
 //!   insphere determinant free of overflow and underflow; the double-word stage only runs when the
 //!   coordinate differences are within 2^-100..2^100 and falls through to `robust` otherwise.
 //!
+//! [`Delaunay3d`] keeps the same kernel alive for incremental insertion (stable ids, exact
+//! duplicate detection, point location, edge and face queries); see [`incremental`].
+//!
 //! # Orientation
 //!
 //! A tetrahedron `(a, b, c, d)` is positive when `(b - a) . ((c - a) x (d - a)) > 0`: with the
@@ -104,7 +107,7 @@
 
 use crate::error::{Error, Result};
 
-mod incremental;
+pub mod incremental;
 pub use incremental::{Delaunay3d, Location};
 
 /// The face opposite vertex `k` of a positive tetrahedron, as positions `0..4`, counter-clockwise

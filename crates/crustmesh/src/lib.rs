@@ -8,7 +8,8 @@
 //! [`medial_axis`], [`lfs`], [`sampling`] (epsilon-samples), [`crust`] and [`nn_crust`], whose
 //! results are a [`Reconstruction`]; in 3D [`delaunay3d`], [`poles`], [`crust3d`] and [`cocone`]
 //! with their shared [`manifold`] extraction, on samples from [`sampling3d`] or files
-//! ([`formats::points3d`]).
+//! ([`formats::points3d`]); 3D meshing of [`polyhedron`] domains starts in [`mesh3d`] (conforming
+//! boundary recovery over the incremental [`delaunay3d::Delaunay3d`]).
 //!
 //! ```
 //! let coords = [0.0, 0.0, 2.0, 0.0, 1.0, 2.0, 1.0, 0.5];
