@@ -325,6 +325,59 @@ impl Delaunay3d {
         self.has_simplex(&[a, b, c])
     }
 
+    /// Whether `a b c d` (public ids, any order) is a finite tetrahedron.
+    pub fn has_tetrahedron(&self, t: [u32; 4]) -> bool {
+        self.has_simplex(&t)
+    }
+
+    /// The finite tetrahedra (public ids, positively oriented) whose circumsphere contains `p`
+    /// (exact, with the kernel's symbolic perturbation, `p` ranked after every vertex): the cavity
+    /// that inserting `p` would replace, without inserting it. Empty when `p` is a vertex, is not
+    /// finite, or there are no tetrahedra. It is connected, so it is found by a search from the
+    /// tetrahedron containing `p` (or, outside the hull, from the hull triangles `p` sees).
+    pub fn conflicts(&self, p: [f64; 3]) -> Vec<[u32; 4]> {
+        if self.by_coords.contains_key(&key(p)) || !p.iter().all(|x| x.is_finite()) {
+            return Vec::new();
+        }
+        let Some(seed) = self.walk(p) else {
+            return Vec::new();
+        };
+        let b = &self.builder;
+        let rank = self.coords.len() as u32;
+        let conflict = |t: u32| -> bool {
+            let v = b.tets[t as usize].v;
+            if v[3] == INF {
+                let o = orient3d_sign(b.p(v[0]), b.p(v[1]), b.p(v[2]), p);
+                return o > 0.0;
+            }
+            let pts = [b.p(v[0]), b.p(v[1]), b.p(v[2]), b.p(v[3]), p];
+            let s = super::insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
+            if s != 0.0 {
+                return s > 0.0;
+            }
+            let o = |x: u32| b.orig[x as usize];
+            super::sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), rank])
+        };
+        let mut seen = std::collections::HashSet::new();
+        let mut stack = vec![seed];
+        seen.insert(seed);
+        let mut out = Vec::new();
+        while let Some(t) = stack.pop() {
+            let tet = b.tets[t as usize];
+            if tet.v[3] != INF {
+                out.push(tet.v.map(|x| b.orig[x as usize]));
+            }
+            for k in 0..4 {
+                let nb = tet.n[k] >> 2;
+                if !seen.contains(&nb) && conflict(nb) {
+                    seen.insert(nb);
+                    stack.push(nb);
+                }
+            }
+        }
+        out
+    }
+
     fn has_simplex(&self, ids: &[u32]) -> bool {
         let Some(inner) = ids.iter().map(|&x| self.internal.get(x as usize).copied()).collect::<Option<Vec<u32>>>()
         else {

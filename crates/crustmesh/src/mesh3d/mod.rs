@@ -1,0 +1,258 @@
+//! 3D meshing of polyhedral domains: Delaunay refinement with sliver removal.
+//!
+//! [`mesh3d`] takes a [`Polyhedron`] (a closed, oriented, non-self-intersecting triangle surface,
+//! checked by [`Polyhedron::validated`]) and returns tetrahedra filling it, in three stages, as in
+//! the course:
+//!
+//! 1. **Boundary recovery** ([`conforming`]): Steiner points on the input edges (diametral
+//!    spheres, concentric shells) and triangles (equatorial spheres) until every input edge and
+//!    triangle is a union of Delaunay edges and faces.
+//! 2. **Quality refinement** ([`refine`]): circumcentres of tetrahedra whose radius-edge ratio
+//!    exceeds [`Mesh3dOptions::radius_edge`] or whose volume exceeds
+//!    [`Mesh3dOptions::max_volume`], yielding to the boundary when they encroach it.
+//! 3. **Sliver removal** ([`slivers`]): Delaunay refinement bounds the radius-edge ratio, not the
+//!    dihedral angles, so slivers (flat tetrahedra with four well-spread vertices) survive; they
+//!    are removed by ODT smoothing and sliver perturbation.
+//!
+//! The report gives the quality ([`quality::TetQuality`]: dihedral angles, radius-edge ratio,
+//! histogram) after each stage.
+//!
+//! # Guarantees
+//!
+//! - The tetrahedra are positively oriented and fill the domain: their boundary is exactly the
+//!   union of the input triangles (each input triangle a union of boundary faces), and their
+//!   volume is the polyhedron's up to rounding.
+//! - [`Mesh3dReport::complete`] is `true` when the boundary conformed and every tetrahedron met
+//!   the refinement bounds before sliver removal (sliver removal keeps the boundary and reports
+//!   its result in [`Mesh3dReport::stages`]).
+//! - Never more than [`Mesh3dOptions::max_steiner`] Steiner points; deterministic.
+//!
+//! # Limitations
+//!
+//! - Conforming, not constrained: the boundary is recovered by Steiner points only.
+//! - Input edges with small dihedral angles are protected from the encroachment cascade
+//!   ([`ConformOptions::protect_below_degrees`]) but tetrahedra near them may stay over the bounds
+//!   (counted in [`RefineReport::bad_left`]).
+//! - Encroachment tests are in floating point with the named margin
+//!   ([`ConformOptions::encroachment_margin`]); Delaunay decisions are exact.
+//!
+//! # References
+//!
+//! - J. R. Shewchuk, *Tetrahedral mesh generation by Delaunay refinement*, SoCG 1998.
+//! - S.-W. Cheng, T. K. Dey and J. R. Shewchuk, *Delaunay Mesh Generation*, CRC Press 2012.
+//! - L. Chen, *Mesh smoothing schemes based on optimal Delaunay triangulations*, IMR 2004.
+//! - J. Tournois, R. Srinivasan and P. Alliez, *Perturbing slivers in 3D Delaunay meshes*, IMR 2009.
+//!
+//! ```
+//! use crustmesh::mesh3d::{mesh3d, Mesh3dOptions};
+//! let cube = crustmesh::polyhedron::cube(1.0);
+//! let m = mesh3d(&cube, &Mesh3dOptions::default())?;
+//! assert!(m.report.complete);
+//! let volume: f64 = crustmesh::mesh3d::quality::tet_quality(&m.vertices, &m.tetrahedra, 10.0).total_volume;
+//! assert!((volume - 1.0).abs() < 1e-9);
+//! # Ok::<(), crustmesh::Error>(())
+//! ```
+
+pub mod conforming;
+pub mod quality;
+pub mod refine;
+pub mod slivers;
+
+pub use conforming::{conforming, ConformOptions, ConformReport, ConformingMesh, Feature};
+pub use quality::TetQuality;
+pub use refine::RefineReport;
+pub use slivers::SliverOptions;
+
+use crate::error::{Error, Result};
+use crate::polyhedron::Polyhedron;
+use conforming::State;
+
+/// Options of [`mesh3d`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mesh3dOptions {
+    /// Largest radius-edge ratio of a tetrahedron (default 2; at least 1; below about 1.2
+    /// refinement may not finish within the budget). `f64::INFINITY`: no quality bound.
+    pub radius_edge: f64,
+    /// Largest volume of a tetrahedron (default `f64::INFINITY`: no size bound).
+    pub max_volume: f64,
+    /// The most Steiner points in all (default 200 000).
+    pub max_steiner: usize,
+    /// Most quality passes (default 200).
+    pub max_passes: usize,
+    /// Boundary recovery options (their `max_steiner` is replaced by this one's).
+    pub conform: ConformOptions,
+    /// Sliver removal options.
+    pub slivers: SliverOptions,
+    /// Dihedral angle (degrees) below which a tetrahedron counts as a sliver in the reports
+    /// (default 15).
+    pub sliver_angle: f64,
+}
+
+impl Default for Mesh3dOptions {
+    fn default() -> Self {
+        Mesh3dOptions {
+            radius_edge: 2.0,
+            max_volume: f64::INFINITY,
+            max_steiner: 200_000,
+            max_passes: 200,
+            conform: ConformOptions::default(),
+            slivers: SliverOptions::default(),
+            sliver_angle: 15.0,
+        }
+    }
+}
+
+impl Mesh3dOptions {
+    fn check(&self) -> Result<()> {
+        let bad = |argument: &'static str, message: String| Err(Error::InvalidArgument { argument, message });
+        if self.radius_edge.is_nan() || self.radius_edge < 1.0 {
+            return bad("radius_edge", format!("must be at least 1, got {}", self.radius_edge));
+        }
+        if self.max_volume.is_nan() || self.max_volume <= 0.0 {
+            return bad("max_volume", format!("must be positive, got {}", self.max_volume));
+        }
+        if !(self.sliver_angle.is_finite() && (0.0..=70.0).contains(&self.sliver_angle)) {
+            return bad("sliver_angle", format!("must be in [0, 70] degrees, got {}", self.sliver_angle));
+        }
+        self.conform.check()?;
+        self.slivers.check()
+    }
+}
+
+/// The quality after one stage of [`mesh3d`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct StageQuality {
+    /// `"delaunay refinement"`, `"odt"` or `"perturbation"`.
+    pub stage: &'static str,
+    /// The quality of the tetrahedra after it.
+    pub quality: TetQuality,
+}
+
+/// What [`mesh3d`] did.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh3dReport {
+    /// The boundary conformed and every tetrahedron met the bounds after refinement.
+    pub complete: bool,
+    /// Boundary recovery counts (over the whole run, the quality stage's boundary splits
+    /// included).
+    pub conform: ConformReport,
+    /// The quality stage.
+    pub refine: RefineReport,
+    /// The quality after each stage, in order.
+    pub stages: Vec<StageQuality>,
+    /// The final quality.
+    pub quality: TetQuality,
+}
+
+/// A tetrahedral mesh of a polyhedral domain (see [`mesh3d`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh3d {
+    /// x, y, z per vertex: the polyhedron's vertices (same ids), then the Steiner points. Every
+    /// vertex is a vertex of some tetrahedron.
+    pub vertices: Vec<f64>,
+    /// Per vertex, the input feature it lies on.
+    pub features: Vec<Feature>,
+    /// The input edges (vertex ids, smaller first), indexed by [`Feature::Edge`].
+    pub edges: Vec<[u32; 2]>,
+    /// Four vertex ids per tetrahedron, positively oriented.
+    pub tetrahedra: Vec<u32>,
+    /// The boundary faces: three vertex ids each, counter-clockwise seen from outside.
+    pub boundary: Vec<u32>,
+    /// Per boundary face, the input triangle it lies in.
+    pub boundary_faces: Vec<u32>,
+    /// What was done.
+    pub report: Mesh3dReport,
+}
+
+/// Drops the vertices no tetrahedron uses (Steiner points that fell outside the domain) and
+/// renumbers the rest in order.
+fn compact(m: &mut ConformingMesh) {
+    let n = m.features.len();
+    let mut used = vec![false; n];
+    for &v in &m.tetrahedra {
+        used[v as usize] = true;
+    }
+    if used.iter().all(|&u| u) {
+        return;
+    }
+    let mut new_id = vec![u32::MAX; n];
+    let mut vertices = Vec::new();
+    let mut features = Vec::new();
+    for i in 0..n {
+        if used[i] {
+            new_id[i] = features.len() as u32;
+            features.push(m.features[i]);
+            vertices.extend_from_slice(&m.vertices[3 * i..3 * i + 3]);
+        }
+    }
+    for v in m.tetrahedra.iter_mut().chain(m.boundary.iter_mut()) {
+        *v = new_id[*v as usize];
+    }
+    m.vertices = vertices;
+    m.features = features;
+}
+
+/// Tetrahedral mesh of the polyhedron `poly` (see the [module documentation](self)).
+///
+/// Errors: the polyhedron's problem ([`Polyhedron::validated`]) or a bad option (named).
+pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
+    options.check()?;
+    let mut conform = options.conform;
+    conform.max_steiner = options.max_steiner;
+    let mut s = State::start(poly, &conform)?;
+    s.recover()?;
+    let mut refine = RefineReport::default();
+    let bounded = options.radius_edge.is_finite() || options.max_volume.is_finite();
+    let mut bad = usize::from(bounded);
+    while bounded && !s.stuck && refine.passes < options.max_passes {
+        bad = s.quality_pass(options.radius_edge, options.max_volume, &mut refine)?;
+        if bad == 0 {
+            break;
+        }
+        s.recover()?;
+    }
+    if bounded && bad > 0 {
+        bad = count_bad(&s, options)?;
+    }
+    refine.bad_left = if bounded { bad } else { 0 };
+    refine.complete = refine.bad_left == 0;
+    let polyhedron = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
+    let mut m = s.finish()?;
+    compact(&mut m);
+    let mut stages = vec![StageQuality {
+        stage: "delaunay refinement",
+        quality: quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle),
+    }];
+    if m.report.complete {
+        stages.extend(slivers::remove_slivers(&mut m, &polyhedron, &options.slivers, options.sliver_angle)?);
+    }
+    let quality = quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle);
+    Ok(Mesh3d {
+        report: Mesh3dReport {
+            complete: m.report.complete && refine.complete,
+            conform: m.report,
+            refine,
+            stages,
+            quality,
+        },
+        vertices: m.vertices,
+        features: m.features,
+        edges: m.edges,
+        tetrahedra: m.tetrahedra,
+        boundary: m.boundary,
+        boundary_faces: m.boundary_faces,
+    })
+}
+
+/// Inside tetrahedra over the bounds (a classification of the current state).
+fn count_bad(s: &State, options: &Mesh3dOptions) -> Result<usize> {
+    let cls = s.classify()?;
+    let mesh = &cls.mesh;
+    Ok((0..mesh.len())
+        .filter(|&t| cls.inside[t] == Some(true))
+        .filter(|&t| {
+            let c = quality::corners(&mesh.vertices, &mesh.tetrahedra, t);
+            quality::radius_edge(c) > options.radius_edge || quality::volume(c) > options.max_volume
+        })
+        .count())
+}
