@@ -311,6 +311,47 @@ test('readSurface and writeSurface: the bad-input rows of files and surfaces', (
   }
 });
 
+// ---- closed surfaces (x, y, z per vertex, outward triangles): mesh3d ----
+const { mesh3d } = cm;
+// The unit cube, outward: 8 vertices, 12 triangles.
+const CV = [0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 1, 1, 1, 1, 1];
+const CT = [0, 2, 3, 0, 3, 1, 4, 5, 7, 4, 7, 6, 0, 1, 5, 0, 5, 4, 2, 6, 7, 2, 7, 3, 0, 4, 6, 0, 6, 2, 1, 3, 7, 1, 7, 5];
+const withVertex = (k, x) => CV.map((v, i) => (i === k ? x : v));
+const cubeMesh = (r, label) => {
+  assert.equal(r.report.complete, true, `${label}: complete`);
+  assert.ok(r.tetrahedra.length >= 4 * 5, `${label}: at least 5 tetrahedra`);
+  assert.ok(Math.abs(r.report.quality.totalVolume - 1) < 1e-12, `${label}: volume 1`);
+};
+const SURFACES3 = {
+  'empty input': [{ vertices: [], triangles: [] }, /surface\.triangles: no triangles: a polyhedron has at least four/],
+  'points, no triangles': [{ vertices: CV, triangles: [] }, /surface\.triangles: no triangles/],
+  NaN: [{ vertices: withVertex(5, NaN), triangles: CT }, /surface\.vertices\[5\] is NaN/],
+  Infinity: [{ vertices: withVertex(6, Infinity), triangles: CT }, /surface\.vertices\[6\] is Infinity/],
+  '-Infinity': [{ vertices: withVertex(2, -Infinity), triangles: CT }, /surface\.vertices\[2\] is -Infinity/],
+  '1e300': [{ vertices: withVertex(3, 1e300), triangles: CT }, /surface\.vertices\[3\] = 1e300 is outside the range of the exact predicates/],
+  '1e-300': [{ vertices: withVertex(7, 1e-300), triangles: CT }, /surface\.vertices\[7\] = 1e-300 is outside the range/],
+  'vertices not a multiple of 3': [{ vertices: CV.slice(0, 23), triangles: CT }, /surface\.vertices: length 23 is not a multiple of 3 \(expected x, y, z per point\)/],
+  'triangles not a multiple of 3': [{ vertices: CV, triangles: CT.slice(0, 34) }, /surface\.triangles: length 34 is not a multiple of 3/],
+  'a triangle to a missing vertex': [{ vertices: CV, triangles: [...CT.slice(0, 35), 9] }, /surface\.triangles: triangle 11 \(triangles\[35\]\) uses vertex 9, out of range: there are 8 vertices/],
+  'a negative id': [{ vertices: CV, triangles: [...CT.slice(0, 35), -1] }, /surface\.triangles\[35\] is -1: expected a vertex id/],
+  'a fractional id': [{ vertices: CV, triangles: [...CT.slice(0, 35), 0.5] }, /surface\.triangles\[35\] is 0\.5: expected a vertex id/],
+  'a repeated vertex (degenerate triangle)': [{ vertices: CV, triangles: [0, 0, 3, ...CT.slice(3)] }, /surface\.triangles: triangle 0 \(0 0 3\) repeats vertex 0/],
+  'all points equal': [{ vertices: CV.map(() => 2), triangles: CT }, /surface\.triangles: triangle 0 \(0 2 3\) is degenerate: its three vertices are collinear/],
+  'a vertex in no triangle': [{ vertices: [...CV, 2, 2, 2], triangles: CT }, /surface\.vertices: vertex 8 is used by no triangle/],
+  'an open surface (a triangle missing)': [{ vertices: CV, triangles: CT.slice(3) }, /surface\.triangles: the surface is not closed/],
+  'inward (every triangle reversed)': [{ vertices: CV, triangles: CT.map((_, i) => CT[i - (i % 3) + [0, 2, 1][i % 3]]) }, /surface\.triangles: the faces are oriented inward/],
+  'one triangle flipped': [{ vertices: CV, triangles: [0, 3, 2, ...CT.slice(3)] }, /surface\.triangles: .*inconsistent orientation/],
+  'self-intersecting (a corner pushed through the opposite face)': [{ vertices: withVertex(23, -0.5), triangles: CT }, /surface\.triangles: self-intersection/],
+  'a flat closed surface (two triangles back to back)': [{ vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, 1, 2, 0, 2, 1] }, /surface\.triangles: (self-intersection|.*no volume)/],
+  'a cube (the documented result)': [{ vertices: CV, triangles: CT }, cubeMesh],
+};
+test('mesh3d: the bad-input rows of closed surfaces', () => {
+  for (const [rname, [surface, expect]] of Object.entries(SURFACES3)) row(`mesh3d: ${rname}`, surface, (s) => mesh3d(s), expect);
+  row('mesh3d: a string in a plain array', { vertices: ['0', ...CV.slice(1)], triangles: CT }, (s) => mesh3d(s), /surface\.vertices\[0\] is the string "0": every coordinate must be a number/);
+  row('mesh3d: not an object', 'cube', (s) => mesh3d(s), /surface: expected \{ vertices, triangles \}/);
+  row('mesh3d: no triangles field', { vertices: CV }, (s) => mesh3d(s), /surface\.triangles: expected an array of vertex ids/);
+});
+
 // ---- options: unknown names, wrong types, out-of-range values, for every function with options ----
 const P = { vertices: SQ, segments: SQS };
 const ellipse = parametricCurve({ kind: 'ellipse', a: 1, b: 0.5 }, 200);
@@ -411,6 +452,16 @@ const OPTIONS = [
   ['readSurface', () => readSurface('0 0 0\n', 'stl'), /format: "stl": expected "xyz", "ply", "off" or "obj"/],
   ['writeSurface', () => writeSurface({ vertices: [0, 0, 0] }, 'xyz'), /format: "xyz": expected "off", "ply" or "obj"/],
   ['writeSurface', () => writeSurface(null, 'off'), /surface: expected \{ vertices, triangles \}/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { radiusedge: 2 }), /options: unknown field `radiusedge`, expected one of radiusEdge, maxVolume, maxSteiner/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { radiusEdge: 'tight' }), /options\.radiusEdge: invalid type: string "tight"/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { radiusEdge: 0.5 }), /options\.radiusEdge: must be at least 1, got 0\.5/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { maxVolume: -1 }), /options\.maxVolume: must be positive, got -1/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { maxVolume: NaN }), /options\.maxVolume: must be positive, got NaN/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { maxSteiner: 1.5 }), /options\.maxSteiner: 1\.5: expected a non-negative integer/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { odtIterations: -1 }), /options\.odtIterations: -1: expected a non-negative integer/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { sliverAngle: -5 }), /options\.sliverAngle: must be in \[0, 70\] degrees/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, { splitEncroachedSubfaces: 'yes' }), /options\.splitEncroachedSubfaces: invalid type: string "yes"/],
+  ['mesh3d', () => mesh3d({ vertices: CV, triangles: CT }, 2), /options: expected an object/],
 ];
 test('options: unknown names, wrong types and bad values give an Error naming the option, for every function with options', () => {
   for (const [fname, call, expect] of OPTIONS) row(`${fname} ${call.toString().slice(6, 90)}`, null, call, expect);

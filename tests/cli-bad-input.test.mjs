@@ -68,6 +68,22 @@ const ROWS = [
     [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'empty.xyz', '', /no points in the file/],
     [['crust3d', 'FILE', '-o', 'OUT', ...flags], 'bad-face.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n', /line 4: /],
   ]),
+  // closed surfaces for mesh3d (written as TetGen's OUT.node and OUT.ele, which never appear)
+  ...[
+    ['truncated.off', 'OFF\n8 12 0\n0 0 0\n1 0 0\n', /line 5: /],
+    ['bad-face.off', 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 9\n', /line 10: vertex id 9 is out of range/],
+    ['garbage.off', GARBAGE, /not text: invalid UTF-8 at byte \d+/],
+    ['garbage.ply', GARBAGE, /line 1: /],
+    ['garbage.obj', GARBAGE, /line 1: not text: invalid UTF-8 at byte \d+/],
+    ['truncated-binary.ply', Buffer.concat([Buffer.from('ply\nformat binary_little_endian 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nend_header\n'), Buffer.alloc(30)]), /ply: byte offset \d+/],
+    ['nan.off', 'OFF\n4 4 0\n0 0 0\nNaN 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n', /line 4: /],
+    ['huge.off', 'OFF\n4 4 0\n0 0 0\n1e300 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n', /vertices\[3\] = 1e300 is outside the range of the exact predicates/],
+    ['points-only.off', 'OFF\n4 0 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n', /no faces in the file \(4 vertices\)/],
+    ['open.off', 'OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n', /triangles: the surface is not closed/],
+    ['inward.off', 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 3 1\n3 0 2 3\n3 1 3 2\n', /triangles: the faces are oriented inward/],
+    ['flat.off', 'OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n3 0 2 1\n', /triangles: (self-intersection|.*no volume)/],
+    ['bad-face.obj', 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 9\n', /line 8: /],
+  ].map(([name, content, message]) => [['mesh3d', 'FILE', '-o', 'OUT', '--format', 'tetgen'], name, content, message]),
   // .node + .ele for check
   [['check', 'FILE', 'OTHER'], 'truncated.ele', '2 3 0\n1 1 2 3\n', /line 3: the file ends after 1 of 2 triangles/],
   [['check', 'FILE', 'OTHER'], 'garbage.ele', GARBAGE, /not a text file \(invalid UTF-8 at byte \d+\)/],

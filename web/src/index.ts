@@ -36,3 +36,7 @@ export {
   type Surface, type TetMesh, type Delaunay3d, type Poles, type SurfaceReport, type Reconstruction3d, type Reconstruction3dStages,
   type Crust3dOptions, type CoconeOptions, type SurfaceShape, type SurfaceReadFormat, type SurfaceWriteFormat,
 } from './space.js';
+export {
+  mesh3d,
+  type Mesh3dOptions, type Mesh3dResult, type Mesh3dReport, type Mesh3dStage, type TetQuality,
+} from './mesh3d.js';

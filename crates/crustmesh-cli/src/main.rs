@@ -4,10 +4,12 @@
 //! crustmesh triangulate FILE.node      writes FILE.1.node and FILE.1.ele (Triangle's formats)
 //! crustmesh triangulate POINTS.txt     the same from plain `x y` lines
 //! crustmesh crust3d IN.xyz -o OUT.off   a surface through 3D samples (crust or cocone)
+//! crustmesh mesh3d IN.off -o OUT.mesh   tetrahedra filling a closed surface (Medit or TetGen files)
 //! ```
 //! Errors name the file, the line and what was expected; output files are written atomically
 //! (a temporary file renamed into place), so a failed run never leaves half a file behind.
 
+mod mesh3d;
 mod output;
 mod refine;
 mod space;
@@ -59,6 +61,22 @@ usage:
                        (default pi/8).
       --png OUT.png    also draws the surface, shaded, from a camera fitted to it.
       --size WxH       its size in pixels (default 800x600).
+  crustmesh mesh3d IN -o OUT.mesh [--format medit|tetgen] [-q RADIUS_EDGE] [-a MAX_VOLUME]
+                   [--odt N] [--perturb N] [-S N] [--quiet]
+      Fills the solid bounded by a closed surface (IN: .off, .ply or .obj, outward normals by the
+      right-hand rule, not self-intersecting) with tetrahedra: Delaunay refinement (boundary
+      recovered by Steiner points), then sliver removal. Writes a Medit .mesh (vertices,
+      boundary triangles, tetrahedra; 1-based), or with --format tetgen OUT.node and OUT.ele
+      (TetGen's formats, 1-based; names from OUT's stem). Tetrahedra are positively oriented
+      (right-hand rule); the surface's vertices keep their numbers, Steiner points follow.
+      Prints the counts and the quality after each stage (dihedral angles, radius-edge ratio,
+      slivers).
+      -q RADIUS_EDGE   largest circumradius / shortest edge of a tetrahedron, at least 1
+                       (default 2; -q1.5 works too).
+      -a MAX_VOLUME    largest tetrahedron volume (default: none).
+      --odt N          ODT smoothing iterations of sliver removal (default 10; 0: none).
+      --perturb N      sliver perturbation rounds (default 20; 0: none).
+      -S N             at most N Steiner points (the summary says whether that was enough).
   crustmesh check FILE.node FILE.ele
       Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and
       checks it exactly: halfedge symmetry, orientation, a convex hull, the empty-circumcircle
@@ -103,6 +121,7 @@ fn run(args: &[String]) -> Result<(), Failure> {
         Some("crust") => crust(&args[1..]),
         Some("refine") => refine::run(&args[1..]),
         Some("crust3d") => space::run(&args[1..]),
+        Some("mesh3d") => mesh3d::run(&args[1..]),
         Some(other) => Err(Failure::Usage(format!("unknown command {other:?}"))),
     }
 }
@@ -130,6 +149,67 @@ pub(crate) fn parse_size(text: &str) -> Result<(u32, u32), Failure> {
     Ok((w, h))
 }
 
+/// One argument of a command line: a flag (`-q`, `--png`; a lone `-` is a file) or a file.
+pub(crate) enum Arg<'a> {
+    Flag(&'a str),
+    File(&'a str),
+}
+
+/// A command's arguments read in order, with the values flags take: the commands' parsers share
+/// it, so a missing or malformed value is reported the same way everywhere.
+pub(crate) struct ArgReader<'a> {
+    it: std::slice::Iter<'a, String>,
+}
+
+impl<'a> ArgReader<'a> {
+    pub(crate) fn new(args: &'a [String]) -> Self {
+        ArgReader { it: args.iter() }
+    }
+
+    /// The next argument, or `None` at the end.
+    pub(crate) fn next_arg(&mut self) -> Option<Arg<'a>> {
+        let arg = self.it.next()?.as_str();
+        Some(if arg.starts_with('-') && arg.len() > 1 { Arg::Flag(arg) } else { Arg::File(arg) })
+    }
+
+    /// The value after `flag` (`--png OUT.png`): the next argument, whatever it looks like.
+    pub(crate) fn value(&mut self, flag: &str, what: &str) -> Result<&'a str, Failure> {
+        self.it.next().map(String::as_str).ok_or_else(|| Failure::Usage(format!("{flag} needs {what}")))
+    }
+
+    /// The value of a short flag, attached (`-q1.5`, `arg` starting with `prefix`) or next (`-q 1.5`).
+    pub(crate) fn attached_or_next(&mut self, arg: &'a str, prefix: &str, what: &str) -> Result<&'a str, Failure> {
+        match arg.strip_prefix(prefix) {
+            Some(rest) if !rest.is_empty() => Ok(rest),
+            _ => self.value(prefix, what),
+        }
+    }
+
+    /// A number given to `flag` (NaN and infinities parse; the option's own check judges them).
+    pub(crate) fn number(text: &str, flag: &str, what: &str) -> Result<f64, Failure> {
+        text.parse().map_err(|_| Failure::Usage(format!("{flag} {text:?}: expected {what}")))
+    }
+
+    /// A non-negative integer after `flag`.
+    pub(crate) fn count(&mut self, flag: &str, what: &str) -> Result<usize, Failure> {
+        let text = self.value(flag, what)?;
+        text.parse().map_err(|_| Failure::Usage(format!("{flag} {text:?}: expected {what} (a non-negative integer)")))
+    }
+
+    /// The error of a flag the command does not know.
+    pub(crate) fn unknown(flag: &str) -> Failure {
+        Failure::Usage(format!("unknown option {flag:?}"))
+    }
+
+    /// Records the one input file; a second one is the usage error `message`.
+    pub(crate) fn one_input(slot: &mut Option<PathBuf>, file: &str, message: &str) -> Result<(), Failure> {
+        match slot.replace(PathBuf::from(file)) {
+            Some(_) => Err(Failure::Usage(message.into())),
+            None => Ok(()),
+        }
+    }
+}
+
 fn parse_triangulate_args(args: &[String], command: &str) -> Result<TriangulateArgs, Failure> {
     let mut input = None;
     let mut json = None;
@@ -137,31 +217,18 @@ fn parse_triangulate_args(args: &[String], command: &str) -> Result<TriangulateA
     let mut size = None;
     let mut quiet = false;
     let mut nn = false;
-    let mut it = args.iter();
-    while let Some(arg) = it.next() {
-        match arg.as_str() {
-            "--nn" if command == "crust" => nn = true,
-            "--json" if command == "triangulate" => {
-                let path = it.next().ok_or_else(|| Failure::Usage("--json needs a file name".into()))?;
-                json = Some(PathBuf::from(path));
+    let mut a = ArgReader::new(args);
+    while let Some(arg) = a.next_arg() {
+        match arg {
+            Arg::Flag("--nn") if command == "crust" => nn = true,
+            Arg::Flag("--json") if command == "triangulate" => {
+                json = Some(PathBuf::from(a.value("--json", "a file name")?))
             }
-            "--png" => {
-                let path = it.next().ok_or_else(|| Failure::Usage("--png needs a file name".into()))?;
-                png = Some(PathBuf::from(path));
-            }
-            "--size" => {
-                let text = it.next().ok_or_else(|| Failure::Usage("--size needs WIDTHxHEIGHT".into()))?;
-                size = Some(parse_size(text)?);
-            }
-            "--quiet" | "-Q" => quiet = true,
-            flag if flag.starts_with('-') && flag.len() > 1 => {
-                return Err(Failure::Usage(format!("unknown option {flag:?}")))
-            }
-            file => {
-                if input.replace(PathBuf::from(file)).is_some() {
-                    return Err(Failure::Usage(format!("{command} takes one input file")));
-                }
-            }
+            Arg::Flag("--png") => png = Some(PathBuf::from(a.value("--png", "a file name")?)),
+            Arg::Flag("--size") => size = Some(parse_size(a.value("--size", "WIDTHxHEIGHT")?)?),
+            Arg::Flag("--quiet" | "-Q") => quiet = true,
+            Arg::Flag(flag) => return Err(ArgReader::unknown(flag)),
+            Arg::File(file) => ArgReader::one_input(&mut input, file, &format!("{command} takes one input file"))?,
         }
     }
     let input = input.ok_or_else(|| Failure::Usage(format!("{command} needs an input file")))?;

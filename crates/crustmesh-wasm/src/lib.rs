@@ -6,6 +6,7 @@
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
 mod fem;
+mod mesh3d;
 mod meshing;
 mod optimize;
 mod reconstruct;
@@ -15,6 +16,7 @@ mod structured;
 mod view3d;
 
 pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
+pub use mesh3d::{mesh3d, RawMesh3d};
 pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
 pub use optimize::{cvt_cells_js, lloyd, odt, optimize, quality, RawCells, RawOptimized, RawSmoothed};
 

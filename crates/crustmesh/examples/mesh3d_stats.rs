@@ -36,8 +36,14 @@ fn main() {
                     let q = &s.quality;
                     println!(
                         "   {:>20}: min {:.2} max {:.2} mean-min {:.2} re {:.3} slivers {} vol {:.12} hist {:?}",
-                        s.stage, q.min_dihedral, q.max_dihedral, q.mean_min_dihedral, q.max_radius_edge, q.slivers,
-                        q.total_volume, &q.histogram[..4]
+                        s.stage,
+                        q.min_dihedral,
+                        q.max_dihedral,
+                        q.mean_min_dihedral,
+                        q.max_radius_edge,
+                        q.slivers,
+                        q.total_volume,
+                        &q.histogram[..4]
                     );
                 }
             }

@@ -103,3 +103,57 @@ pub fn normalized3(u: [f64; 3]) -> Option<[f64; 3]> {
     let len = dot3(s, s).sqrt();
     Some([s[0] / len, s[1] / len, s[2] / len])
 }
+
+/// `atan2(y, x)` in radians, computed with `+ - * /` only (argument reduction to
+/// `|t| <= tan(pi/12)` and the Taylor series to `t^25`, error about 1e-16): the same bits on every
+/// platform (native libm and wasm may round `f64::atan2` differently), so that decisions taken on
+/// angles, and the meshes that follow from them, are the same natively and in the browser.
+///
+/// ```
+/// use crustmesh::geometry::atan2_portable;
+/// for (y, x) in [(1.0, 1.0), (1.0, -2.0), (-3.0, 0.5), (0.0, -1.0), (1e-300, 1.0), (2.0, 0.0)] {
+///     let (a, b): (f64, f64) = (atan2_portable(y, x), f64::atan2(y, x));
+///     assert!((a - b).abs() <= 4e-16 * b.abs().max(1e-300), "{y} {x}: {a} {b}");
+/// }
+/// ```
+pub fn atan2_portable(y: f64, x: f64) -> f64 {
+    use core::f64::consts::{FRAC_PI_2, FRAC_PI_6, PI};
+    if y.is_nan() || x.is_nan() {
+        return f64::NAN;
+    }
+    let (ay, ax) = (y.abs(), x.abs());
+    if ay == 0.0 && ax == 0.0 {
+        return if x.is_sign_negative() { PI.copysign(y) } else { 0.0f64.copysign(y) };
+    }
+    // atan of t in [0, 1].
+    let unit = |t: f64| -> f64 {
+        const TAN_PI_12: f64 = 0.267_949_192_431_122_7; // 2 - sqrt(3)
+        const SQRT3: f64 = 1.732_050_807_568_877_2;
+        let (t, offset) = if t > TAN_PI_12 { ((t * SQRT3 - 1.0) / (t + SQRT3), FRAC_PI_6) } else { (t, 0.0) };
+        let t2 = t * t;
+        let mut sum = 0.0;
+        for k in (0..13).rev() {
+            let term = 1.0 / (2 * k + 1) as f64;
+            sum = if k % 2 == 0 { term } else { -term } + t2 * sum;
+        }
+        offset + t * sum
+    };
+    let a = if ay.is_infinite() || ax.is_infinite() {
+        match (ay.is_infinite(), ax.is_infinite()) {
+            (true, true) => core::f64::consts::FRAC_PI_4,
+            (true, false) => FRAC_PI_2,
+            _ => 0.0,
+        }
+    } else if ay <= ax {
+        unit(ay / ax)
+    } else {
+        FRAC_PI_2 - unit(ax / ay)
+    };
+    let a = if x.is_sign_negative() { PI - a } else { a };
+    a.copysign(y)
+}
+
+/// Degrees from radians with one multiplication (the same bits on every platform).
+pub fn degrees(radians: f64) -> f64 {
+    radians * (180.0 / core::f64::consts::PI)
+}

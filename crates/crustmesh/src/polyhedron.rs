@@ -554,7 +554,7 @@ impl Polyhedron {
                 let e = sub(p(hi), p(lo));
                 let (n1, n2) = (normal(tris[first as usize]), normal(tris[second as usize]));
                 let y = dot(cross(n1, n2), e) / dot(e, e).sqrt();
-                let phi = y.atan2(dot(n1, n2)).to_degrees();
+                let phi = crate::geometry::degrees(crate::geometry::atan2_portable(y, dot(n1, n2)));
                 let interior = 180.0 - phi;
                 if interior < angle_degrees || interior > 360.0 - angle_degrees {
                     out.push([lo, hi]);

@@ -40,6 +40,57 @@ fn winding(poly: &Polyhedron, q: [f64; 3]) -> f64 {
     total / (4.0 * std::f64::consts::PI)
 }
 
+/// The boundary conforms: every boundary triangle lies in its facet (in the plane of the facet's
+/// triangles, inside one of them, oriented as they are) and the areas of each facet's boundary
+/// triangles sum to the facet's area, so each facet (each input triangle, when nothing is merged)
+/// is a union of boundary triangles.
+fn check_boundary(poly: &Polyhedron, name: &str, v: &[f64], boundary: &[u32], faces: &[u32], facets: &[Vec<u32>]) {
+    let (lo, hi) = poly.bounding_box();
+    let size = norm(sub(hi, lo));
+    let tri = |t: u32| {
+        let t = &poly.triangles[3 * t as usize..3 * t as usize + 3];
+        (p(v, t[0]), p(v, t[1]), p(v, t[2]))
+    };
+    // Every input triangle in exactly one facet, each facet flat.
+    let mut seen = vec![0; poly.triangle_count()];
+    for f in facets {
+        for &t in f {
+            seen[t as usize] += 1;
+        }
+    }
+    assert!(seen.iter().all(|&c| c == 1), "{name}: facets do not partition the triangles");
+    let mut covered = vec![0.0; facets.len()];
+    for (k, q) in boundary.chunks_exact(3).enumerate() {
+        let f = faces[k] as usize;
+        assert!(f < facets.len(), "{name}: boundary triangle {q:?} in no facet");
+        let q = [p(v, q[0]), p(v, q[1]), p(v, q[2])];
+        let (a, b, c) = tri(facets[f][0]);
+        let n = cross(sub(b, a), sub(c, a));
+        for x in q {
+            assert!(dot(n, sub(x, a)).abs() / norm(n) <= 1e-14 * size, "{name}: off the plane of facet {f}");
+        }
+        // Inside one of the facet's triangles (barycentric, with rounding): its centroid.
+        let g = [0, 1, 2].map(|i| (q[0][i] + q[1][i] + q[2][i]) / 3.0);
+        let inside = facets[f].iter().any(|&t| {
+            let (a, b, c) = tri(t);
+            [(a, b), (b, c), (c, a)].iter().all(|&(u, w)| dot(cross(sub(w, u), sub(g, u)), n) >= -1e-13 * dot(n, n))
+        });
+        assert!(inside, "{name}: boundary triangle outside facet {f}");
+        assert!(dot(cross(sub(q[1], q[0]), sub(q[2], q[0])), n) > 0.0, "{name}: boundary triangle reversed");
+        covered[f] += area(q[0], q[1], q[2]);
+    }
+    for (f, ts) in facets.iter().enumerate() {
+        let whole: f64 = ts
+            .iter()
+            .map(|&t| {
+                let (a, b, c) = tri(t);
+                area(a, b, c)
+            })
+            .sum();
+        assert!((covered[f] - whole).abs() <= 1e-12 * whole, "{name}: facet {f} covered {} of {whole}", covered[f]);
+    }
+}
+
 fn verify(poly: &Polyhedron, name: &str) -> ConformingMesh {
     verify_with(poly, name, &ConformOptions::default())
 }
@@ -62,41 +113,18 @@ fn verify_with(poly: &Polyhedron, name: &str, options: &ConformOptions) -> Confo
                 let d = norm(cross(sub(pb, pa), sub(x, pa))) / norm(sub(pb, pa));
                 assert!(d <= 1e-14 * size, "{name}: vertex {i} is {d} off its edge");
             }
-            Feature::Face(t) => {
-                let t = &poly.triangles[3 * t as usize..3 * t as usize + 3];
+            Feature::Face(f) => {
+                let t = mesh.facets[f as usize][0] as usize;
+                let t = &poly.triangles[3 * t..3 * t + 3];
                 let (a, b, c) = (p(v, t[0]), p(v, t[1]), p(v, t[2]));
                 let n = cross(sub(b, a), sub(c, a));
                 let d = dot(n, sub(x, a)).abs() / norm(n);
                 assert!(d <= 1e-14 * size, "{name}: vertex {i} is {d} off its face");
             }
+            Feature::Volume => panic!("{name}: boundary recovery added an interior point"),
         }
     }
-    // Boundary triangles cover each input triangle: mapped to it, in its plane and inside it, areas
-    // summing to its area; every boundary triangle is mapped.
-    let nf = poly.triangle_count();
-    let mut covered = vec![0.0; nf];
-    for (k, tri) in mesh.boundary.chunks_exact(3).enumerate() {
-        let f = mesh.boundary_faces[k];
-        assert!((f as usize) < nf, "{name}: boundary triangle {tri:?} in no input triangle");
-        let t = &poly.triangles[3 * f as usize..3 * f as usize + 3];
-        let (a, b, c) = (p(v, t[0]), p(v, t[1]), p(v, t[2]));
-        let n = cross(sub(b, a), sub(c, a));
-        let q = [p(v, tri[0]), p(v, tri[1]), p(v, tri[2])];
-        for x in q {
-            assert!(dot(n, sub(x, a)).abs() / norm(n) <= 1e-14 * size, "{name}: off the plane");
-            // Inside the triangle (barycentric, with rounding).
-            for (u, w) in [(a, b), (b, c), (c, a)] {
-                assert!(dot(cross(sub(w, u), sub(x, u)), n) >= -1e-13 * dot(n, n), "{name}: outside {f}");
-            }
-        }
-        // Same orientation as the input triangle (outward).
-        assert!(dot(cross(sub(q[1], q[0]), sub(q[2], q[0])), n) > 0.0, "{name}: boundary triangle reversed");
-        covered[f as usize] += area(q[0], q[1], q[2]);
-    }
-    for (f, t) in poly.triangles.chunks_exact(3).enumerate() {
-        let whole = area(p(v, t[0]), p(v, t[1]), p(v, t[2]));
-        assert!((covered[f] - whole).abs() <= 1e-12 * whole, "{name}: face {f} covered {} of {whole}", covered[f]);
-    }
+    check_boundary(poly, name, &mesh.vertices, &mesh.boundary, &mesh.boundary_faces, &mesh.facets);
     // Volume and centroids.
     let vol: f64 = mesh.volumes().iter().sum();
     let want = poly.volume();
@@ -128,7 +156,7 @@ fn icosphere_is_recovered() {
 fn wedge_is_recovered() {
     verify(&wedge(30.0), "wedge(30)");
     // Acute dihedral angles: only missing subfaces refined.
-    let missing_only = ConformOptions { max_steiner: 5000, split_encroached_subfaces: false };
+    let missing_only = ConformOptions { max_steiner: 5000, split_encroached_subfaces: false, ..Default::default() };
     for angle in [90.0, 120.0, 150.0] {
         verify_with(&wedge(angle), &format!("wedge({angle}), missing subfaces only"), &missing_only);
     }
@@ -161,17 +189,32 @@ fn bad_polyhedra_are_errors() {
     );
 }
 
-/// Open: wedge(120) has two 30-degree dihedral edges (wedge(90) two 45-degree ones), and the face
-/// stage cascades there
-/// (circumcentres on one face encroach the subfaces of the other). Prints the reports for growing
-/// budgets (`cargo test --release --test mesh3d -- --ignored --nocapture`).
+/// wedge(120) has two 30-degree dihedral edges, wedge(90) two 45-degree ones: with the default
+/// protection (a vertex on one face does not encroach the other across an acute edge) the face
+/// stage does not cascade there.
 #[test]
-#[ignore]
-fn acute_dihedral_angles_cascade() {
-    for budget in [100, 1000, 4000] {
-        let m = conforming(&wedge(120.0), &ConformOptions { max_steiner: budget, ..Default::default() }).unwrap();
-        println!("wedge(120), budget {budget}: {:?}", m.report);
+fn acute_dihedral_angles_are_protected() {
+    for angle in [90.0, 120.0] {
+        verify(&wedge(angle), &format!("wedge({angle})"));
     }
+}
+
+/// Without merging, every input triangle is its own facet, and is a union of boundary triangles.
+#[test]
+fn triangles_conform_without_merging() {
+    let o = ConformOptions { merge_coplanar: false, ..Default::default() };
+    let m = verify_with(&cube(1.0), "cube, triangles as facets", &o);
+    assert_eq!(m.facets.len(), 12);
+    let merged = verify(&cube(1.0), "cube");
+    assert_eq!(merged.facets.len(), 6);
+    // A long box: its faces' diagonals make 9.5-degree angles with its edges, which only
+    // matter when they are constraints.
+    let mut b = cube(1.0);
+    for (i, x) in b.vertices.iter_mut().enumerate() {
+        *x *= [3.0, 1.0, 0.5][i % 3];
+    }
+    let m = verify(&b, "box 3 x 1 x 0.5");
+    assert!(m.features.len() < 100, "{} vertices", m.features.len());
 }
 
 #[test]
@@ -188,4 +231,96 @@ fn more_domains() {
     }
     let m = verify(&slab, "slab 1 x 1 x 0.125");
     assert!(m.report.face_points > 0);
+}
+
+// ---- the whole pipeline: refinement and sliver removal ----
+
+use crustmesh::delaunay3d::orient3d;
+use crustmesh::mesh3d::quality::tet_quality;
+use crustmesh::mesh3d::{mesh3d, Mesh3d, Mesh3dOptions, SliverOptions};
+
+/// Checks what `mesh3d` guarantees on `poly`: complete, positively oriented tetrahedra (exact),
+/// centroids inside, the boundary conforming to the facets, the volume; the radius-edge bound
+/// met after refinement (run without sliver removal), then the run with sliver removal.
+fn pipeline(poly: &Polyhedron, name: &str, options: &Mesh3dOptions) -> Mesh3d {
+    let mut plain = *options;
+    plain.slivers = SliverOptions { odt_iterations: 0, perturbation_rounds: 0, ..options.slivers };
+    let dr = mesh3d(poly, &plain).unwrap();
+    assert!(dr.report.complete, "{name}: {:?}", dr.report);
+    for t in dr.tetrahedra.chunks_exact(4) {
+        let v = &dr.vertices;
+        let c = [0, 1, 2].map(|k| t.iter().map(|&i| p(v, i)[k]).sum::<f64>() / 4.0);
+        assert!((winding(poly, c) - 1.0).abs() < 1e-6, "{name}: centroid {c:?} outside after refinement");
+    }
+    let q = tet_quality(&dr.vertices, &dr.tetrahedra, 10.0);
+    assert!(q.max_radius_edge <= options.radius_edge * (1.0 + 1e-9), "{name}: radius-edge {}", q.max_radius_edge);
+    let m = mesh3d(poly, options).unwrap();
+    assert!(m.report.complete, "{name}: {:?}", m.report);
+    let v = &m.vertices;
+    for t in m.tetrahedra.chunks_exact(4) {
+        assert!(orient3d(p(v, t[0]), p(v, t[1]), p(v, t[2]), p(v, t[3])) > 0.0, "{name}: {t:?} not positive");
+        let c = [0, 1, 2].map(|k| t.iter().map(|&i| p(v, i)[k]).sum::<f64>() / 4.0);
+        assert!(
+            (winding(poly, c) - 1.0).abs() < 1e-6,
+            "{name}: centroid {c:?} outside: {} {:?} {:?}",
+            winding(poly, c),
+            t,
+            t.iter()
+                .map(|&i| (
+                    m.features[i as usize],
+                    p(v, i),
+                    (0..3).map(|k| p(v, i)[k] * p(v, i)[k]).sum::<f64>().sqrt()
+                ))
+                .collect::<Vec<_>>()
+        );
+    }
+    check_boundary(poly, name, v, &m.boundary, &m.boundary_faces, &m.facets);
+    let q = tet_quality(v, &m.tetrahedra, options.sliver_angle);
+    let want = poly.volume();
+    assert!((q.total_volume - want).abs() <= 1e-9 * want, "{name}: volume {} against {want}", q.total_volume);
+    assert_eq!(q, m.report.quality, "{name}: the report is the mesh's quality");
+    let stages: Vec<String> =
+        m.report.stages.iter().map(|s| format!("{} {:.2}", s.stage, s.quality.min_dihedral)).collect();
+    println!("{name}: {} tetrahedra, min dihedral per stage {stages:?}", m.tetrahedra.len() / 4);
+    m
+}
+
+/// The bar: after sliver removal, no dihedral angle below 10 degrees on the cube, the
+/// sphere and the torus, with the radius-edge bound met after refinement.
+#[test]
+fn meshes_of_the_cube_sphere_and_torus_have_no_slivers() {
+    let o = Mesh3dOptions { max_volume: 0.002, ..Default::default() };
+    for (name, poly) in [("cube", cube(1.0)), ("sphere", icosphere(1.0, 2)), ("torus", torus(1.0, 0.4, 16, 8))] {
+        let m = pipeline(&poly, name, &o);
+        assert!(m.report.quality.min_dihedral >= 10.0, "{name}: {:?}", m.report.stages);
+    }
+}
+
+/// A sharp dihedral edge (30 degrees): complete, bounds met away from it; the smallest angle
+/// reached is printed (`--nocapture`), not asserted beyond being positive.
+#[test]
+fn a_sharp_wedge_is_meshed() {
+    let m = pipeline(&wedge(30.0), "wedge(30)", &Mesh3dOptions { max_volume: 0.002, ..Default::default() });
+    assert!(m.report.quality.min_dihedral > 0.0);
+}
+
+/// A tighter radius-edge bound makes more, rounder tetrahedra.
+#[test]
+fn a_tighter_bound_refines_more() {
+    let loose = pipeline(&icosphere(1.0, 2), "sphere at 2", &Mesh3dOptions::default());
+    let tight =
+        pipeline(&icosphere(1.0, 2), "sphere at 1.4", &Mesh3dOptions { radius_edge: 1.4, ..Default::default() });
+    assert!(tight.tetrahedra.len() > loose.tetrahedra.len());
+}
+
+#[test]
+fn bad_options_are_named() {
+    for (o, name) in [
+        (Mesh3dOptions { radius_edge: 0.5, ..Default::default() }, "radius_edge"),
+        (Mesh3dOptions { max_volume: -1.0, ..Default::default() }, "max_volume"),
+        (Mesh3dOptions { sliver_angle: f64::NAN, ..Default::default() }, "sliver_angle"),
+    ] {
+        let e = mesh3d(&cube(1.0), &o).unwrap_err().to_string();
+        assert!(e.contains(name), "{e}");
+    }
 }

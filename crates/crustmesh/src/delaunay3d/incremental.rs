@@ -68,6 +68,9 @@ pub struct Delaunay3d {
     builder: Builder,
     /// Whether the first tetrahedron exists.
     started: bool,
+    /// Per internal id, a slot that contained it when last seen (checked before use): the start
+    /// of the walks to a vertex's star.
+    hint: Vec<u32>,
 }
 
 fn key(p: [f64; 3]) -> [u64; 3] {
@@ -106,7 +109,9 @@ impl Delaunay3d {
         let sequence: Vec<u32> = (0..builder.pts.len() as u32).collect();
         builder.build(&sequence)?;
         let started = !builder.tets.is_empty();
-        Ok(Delaunay3d { coords: pts, internal, by_coords, builder, started })
+        let mut dt = Delaunay3d { coords: pts, internal, by_coords, builder, started, hint: Vec::new() };
+        dt.refresh_hints();
+        Ok(dt)
     }
 
     /// Inserts the point `p` (argument `p`: finite, within the exact range) and returns its id: the
@@ -138,6 +143,21 @@ impl Delaunay3d {
         self.coords.push(p);
         self.internal.push(v);
         self.by_coords.insert(key(p), id);
+        let last = self.builder.last;
+        let fresh = (last as usize) < self.builder.tets.len() && self.builder.tets[last as usize].v.contains(&v);
+        if self.hint.len() == v as usize && fresh {
+            // The new tetrahedra are the star of v; each of their vertices is in one.
+            self.hint.push(self.builder.last);
+            for t in self.star_slots(v, self.builder.last) {
+                for x in self.builder.tets[t as usize].v {
+                    if (x as usize) < self.hint.len() {
+                        self.hint[x as usize] = t;
+                    }
+                }
+            }
+        } else {
+            self.refresh_hints();
+        }
         Ok(id)
     }
 
@@ -201,8 +221,17 @@ impl Delaunay3d {
     /// The visibility walk towards `p`: the slot of a finite tetrahedron whose closure contains
     /// `p`, or of a ghost whose hull triangle `p` is strictly beyond.
     fn walk(&self, p: [f64; 3]) -> Option<u32> {
+        self.walk_from(p, None)
+    }
+
+    /// [`Self::walk`] from the slot `start` (when live), else from the last insertion.
+    fn walk_from(&self, p: [f64; 3], start: Option<u32>) -> Option<u32> {
         let b = &self.builder;
-        let mut t = self.start_slot()?;
+        let live = |t: u32| (t as usize) < b.tets.len() && b.tets[t as usize].v[0] != DEAD;
+        let mut t = match start {
+            Some(t) if self.started && live(t) => t,
+            _ => self.start_slot()?,
+        };
         if b.is_ghost(t) {
             t = b.tets[t as usize].n[3] >> 2;
         }
@@ -272,18 +301,37 @@ impl Delaunay3d {
         Location::Tetrahedron(tet.v.map(|x| b.orig[x as usize]))
     }
 
-    /// The slots of the tetrahedra (ghosts included) incident to the vertex of public id `a`.
-    fn star(&self, a: u32) -> Vec<u32> {
-        let Some(&ia) = self.internal.get(a as usize) else {
-            return Vec::new();
-        };
-        let Some(t0) = self.walk(self.coords[a as usize]) else {
-            return Vec::new();
-        };
+    /// One slot per internal id containing it (a scan; after builds from scratch).
+    fn refresh_hints(&mut self) {
         let b = &self.builder;
-        if !b.tets[t0 as usize].v.contains(&ia) {
-            return Vec::new();
+        let mut hint = vec![u32::MAX; b.pts.len()];
+        for (t, tet) in b.tets.iter().enumerate() {
+            if tet.v[0] != DEAD {
+                for x in tet.v {
+                    if (x as usize) < hint.len() {
+                        hint[x as usize] = t as u32;
+                    }
+                }
+            }
         }
+        self.hint = hint;
+    }
+
+    /// A live slot containing the internal vertex `ia`: its hint when still valid, else a walk.
+    fn slot_of(&self, ia: u32) -> Option<u32> {
+        let b = &self.builder;
+        if let Some(&t) = self.hint.get(ia as usize) {
+            if (t as usize) < b.tets.len() && b.tets[t as usize].v[0] != DEAD && b.tets[t as usize].v.contains(&ia) {
+                return Some(t);
+            }
+        }
+        let t0 = self.walk_from(b.p(ia), None)?;
+        b.tets[t0 as usize].v.contains(&ia).then_some(t0)
+    }
+
+    /// The slots around internal vertex `ia`, from the slot `t0` containing it.
+    fn star_slots(&self, ia: u32, t0: u32) -> Vec<u32> {
+        let b = &self.builder;
         let mut out = vec![t0];
         let mut i = 0;
         while i < out.len() {
@@ -301,6 +349,39 @@ impl Delaunay3d {
             }
         }
         out
+    }
+
+    /// The slots of the tetrahedra (ghosts included) incident to the vertex of public id `a`.
+    fn star(&self, a: u32) -> Vec<u32> {
+        let Some(&ia) = self.internal.get(a as usize) else {
+            return Vec::new();
+        };
+        match self.slot_of(ia) {
+            Some(t0) => self.star_slots(ia, t0),
+            None => Vec::new(),
+        }
+    }
+
+    /// Like [`Self::locate`], walking from a tetrahedron of vertex `near` (a public id close to
+    /// `p`, e.g. a vertex of the tetrahedron whose circumcentre `p` is): much shorter walks than
+    /// from the last insertion when queries jump around.
+    pub fn locate_near(&self, p: [f64; 3], near: u32) -> Location {
+        if let Some(&id) = self.by_coords.get(&key(p)) {
+            return Location::Vertex(id);
+        }
+        if !p.iter().all(|x| x.is_finite()) {
+            return Location::Outside;
+        }
+        let start = self.internal.get(near as usize).and_then(|&ia| self.slot_of(ia));
+        let Some(t) = self.walk_from(p, start) else {
+            return Location::NoTetrahedra;
+        };
+        let b = &self.builder;
+        let tet = b.tets[t as usize];
+        if tet.v[3] == INF {
+            return Location::Outside;
+        }
+        Location::Tetrahedron(tet.v.map(|x| b.orig[x as usize]))
     }
 
     /// The finite tetrahedra incident to the vertex `a` (public ids, positively oriented); empty
@@ -336,10 +417,16 @@ impl Delaunay3d {
     /// finite, or there are no tetrahedra. It is connected, so it is found by a search from the
     /// tetrahedron containing `p` (or, outside the hull, from the hull triangles `p` sees).
     pub fn conflicts(&self, p: [f64; 3]) -> Vec<[u32; 4]> {
+        self.conflicts_near(p, u32::MAX)
+    }
+
+    /// [`Self::conflicts`], walking from a tetrahedron of vertex `near` (see [`Self::locate_near`]).
+    pub fn conflicts_near(&self, p: [f64; 3], near: u32) -> Vec<[u32; 4]> {
         if self.by_coords.contains_key(&key(p)) || !p.iter().all(|x| x.is_finite()) {
             return Vec::new();
         }
-        let Some(seed) = self.walk(p) else {
+        let start = self.internal.get(near as usize).and_then(|&ia| self.slot_of(ia));
+        let Some(seed) = self.walk_from(p, start) else {
             return Vec::new();
         };
         let b = &self.builder;

@@ -76,7 +76,8 @@ pub enum Feature {
     Corner(u32),
     /// The interior of an input edge (an index into [`ConformingMesh::edges`]).
     Edge(u32),
-    /// The interior of an input triangle (its index in [`Polyhedron::triangles`]).
+    /// The interior of a facet (an index into [`ConformingMesh::facets`]: a group of coplanar
+    /// input triangles, or one triangle).
     Face(u32),
     /// The interior of the domain (a point added by quality refinement).
     Volume,
@@ -103,6 +104,11 @@ pub struct ConformOptions {
     /// along such an edge, so the mutual encroachment of two faces at an acute angle does not
     /// cascade. Missing subfaces are still recovered. `0` protects nothing.
     pub protect_below_degrees: f64,
+    /// Merge exactly coplanar neighbouring input triangles into one facet (default `true`, as
+    /// TetGen does): the diagonals of a triangulated flat face are then not constraints, so
+    /// they neither need Steiner points nor make small angles with the face's edges. Boundary
+    /// faces then conform to the facets (each facet a union of them).
+    pub merge_coplanar: bool,
 }
 
 impl Default for ConformOptions {
@@ -112,6 +118,7 @@ impl Default for ConformOptions {
             split_encroached_subfaces: true,
             encroachment_margin: 1e-10,
             protect_below_degrees: 90.0,
+            merge_coplanar: true,
         }
     }
 }
@@ -153,6 +160,8 @@ pub struct ConformReport {
     pub missing_subfaces: usize,
     /// Faces where the flood fill met a contradiction (0 when the boundary is recovered).
     pub inconsistent_faces: usize,
+    /// Constructed points that rounded onto an existing vertex (not inserted).
+    pub duplicates: usize,
 }
 
 /// The result of [`conforming`].
@@ -169,8 +178,11 @@ pub struct ConformingMesh {
     /// The boundary of the inside tetrahedra: three vertex ids per triangle, counter-clockwise
     /// seen from outside.
     pub boundary: Vec<u32>,
-    /// Per boundary triangle, the input triangle it lies in (`u32::MAX`: none, an inconsistency).
+    /// Per boundary triangle, the facet it lies in (`u32::MAX`: none, an inconsistency).
     pub boundary_faces: Vec<u32>,
+    /// The facets: the input triangles (indices into [`Polyhedron::triangles`]) of each; see
+    /// [`ConformOptions::merge_coplanar`].
+    pub facets: Vec<Vec<u32>>,
     /// What was done.
     pub report: ConformReport,
 }
@@ -198,6 +210,21 @@ fn norm2(u: [f64; 3]) -> f64 {
     dot3(u, u)
 }
 
+/// The power of two nearest `x > 0` on a log scale (`2^round(log2 x)`), from its exponent bits and
+/// one comparison with `sqrt(2)`: the same on every platform (`log2` may round differently).
+fn nearest_power_of_two(x: f64) -> f64 {
+    if !(x.is_finite() && x >= f64::MIN_POSITIVE) {
+        return x;
+    }
+    let e = ((x.to_bits() >> 52) & 0x7ff) as i32 - 1023;
+    let below = 2f64.powi(e); // exact: a power of two
+    if x >= below * core::f64::consts::SQRT_2 {
+        2.0 * below
+    } else {
+        below
+    }
+}
+
 /// The centre of the circle through `a, b, c` (floating point), `None` for a degenerate triangle.
 pub(super) fn circumcenter3(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> Option<[f64; 3]> {
     let (u, v) = (sub3(b, a), sub3(c, a));
@@ -216,19 +243,29 @@ pub(super) fn circumcenter3(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> Option<[f6
 pub(super) struct State {
     pub(super) dt: Delaunay3d,
     pub(super) corners: Vec<[f64; 3]>,
+    /// The input triangles.
     pub(super) triangles: Vec<[u32; 3]>,
+    /// The facets: maximal groups of exactly coplanar input triangles connected across edges
+    /// (one triangle each without [`ConformOptions::merge_coplanar`]).
+    pub(super) facets: Vec<Vec<u32>>,
+    /// The input vertices of each facet.
+    pub(super) facet_corners: Vec<Vec<u32>>,
+    /// `0, 1, 2, ...`: facet ids to borrow as slices.
+    pub(super) face_ids: Vec<u32>,
     pub(super) features: Vec<Feature>,
     pub(super) edges: Vec<[u32; 2]>,
-    /// The three edges of each triangle.
-    pub(super) face_edges: Vec<[u32; 3]>,
-    /// The triangles of each edge.
+    /// The edges bounding each facet ("faces" below are facets).
+    pub(super) face_edges: Vec<Vec<u32>>,
+    /// The facets of each edge (two).
     pub(super) edge_faces: Vec<Vec<u32>>,
-    /// The triangles around each corner.
+    /// The facets around each corner.
     pub(super) corner_faces: Vec<Vec<u32>>,
-    /// Per triangle, the triangles meeting it along a protected (acute) edge.
+    /// Per facet, the facets meeting it along a protected (acute) edge.
     pub(super) sharp_neighbours: Vec<Vec<u32>>,
     /// Per edge, whether it is protected.
     pub(super) sharp_edge: Vec<bool>,
+    /// Per corner, whether it is an end of a protected edge.
+    pub(super) sharp_corner: Vec<bool>,
     /// Per edge, `(t, id)` of its vertices sorted by the parameter `t` (ends included).
     pub(super) edge_points: Vec<Vec<(f64, u32)>>,
     /// Per triangle, its Steiner points inside.
@@ -264,7 +301,9 @@ impl State {
         }
         let id = self.dt.insert(p)?;
         if (id as usize) < self.features.len() {
-            self.stuck = true;
+            // A constructed point that rounds onto a vertex: not inserted (the callers see no
+            // progress and stop treating what asked for it).
+            self.report.duplicates += 1;
             return Ok(None);
         }
         self.features.push(feature);
@@ -300,7 +339,7 @@ impl State {
         let corner = |id: u32| matches!(self.features[id as usize], Feature::Corner(_));
         let len = norm2(sub3(pb, pa)).sqrt();
         let l = (tb - ta) * len;
-        let shell = if l > 0.0 && len > 0.0 { 2f64.powi((0.5 * l).log2().round() as i32) / len } else { 0.0 };
+        let shell = if l > 0.0 && len > 0.0 { nearest_power_of_two(0.5 * l) / len } else { 0.0 };
         let t = match (corner(ia), corner(ib)) {
             (true, false) if shell > 0.0 && ta + shell < tb => ta + shell,
             (false, true) if shell > 0.0 && tb - shell > ta => tb - shell,
@@ -325,7 +364,11 @@ impl State {
                 if self.segment_bad(a, b) {
                     bad += 1;
                     if !self.split(e, i)? {
-                        return Ok(bad);
+                        if self.stuck {
+                            return Ok(bad);
+                        }
+                        i += 1; // the split point rounded onto a vertex: leave this one
+                        continue;
                     }
                     i += 2;
                 } else {
@@ -344,11 +387,12 @@ impl State {
         }
     }
 
-    /// The subfaces of triangle `f`: the 2D Delaunay triangulation of its vertices, without the
-    /// flat triangles along one edge.
+    /// The subfaces of facet `f`: the 2D Delaunay triangulation of its vertices, without the
+    /// flat triangles along one edge and (for a facet of several triangles, maybe not convex)
+    /// those whose centroid is outside the facet.
     pub(super) fn subfaces(&self, f: usize) -> Result<Vec<[u32; 3]>> {
-        let [a, b, c] = self.triangles[f];
-        let mut ids: Vec<u32> = vec![a, b, c];
+        let [a, b, c] = self.triangles[self.facets[f][0] as usize];
+        let mut ids: Vec<u32> = self.facet_corners[f].clone();
         for &e in &self.face_edges[f] {
             let pts = &self.edge_points[e as usize];
             ids.extend(pts[1..pts.len() - 1].iter().map(|x| x.1));
@@ -369,9 +413,25 @@ impl State {
         for t in tri.triangles.chunks_exact(3) {
             let s = [ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]];
             let along_one_edge = self.face_edges[f].iter().any(|&e| s.iter().all(|&v| self.on_edge(v, e as usize)));
-            if !along_one_edge {
-                out.push(s);
+            if along_one_edge {
+                continue;
             }
+            if self.facets[f].len() > 1 {
+                let g = [0, 1].map(|k| t.iter().map(|&i| flat[2 * i as usize + k]).sum::<f64>() / 3.0);
+                let inside = self.facets[f].iter().any(|&tr| {
+                    let q = self.triangles[tr as usize].map(|v| {
+                        let d = sub3(self.corners[v as usize], pa);
+                        [dot3(d, u) / lu, dot3(d, w) / lw]
+                    });
+                    let side =
+                        |a: [f64; 2], b: [f64; 2]| (b[0] - a[0]) * (g[1] - a[1]) - (b[1] - a[1]) * (g[0] - a[0]) >= 0.0;
+                    side(q[0], q[1]) && side(q[1], q[2]) && side(q[2], q[0])
+                });
+                if !inside {
+                    continue;
+                }
+            }
+            out.push(s);
         }
         Ok(out)
     }
@@ -389,9 +449,19 @@ impl State {
                 !self.face_edges[f].contains(&e) && self.edge_faces[e as usize].iter().any(|g| nb.contains(g))
             }
             Feature::Corner(c) => {
-                !self.triangles[f].contains(&c) && self.corner_faces[c as usize].iter().any(|g| nb.contains(g))
+                !self.facet_corners[f].contains(&c) && self.corner_faces[c as usize].iter().any(|g| nb.contains(g))
             }
             Feature::Volume => false,
+        }
+    }
+
+    /// Whether vertex `v` lies on a protected edge (its interior or one of its ends): the quality
+    /// stage leaves the tetrahedra there, and does not split the boundary near them.
+    pub(super) fn near_protected(&self, v: u32) -> bool {
+        match self.features[v as usize] {
+            Feature::Edge(e) => self.sharp_edge[e as usize],
+            Feature::Corner(c) => self.sharp_corner[c as usize],
+            Feature::Face(_) | Feature::Volume => false,
         }
     }
 
@@ -455,7 +525,7 @@ impl State {
     /// to the triangle in this pass); returns how many subfaces were bad.
     fn face_pass(&mut self) -> Result<usize> {
         let mut bad = 0;
-        for f in 0..self.triangles.len() {
+        for f in 0..self.facets.len() {
             let subs = self.subfaces(f)?;
             let bad_subs: Vec<[u32; 3]> = subs.into_iter().filter(|&s| self.subface_bad(f, s)).collect();
             bad += bad_subs.len();
@@ -522,10 +592,26 @@ impl State {
 
     /// Whether `p`, projected onto the plane of triangle `f`, is inside it (floating point).
     fn inside_face(&self, f: usize, p: [f64; 3]) -> bool {
-        let [a, b, c] = self.triangles[f].map(|i| self.corners[i as usize]);
-        let n = cross3(sub3(b, a), sub3(c, a));
-        let side = |u: [f64; 3], v: [f64; 3]| dot3(cross3(sub3(v, u), sub3(p, u)), n) >= 0.0;
-        side(a, b) && side(b, c) && side(c, a)
+        // Strictly inside, by more than the encroachment margin of the triangle's area, across the
+        // facet's boundary edges (a point within rounding of one is split on the edge instead);
+        // across edges inside the facet, closed.
+        self.facets[f].iter().any(|&tr| {
+            let t = self.triangles[tr as usize];
+            let [a, b, c] = t.map(|i| self.corners[i as usize]);
+            let n = cross3(sub3(b, a), sub3(c, a));
+            let floor = self.margin * dot3(n, n);
+            (0..3).all(|k| {
+                let (i, j) = (t[k], t[(k + 1) % 3]);
+                let (u, v) = (self.corners[i as usize], self.corners[j as usize]);
+                let x = dot3(cross3(sub3(v, u), sub3(p, u)), n);
+                let boundary = self.face_edges[f].iter().any(|&e| self.edges[e as usize] == [i.min(j), i.max(j)]);
+                if boundary {
+                    x > floor
+                } else {
+                    x >= 0.0
+                }
+            })
+        })
     }
 }
 
@@ -549,24 +635,84 @@ impl State {
             return Err(Error::InvalidArgument { argument: "poly", message: "the vertices are coplanar".into() });
         }
         let triangles: Vec<[u32; 3]> = poly.triangles.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect();
+        // The triangles of each input edge.
+        let mut tri_edges: HashMap<(u32, u32), Vec<u32>> = HashMap::new();
+        for (f, t) in triangles.iter().enumerate() {
+            for k in 0..3 {
+                let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
+                tri_edges.entry((a, b)).or_default().push(f as u32);
+            }
+        }
+        // Facets: union of triangles across exactly coplanar edges (validated: a manifold without
+        // self-intersection, so two coplanar triangles on an edge continue each other flat).
+        let mut parent: Vec<u32> = (0..triangles.len() as u32).collect();
+        fn root(parent: &mut [u32], mut x: u32) -> u32 {
+            while parent[x as usize] != x {
+                parent[x as usize] = parent[parent[x as usize] as usize];
+                x = parent[x as usize];
+            }
+            x
+        }
+        let mut flat_edge: std::collections::HashSet<(u32, u32)> = Default::default();
+        if options.merge_coplanar {
+            let mut keys: Vec<&(u32, u32)> = tri_edges.keys().collect();
+            keys.sort_unstable();
+            for &(a, b) in keys {
+                let ts = &tri_edges[&(a, b)];
+                if ts.len() != 2 {
+                    continue;
+                }
+                let apex = |t: u32| triangles[t as usize].iter().copied().find(|&v| v != a && v != b).unwrap_or(a);
+                let q = |v: u32| point(&poly.vertices, v);
+                if crate::delaunay3d::orient3d(q(a), q(b), q(apex(ts[0])), q(apex(ts[1]))) == 0.0 {
+                    flat_edge.insert((a, b));
+                    let (x, y) = (root(&mut parent, ts[0]), root(&mut parent, ts[1]));
+                    parent[x.max(y) as usize] = x.min(y);
+                }
+            }
+        }
+        let mut facet_id: HashMap<u32, u32> = HashMap::new();
+        let mut facets: Vec<Vec<u32>> = Vec::new();
+        for t in 0..triangles.len() as u32 {
+            let r = root(&mut parent, t);
+            let id = *facet_id.entry(r).or_insert_with(|| {
+                facets.push(Vec::new());
+                (facets.len() - 1) as u32
+            });
+            facets[id as usize].push(t);
+        }
+        let facet_of: Vec<u32> = (0..triangles.len() as u32).map(|t| facet_id[&root(&mut parent, t)]).collect();
         let mut edges = Vec::new();
         let mut edge_id: HashMap<(u32, u32), u32> = HashMap::new();
-        let mut face_edges = Vec::with_capacity(triangles.len());
+        let mut face_edges: Vec<Vec<u32>> = vec![Vec::new(); facets.len()];
         let mut edge_faces: Vec<Vec<u32>> = Vec::new();
         let mut corner_faces: Vec<Vec<u32>> = vec![Vec::new(); nv];
-        for (f, t) in triangles.iter().enumerate() {
-            let mut fe = [0u32; 3];
+        let mut facet_corners: Vec<Vec<u32>> = vec![Vec::new(); facets.len()];
+        for (tr, t) in triangles.iter().enumerate() {
+            let f = facet_of[tr];
             for k in 0..3 {
-                corner_faces[t[k] as usize].push(f as u32);
+                if !corner_faces[t[k] as usize].contains(&f) {
+                    corner_faces[t[k] as usize].push(f);
+                }
+                if !facet_corners[f as usize].contains(&t[k]) {
+                    facet_corners[f as usize].push(t[k]);
+                }
                 let (a, b) = (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]));
-                fe[k] = *edge_id.entry((a, b)).or_insert_with(|| {
+                if flat_edge.contains(&(a, b)) {
+                    continue;
+                }
+                let e = *edge_id.entry((a, b)).or_insert_with(|| {
                     edges.push([a, b]);
                     edge_faces.push(Vec::new());
                     (edges.len() - 1) as u32
                 });
-                edge_faces[fe[k] as usize].push(f as u32);
+                if !edge_faces[e as usize].contains(&f) {
+                    edge_faces[e as usize].push(f);
+                }
+                if !face_edges[f as usize].contains(&e) {
+                    face_edges[f as usize].push(e);
+                }
             }
-            face_edges.push(fe);
         }
         let sharp: std::collections::HashSet<[u32; 2]> = if options.protect_below_degrees > 0.0 {
             poly.sharp_edges(options.protect_below_degrees).into_iter().map(|[a, b]| [a.min(b), a.max(b)]).collect()
@@ -574,7 +720,7 @@ impl State {
             Default::default()
         };
         let sharp_edge: Vec<bool> = edges.iter().map(|e| sharp.contains(e)).collect();
-        let mut sharp_neighbours = vec![Vec::new(); triangles.len()];
+        let mut sharp_neighbours = vec![Vec::new(); facets.len()];
         for (e, fs) in edge_faces.iter().enumerate() {
             if sharp_edge[e] {
                 for &f in fs {
@@ -582,13 +728,23 @@ impl State {
                 }
             }
         }
+        let mut sharp_corner = vec![false; nv];
+        for (e, &[a, b]) in edges.iter().enumerate() {
+            if sharp_edge[e] {
+                sharp_corner[a as usize] = true;
+                sharp_corner[b as usize] = true;
+            }
+        }
         let edge_points = edges.iter().map(|&[a, b]| vec![(0.0, a), (1.0, b)]).collect();
         let corners = (0..nv as u32).map(|i| point(&poly.vertices, i)).collect();
         Ok(State {
             dt,
             corners,
-            face_points: vec![Vec::new(); triangles.len()],
+            face_points: vec![Vec::new(); facets.len()],
             triangles,
+            face_ids: (0..facets.len() as u32).collect(),
+            facets,
+            facet_corners,
             features: (0..nv as u32).map(Feature::Corner).collect(),
             edges,
             face_edges,
@@ -596,6 +752,7 @@ impl State {
             corner_faces,
             sharp_neighbours,
             sharp_edge,
+            sharp_corner,
             edge_points,
             steiner: 0,
             max_steiner: options.max_steiner,
@@ -612,10 +769,12 @@ impl State {
             if self.stuck {
                 return Ok(());
             }
-            if self.edge_pass()? > 0 {
+            let before = self.steiner;
+            if self.edge_pass()? > 0 && self.steiner > before {
                 continue;
             }
-            if self.stuck || self.face_pass()? == 0 {
+            if self.stuck || self.face_pass()? == 0 || self.steiner == before {
+                // Done, or nothing more can be inserted (the final counts tell what is left).
                 return Ok(());
             }
         }
@@ -624,7 +783,7 @@ impl State {
     /// Every current subface (sorted ids) and its input triangle.
     pub(super) fn subface_map(&self) -> Result<HashMap<[u32; 3], u32>> {
         let mut sub_of: HashMap<[u32; 3], u32> = HashMap::new();
-        for f in 0..self.triangles.len() {
+        for f in 0..self.facets.len() {
             for mut sf in self.subfaces(f)? {
                 sf.sort_unstable();
                 sub_of.insert(sf, f as u32);
@@ -693,7 +852,7 @@ impl State {
         }
         let mut bad_faces = 0;
         let mut missing_faces = 0;
-        for f in 0..self.triangles.len() {
+        for f in 0..self.facets.len() {
             for sf in self.subfaces(f)? {
                 bad_faces += usize::from(self.subface_bad(f, sf));
                 missing_faces += usize::from(!self.dt.has_face(sf[0], sf[1], sf[2]));
@@ -738,6 +897,7 @@ impl State {
             tetrahedra,
             boundary,
             boundary_faces,
+            facets: self.facets,
             report,
         })
     }

@@ -86,6 +86,10 @@ pub struct Mesh3dOptions {
     /// Dihedral angle (degrees) below which a tetrahedron counts as a sliver in the reports
     /// (default 15).
     pub sliver_angle: f64,
+    /// Refinement also splits tetrahedra whose four vertices are all on the boundary and whose
+    /// smallest dihedral angle is below this many degrees (default 10; 0: off): sliver removal
+    /// moves interior vertices only, so it cannot remove those.
+    pub boundary_sliver_angle: f64,
 }
 
 impl Default for Mesh3dOptions {
@@ -98,6 +102,7 @@ impl Default for Mesh3dOptions {
             conform: ConformOptions::default(),
             slivers: SliverOptions::default(),
             sliver_angle: 15.0,
+            boundary_sliver_angle: 10.0,
         }
     }
 }
@@ -113,6 +118,12 @@ impl Mesh3dOptions {
         }
         if !(self.sliver_angle.is_finite() && (0.0..=70.0).contains(&self.sliver_angle)) {
             return bad("sliver_angle", format!("must be in [0, 70] degrees, got {}", self.sliver_angle));
+        }
+        if !(self.boundary_sliver_angle.is_finite() && (0.0..=30.0).contains(&self.boundary_sliver_angle)) {
+            return bad(
+                "boundary_sliver_angle",
+                format!("must be in [0, 30] degrees, got {}", self.boundary_sliver_angle),
+            );
         }
         self.conform.check()?;
         self.slivers.check()
@@ -147,8 +158,8 @@ pub struct Mesh3dReport {
 /// A tetrahedral mesh of a polyhedral domain (see [`mesh3d`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh3d {
-    /// x, y, z per vertex: the polyhedron's vertices (same ids), then the Steiner points. Every
-    /// vertex is a vertex of some tetrahedron.
+    /// x, y, z per vertex: the polyhedron's vertices (same ids), then the Steiner points, each a
+    /// vertex of some tetrahedron (so is every polyhedron vertex when the mesh is complete).
     pub vertices: Vec<f64>,
     /// Per vertex, the input feature it lies on.
     pub features: Vec<Feature>,
@@ -158,28 +169,31 @@ pub struct Mesh3d {
     pub tetrahedra: Vec<u32>,
     /// The boundary faces: three vertex ids each, counter-clockwise seen from outside.
     pub boundary: Vec<u32>,
-    /// Per boundary face, the input triangle it lies in.
+    /// Per boundary face, the facet it lies in (an index into [`Mesh3d::facets`]).
     pub boundary_faces: Vec<u32>,
+    /// The facets: the input triangles of each (groups of exactly coplanar neighbours, see
+    /// [`ConformOptions::merge_coplanar`]). Every facet is a union of boundary faces.
+    pub facets: Vec<Vec<u32>>,
     /// What was done.
     pub report: Mesh3dReport,
 }
 
-/// Drops the vertices no tetrahedron uses (Steiner points that fell outside the domain) and
-/// renumbers the rest in order.
-fn compact(m: &mut ConformingMesh) {
+/// Drops the Steiner points no tetrahedron uses (points that fell outside the domain) and
+/// renumbers the other Steiner points in order; the polyhedron's `nv` vertices keep their ids.
+fn compact(m: &mut ConformingMesh, nv: usize) {
     let n = m.features.len();
     let mut used = vec![false; n];
     for &v in &m.tetrahedra {
         used[v as usize] = true;
     }
-    if used.iter().all(|&u| u) {
+    if used[nv.min(n)..].iter().all(|&u| u) {
         return;
     }
     let mut new_id = vec![u32::MAX; n];
     let mut vertices = Vec::new();
     let mut features = Vec::new();
     for i in 0..n {
-        if used[i] {
+        if i < nv || used[i] {
             new_id[i] = features.len() as u32;
             features.push(m.features[i]);
             vertices.extend_from_slice(&m.vertices[3 * i..3 * i + 3]);
@@ -204,21 +218,33 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     let mut refine = RefineReport::default();
     let bounded = options.radius_edge.is_finite() || options.max_volume.is_finite();
     let mut bad = usize::from(bounded);
+    let mut stalled = false;
     while bounded && !s.stuck && refine.passes < options.max_passes {
-        bad = s.quality_pass(options.radius_edge, options.max_volume, &mut refine)?;
+        let before = s.steiner;
+        bad = s.quality_pass(options.radius_edge, options.max_volume, options.boundary_sliver_angle, &mut refine)?;
         if bad == 0 {
             break;
         }
         s.recover()?;
+        if s.steiner == before {
+            // Nothing more can be done: this pass saw every tetrahedron left.
+            stalled = true;
+            break;
+        }
     }
     if bounded && bad > 0 {
-        bad = count_bad(&s, options)?;
+        if stalled {
+            refine.bad_left = bad.saturating_sub(refine.protected_left);
+        } else {
+            (refine.bad_left, refine.protected_left) = count_bad(&s, options)?;
+        }
+    } else {
+        refine.protected_left = 0;
     }
-    refine.bad_left = if bounded { bad } else { 0 };
     refine.complete = refine.bad_left == 0;
     let polyhedron = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
     let mut m = s.finish()?;
-    compact(&mut m);
+    compact(&mut m, polyhedron.vertex_count());
     let mut stages = vec![StageQuality {
         stage: "delaunay refinement",
         quality: quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle),
@@ -241,18 +267,29 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
         tetrahedra: m.tetrahedra,
         boundary: m.boundary,
         boundary_faces: m.boundary_faces,
+        facets: m.facets,
     })
 }
 
-/// Inside tetrahedra over the bounds (a classification of the current state).
-fn count_bad(s: &State, options: &Mesh3dOptions) -> Result<usize> {
+/// Inside tetrahedra over the bounds (a classification of the current state): those away from
+/// protected edges and those near them (a vertex on one; the others' circumcentres may encroach
+/// the boundary near one, which only a pass can tell, so they count as away).
+fn count_bad(s: &State, options: &Mesh3dOptions) -> Result<(usize, usize)> {
     let cls = s.classify()?;
     let mesh = &cls.mesh;
-    Ok((0..mesh.len())
-        .filter(|&t| cls.inside[t] == Some(true))
-        .filter(|&t| {
-            let c = quality::corners(&mesh.vertices, &mesh.tetrahedra, t);
-            quality::radius_edge(c) > options.radius_edge || quality::volume(c) > options.max_volume
-        })
-        .count())
+    let (mut away, mut near) = (0, 0);
+    for t in 0..mesh.len() {
+        if cls.inside[t] != Some(true) {
+            continue;
+        }
+        let c = quality::corners(&mesh.vertices, &mesh.tetrahedra, t);
+        if quality::radius_edge(c) > options.radius_edge || quality::volume(c) > options.max_volume {
+            if mesh.tetrahedra[4 * t..4 * t + 4].iter().any(|&v| s.near_protected(v)) {
+                near += 1;
+            } else {
+                away += 1;
+            }
+        }
+    }
+    Ok((away, near))
 }

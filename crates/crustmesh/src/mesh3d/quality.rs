@@ -7,8 +7,9 @@
 //! tetrahedron); Delaunay refinement bounds it, not the dihedral angles, which is why slivers
 //! survive refinement and need [`super::slivers`].
 //!
-//! All measures are computed in floating point (they are reported, never used for a
-//! combinatorial decision).
+//! All measures are computed in floating point with `+ - * / sqrt` only (angles through
+//! [`crate::geometry::atan2_portable`]), so they have the same bits natively and in wasm: the
+//! refinement and sliver decisions taken on them do not depend on the platform.
 //!
 //! ```
 //! use crustmesh::mesh3d::quality::{dihedral_angles, tet_quality};
@@ -46,7 +47,7 @@ pub fn dihedral_angles(t: [[f64; 3]; 4]) -> [f64; 6] {
             // The angle between the two half-planes: atan2 of |n1 x n2| (scaled by |e|) and n1.n2.
             let s = norm(cross3(n1, n2));
             let c = dot3(n1, n2);
-            out[k] = s.atan2(c).to_degrees();
+            out[k] = crate::geometry::degrees(crate::geometry::atan2_portable(s, c));
         }
     }
     out

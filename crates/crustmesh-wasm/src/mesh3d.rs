@@ -1,0 +1,371 @@
+//! Binding of 3D meshing: a closed oriented surface in, tetrahedra filling it out (Delaunay
+//! refinement with sliver removal, `crustmesh::mesh3d`). Arrays cross flat (x, y, z per vertex,
+//! three ids per triangle, four per tetrahedron) and are not reordered: 3D has no y-down
+//! convention, tetrahedra are positively oriented, boundary faces counter-clockwise seen from
+//! outside. The report crosses as a plain object (camelCase fields). Options are parsed strictly.
+
+use crate::js_error;
+use crate::reconstruct::options;
+use crustmesh::mesh3d::{Mesh3d, Mesh3dOptions, Mesh3dReport, TetQuality};
+use crustmesh::polyhedron::Polyhedron;
+use crustmesh::Error;
+use serde::{Deserialize, Serialize};
+use wasm_bindgen::prelude::*;
+
+/// The option names, as JS writes them (also the names the core's errors are translated to).
+const MESH3D_FIELDS: &[&str] = &[
+    "radiusEdge",
+    "maxVolume",
+    "maxSteiner",
+    "maxPasses",
+    "odtIterations",
+    "perturbationRounds",
+    "targetAngle",
+    "sliverAngle",
+    "protectBelowDegrees",
+    "encroachmentMargin",
+    "splitEncroachedSubfaces",
+    "mergeCoplanar",
+    "boundarySliverAngle",
+];
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
+struct JsMesh3dOptions {
+    radius_edge: f64,
+    max_volume: f64,
+    max_steiner: f64,
+    max_passes: f64,
+    odt_iterations: f64,
+    perturbation_rounds: f64,
+    target_angle: f64,
+    sliver_angle: f64,
+    protect_below_degrees: f64,
+    encroachment_margin: f64,
+    split_encroached_subfaces: bool,
+    merge_coplanar: bool,
+    boundary_sliver_angle: f64,
+}
+
+impl Default for JsMesh3dOptions {
+    fn default() -> Self {
+        let d = Mesh3dOptions::default();
+        JsMesh3dOptions {
+            radius_edge: d.radius_edge,
+            max_volume: d.max_volume,
+            max_steiner: d.max_steiner as f64,
+            max_passes: d.max_passes as f64,
+            odt_iterations: d.slivers.odt_iterations as f64,
+            perturbation_rounds: d.slivers.perturbation_rounds as f64,
+            target_angle: d.slivers.target_angle,
+            sliver_angle: d.sliver_angle,
+            protect_below_degrees: d.conform.protect_below_degrees,
+            encroachment_margin: d.conform.encroachment_margin,
+            split_encroached_subfaces: d.conform.split_encroached_subfaces,
+            merge_coplanar: d.conform.merge_coplanar,
+            boundary_sliver_angle: d.boundary_sliver_angle,
+        }
+    }
+}
+
+/// `options.<name>`: a non-negative integer, or Infinity for "no limit" (a fraction would be
+/// truncated silently).
+fn whole(v: f64, name: &str) -> Result<usize, JsError> {
+    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
+        return Err(JsError::new(&format!("options.{name}: {v}: expected a non-negative integer")));
+    }
+    Ok(v.min(u32::MAX as f64) as usize)
+}
+
+fn mesh3d_options(value: JsValue) -> Result<Mesh3dOptions, JsError> {
+    let o: JsMesh3dOptions = options(value, "options", MESH3D_FIELDS)?;
+    let mut m = Mesh3dOptions {
+        radius_edge: o.radius_edge,
+        max_volume: o.max_volume,
+        max_steiner: whole(o.max_steiner, "maxSteiner")?,
+        max_passes: whole(o.max_passes, "maxPasses")?,
+        sliver_angle: o.sliver_angle,
+        boundary_sliver_angle: o.boundary_sliver_angle,
+        ..Mesh3dOptions::default()
+    };
+    m.slivers.odt_iterations = whole(o.odt_iterations, "odtIterations")?;
+    m.slivers.perturbation_rounds = whole(o.perturbation_rounds, "perturbationRounds")?;
+    m.slivers.target_angle = o.target_angle;
+    m.conform.protect_below_degrees = o.protect_below_degrees;
+    m.conform.encroachment_margin = o.encroachment_margin;
+    m.conform.split_encroached_subfaces = o.split_encroached_subfaces;
+    m.conform.merge_coplanar = o.merge_coplanar;
+    Ok(m)
+}
+
+/// `radius_edge` -> `radiusEdge`.
+fn camel(snake: &str) -> String {
+    let mut out = String::with_capacity(snake.len());
+    let mut upper = false;
+    for c in snake.chars() {
+        if c == '_' {
+            upper = true;
+        } else if upper {
+            out.push(c.to_ascii_uppercase());
+            upper = false;
+        } else {
+            out.push(c);
+        }
+    }
+    out
+}
+
+/// A core error with the names the JS caller wrote: `options.radiusEdge`, `surface.vertices[4]`,
+/// `surface.triangles`.
+fn mesh3d_error(e: Error) -> JsError {
+    let surface = match &e {
+        Error::OddLength { argument, .. }
+        | Error::NonFinite { argument, .. }
+        | Error::OutOfRange { argument, .. }
+        | Error::InvalidArgument { argument, .. } => matches!(*argument, "vertices" | "triangles"),
+        _ => false,
+    };
+    if surface {
+        return JsError::new(&format!("surface.{e}"));
+    }
+    if let Error::InvalidArgument { argument, message } = &e {
+        let name = camel(argument);
+        if MESH3D_FIELDS.contains(&name.as_str()) {
+            return JsError::new(&format!("options.{name}: {message}"));
+        }
+    }
+    js_error(e)
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct JsTetQuality {
+    /// The stage's name, in `stages` (a field of its own rather than `serde(flatten)`, which
+    /// would serialize a JS `Map`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    stage: Option<&'static str>,
+    tetrahedra: usize,
+    min_dihedral: f64,
+    max_dihedral: f64,
+    mean_min_dihedral: f64,
+    max_radius_edge: f64,
+    min_volume: f64,
+    total_volume: f64,
+    slivers: usize,
+    histogram: Vec<usize>,
+}
+
+impl JsTetQuality {
+    fn new(q: &TetQuality, stage: Option<&'static str>) -> Self {
+        JsTetQuality {
+            stage,
+            tetrahedra: q.tetrahedra,
+            min_dihedral: q.min_dihedral,
+            max_dihedral: q.max_dihedral,
+            mean_min_dihedral: q.mean_min_dihedral,
+            max_radius_edge: q.max_radius_edge,
+            min_volume: q.min_volume,
+            total_volume: q.total_volume,
+            slivers: q.slivers,
+            histogram: q.histogram.to_vec(),
+        }
+    }
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct JsConformReport {
+    complete: bool,
+    edge_points: usize,
+    face_points: usize,
+    bad_subsegments: usize,
+    bad_subfaces: usize,
+    missing_subfaces: usize,
+    inconsistent_faces: usize,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct JsRefineReport {
+    complete: bool,
+    passes: usize,
+    interior_points: usize,
+    yielded: usize,
+    bad_left: usize,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
+struct JsMesh3dReport {
+    complete: bool,
+    steiner_points: usize,
+    conform: JsConformReport,
+    refine: JsRefineReport,
+    stages: Vec<JsTetQuality>,
+    quality: JsTetQuality,
+}
+
+impl JsMesh3dReport {
+    fn new(r: &Mesh3dReport, steiner_points: usize) -> Self {
+        let c = &r.conform;
+        let q = &r.refine;
+        JsMesh3dReport {
+            complete: r.complete,
+            steiner_points,
+            conform: JsConformReport {
+                complete: c.complete,
+                edge_points: c.edge_points,
+                face_points: c.face_points,
+                bad_subsegments: c.bad_subsegments,
+                bad_subfaces: c.bad_subfaces,
+                missing_subfaces: c.missing_subfaces,
+                inconsistent_faces: c.inconsistent_faces,
+            },
+            refine: JsRefineReport {
+                complete: q.complete,
+                passes: q.passes,
+                interior_points: q.interior_points,
+                yielded: q.yielded,
+                bad_left: q.bad_left,
+            },
+            stages: r.stages.iter().map(|s| JsTetQuality::new(&s.quality, Some(s.stage))).collect(),
+            quality: JsTetQuality::new(&r.quality, None),
+        }
+    }
+}
+
+/// The adjacency of `tetrahedra` (four ids each): entry `4 t + k` is the tetrahedron across the
+/// face opposite vertex `k` of `t`, or -1 on the boundary. Sorting the faces by their vertex
+/// sets pairs them (deterministic; no hashing). A face of three tetrahedra cannot come out of a
+/// tetrahedralization; it is reported, not guessed at.
+fn neighbors(tetrahedra: &[u32]) -> Result<Vec<i32>, JsError> {
+    let n = tetrahedra.len() / 4;
+    let mut faces: Vec<([u32; 3], u32)> = Vec::with_capacity(4 * n);
+    for (t, tet) in tetrahedra.chunks_exact(4).enumerate() {
+        for k in 0..4 {
+            let mut f = [tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]];
+            f.sort_unstable();
+            faces.push((f, (4 * t + k) as u32));
+        }
+    }
+    faces.sort_unstable();
+    let mut out = vec![-1i32; 4 * n];
+    let mut i = 0;
+    while i < faces.len() {
+        let mut j = i + 1;
+        while j < faces.len() && faces[j].0 == faces[i].0 {
+            j += 1;
+        }
+        match j - i {
+            1 => {}
+            2 => {
+                let (a, b) = (faces[i].1 as usize, faces[i + 1].1 as usize);
+                out[a] = (b / 4) as i32;
+                out[b] = (a / 4) as i32;
+            }
+            m => {
+                let f = faces[i].0;
+                return Err(JsError::new(&format!(
+                    "crustmesh: internal error: face ({} {} {}) is in {m} tetrahedra",
+                    f[0], f[1], f[2]
+                )));
+            }
+        }
+        i = j;
+    }
+    Ok(out)
+}
+
+/// A tetrahedral mesh of a polyhedron: its arrays, each taken once, and its report.
+#[wasm_bindgen]
+pub struct RawMesh3d {
+    vertices: Vec<f64>,
+    tetrahedra: Vec<u32>,
+    neighbors: Vec<i32>,
+    boundary: Vec<u32>,
+    boundary_faces: Vec<u32>,
+    triangle_facets: Vec<u32>,
+    report: JsMesh3dReport,
+}
+
+#[wasm_bindgen]
+impl RawMesh3d {
+    /// x, y, z per vertex: the surface's vertices (same ids), then the Steiner points.
+    #[wasm_bindgen(js_name = takeVertices)]
+    pub fn take_vertices(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.vertices)
+    }
+    /// Four vertex ids per tetrahedron, positively oriented.
+    #[wasm_bindgen(js_name = takeTetrahedra)]
+    pub fn take_tetrahedra(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.tetrahedra)
+    }
+    /// Entry 4 t + k: the tetrahedron across the face opposite vertex k of t, or -1 on the boundary.
+    #[wasm_bindgen(js_name = takeNeighbors)]
+    pub fn take_neighbors(&mut self) -> Vec<i32> {
+        std::mem::take(&mut self.neighbors)
+    }
+    /// The boundary faces, three vertex ids each, counter-clockwise seen from outside.
+    #[wasm_bindgen(js_name = takeBoundary)]
+    pub fn take_boundary(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.boundary)
+    }
+    /// Per boundary face, the facet it lies in (0xffffffff: none, an incomplete mesh).
+    #[wasm_bindgen(js_name = takeBoundaryFaces)]
+    pub fn take_boundary_faces(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.boundary_faces)
+    }
+    /// Per input triangle, its facet (exactly coplanar neighbours merged unless `mergeCoplanar`
+    /// is false).
+    #[wasm_bindgen(js_name = takeTriangleFacets)]
+    pub fn take_triangle_facets(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.triangle_facets)
+    }
+    /// The report as a plain object (camelCase fields; each stage's quality beside its name).
+    pub fn report(&self) -> Result<JsValue, JsError> {
+        serde_wasm_bindgen::to_value(&self.report).map_err(|e| JsError::new(&format!("report: {e}")))
+    }
+}
+
+/// Tetrahedral mesh of the closed surface `vertices` (x, y, z each), `triangles` (three ids each,
+/// counter-clockwise seen from outside); options `{ radiusEdge?, maxVolume?, maxSteiner?,
+/// maxPasses?, odtIterations?, perturbationRounds?, targetAngle?, sliverAngle?,
+/// protectBelowDegrees?, encroachmentMargin?, splitEncroachedSubfaces?, mergeCoplanar?,
+/// boundarySliverAngle? }`.
+#[wasm_bindgen]
+pub fn mesh3d(vertices: &[f64], triangles: &[u32], options_value: JsValue) -> Result<RawMesh3d, JsError> {
+    let o = mesh3d_options(options_value)?;
+    let poly = Polyhedron::validated(vertices, triangles).map_err(mesh3d_error)?;
+    let m = crustmesh::mesh3d::mesh3d(&poly, &o).map_err(mesh3d_error)?;
+    let steiner = (m.vertices.len() / 3).saturating_sub(poly.vertex_count());
+    let report = JsMesh3dReport::new(&m.report, steiner);
+    let neighbors = neighbors(&m.tetrahedra)?;
+    let mut triangle_facets = vec![u32::MAX; poly.triangle_count()];
+    for (f, ts) in m.facets.iter().enumerate() {
+        for &t in ts {
+            triangle_facets[t as usize] = f as u32;
+        }
+    }
+    let Mesh3d { vertices, tetrahedra, boundary, boundary_faces, .. } = m;
+    Ok(RawMesh3d { vertices, tetrahedra, neighbors, boundary, boundary_faces, triangle_facets, report })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn option_names_in_camel_case() {
+        assert_eq!(camel("radius_edge"), "radiusEdge");
+        assert_eq!(camel("protect_below_degrees"), "protectBelowDegrees");
+        assert_eq!(camel("slivers"), "slivers");
+    }
+
+    #[test]
+    fn neighbours_of_two_tetrahedra_sharing_a_face() {
+        // 0 1 2 3 and 1 2 3 4 share the face 1 2 3, opposite vertex 0 of the first and 4 (slot 3)
+        // of the second.
+        let n = neighbors(&[0, 1, 2, 3, 1, 2, 3, 4]).ok().unwrap_or_default();
+        assert_eq!(n, vec![1, -1, -1, -1, -1, -1, -1, 0]);
+    }
+}
