@@ -85,9 +85,11 @@ test('lesson "Refinement in 3D": a smaller radius-edge bound, more tetrahedra, e
   assert.deepEqual(await pair(page, 'shown'), [await num(page, 'tetrahedra'), 0]);
   // Another domain, a volume bound.
   await select(page, 'shape', 'cube');
+  assert.equal(await page.inputValue('#volume'), '2.5', 'the cube starts with a volume bound');
+  await setSlider(page, 'volume', 0);
   const cube = await num(page, 'tetrahedra');
   await setSlider(page, 'volume', 2.5);
-  assert.ok((await num(page, 'tetrahedra')) > cube, 'a volume bound refines the cube');
+  assert.ok((await num(page, 'tetrahedra')) > cube, `a volume bound refines the cube: ${await num(page, 'tetrahedra')} > ${cube}`);
   assert.ok((await num(page, 'max-radius-edge')) <= 3);
   await finish(page, 'mesh3d-refine', errors, context);
 });

@@ -27,6 +27,7 @@ import { lloydLesson } from './lloyd.js';
 import { smoothingCompareLesson } from './smoothing-compare.js';
 import { refineSmoothLesson } from './refine-smooth.js';
 import { poissonLesson } from './poisson.js';
+import { boundaryRecoveryLesson, refinement3dLesson, sliverRemovalLesson } from './mesh3d.js';
 
 export const chapters: { id: Chapter; title: string; intro: string }[] = [
   {
@@ -69,5 +70,8 @@ export const lessons: Lesson[] = [
   lloydLesson,
   smoothingCompareLesson,
   refineSmoothLesson,
+  boundaryRecoveryLesson,
+  refinement3dLesson,
+  sliverRemovalLesson,
   poissonLesson,
 ];

@@ -1,0 +1,634 @@
+// Lessons "3D constraints and encroachment", "Refinement in 3D" and "Slivers after refinement"
+// (curriculum idea 30): tetrahedral meshing of polyhedral domains by `mesh3d` (boundary recovery,
+// Delaunay refinement, sliver removal by ODT and perturbation), seen through its report, a clipping
+// plane and the dihedral angles of the tetrahedra (computed here, for colouring).
+
+import { fade, mesh3d, palette, type Mesh3dOptions, type Mesh3dResult, type Surface, type View3d } from 'crustmesh';
+import type { Lesson, LessonHost } from '../lesson.js';
+import { Stage3d, viewControls } from '../stage3d.js';
+
+type V = [number, number, number];
+const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const dot = (a: V, b: V) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const norm = (a: V) => Math.sqrt(dot(a, a));
+const at = (c: ArrayLike<number>, i: number): V => [c[3 * i], c[3 * i + 1], c[3 * i + 2]];
+
+// ---- The test domains, as crates/crustmesh/src/polyhedron.rs builds them --------------------------
+
+function quads(qs: number[][]): number[] {
+  return qs.flatMap((q) => [q[0], q[1], q[2], q[0], q[2], q[3]]);
+}
+
+function surface(vertices: number[], triangles: number[]): Surface {
+  return { vertices: Float64Array.from(vertices), triangles: Uint32Array.from(triangles) };
+}
+
+/** The enclosed volume of an oriented surface (divergence theorem). */
+function surfaceVolume(s: Surface): number {
+  let v = 0;
+  for (let k = 0; k < s.triangles.length; k += 3) {
+    v += dot(at(s.vertices, s.triangles[k]), cross(at(s.vertices, s.triangles[k + 1]), at(s.vertices, s.triangles[k + 2])));
+  }
+  return v / 6;
+}
+
+function flipped(s: Surface): Surface {
+  const t = Uint32Array.from(s.triangles);
+  for (let k = 0; k < t.length; k += 3) [t[k + 1], t[k + 2]] = [t[k + 2], t[k + 1]];
+  return { vertices: s.vertices, triangles: t };
+}
+
+/** The cube [0, 1]^3: 8 vertices, 12 triangles. */
+function cube(): Surface {
+  const v: number[] = [];
+  for (let i = 0; i < 8; i++) v.push(i & 1, (i >> 1) & 1, (i >> 2) & 1);
+  return surface(v, quads([[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]));
+}
+
+/** The icosahedron in the unit sphere, each triangle split in four `levels` times onto the sphere. */
+function icosphere(levels = 1): Surface {
+  const t = (1 + Math.sqrt(5)) / 2;
+  const onSphere = (p: V): V => {
+    const s = 1 / norm(p);
+    return [p[0] * s, p[1] * s, p[2] * s];
+  };
+  const P: V[] = ([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]] as V[]).map(onSphere);
+  let F = [0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1];
+  // Outward: each normal away from the origin.
+  for (let k = 0; k < F.length; k += 3) {
+    const [a, b, c] = [P[F[k]], P[F[k + 1]], P[F[k + 2]]];
+    if (dot(cross(sub(b, a), sub(c, a)), [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]]) < 0) [F[k + 1], F[k + 2]] = [F[k + 2], F[k + 1]];
+  }
+  for (let s = 0; s < levels; s++) {
+    const mid = new Map<string, number>();
+    const m = (a: number, b: number) => {
+      const key = a < b ? `${a},${b}` : `${b},${a}`;
+      let id = mid.get(key);
+      if (id === undefined) {
+        P.push(onSphere([P[a][0] + P[b][0], P[a][1] + P[b][1], P[a][2] + P[b][2]]));
+        id = P.length - 1;
+        mid.set(key, id);
+      }
+      return id;
+    };
+    const G: number[] = [];
+    for (let k = 0; k < F.length; k += 3) {
+      const [a, b, c] = [F[k], F[k + 1], F[k + 2]];
+      const [ab, bc, ca] = [m(a, b), m(b, c), m(c, a)];
+      G.push(a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca);
+    }
+    F = G;
+  }
+  return surface(P.flat(), F);
+}
+
+/** The torus about the z axis, major radius R, minor r, nu x nv quads. */
+function torus(R = 1, r = 0.4, nu = 12, nv = 6): Surface {
+  const v: number[] = [];
+  for (let i = 0; i < nu; i++) {
+    for (let j = 0; j < nv; j++) {
+      const [u, w] = [(2 * Math.PI * i) / nu, (2 * Math.PI * j) / nv];
+      const d = R + r * Math.cos(w);
+      v.push(d * Math.cos(u), d * Math.sin(u), r * Math.sin(w));
+    }
+  }
+  const id = (i: number, j: number) => (i % nu) * nv + (j % nv);
+  const qs: number[][] = [];
+  for (let i = 0; i < nu; i++) for (let j = 0; j < nv; j++) qs.push([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
+  return surface(v, quads(qs));
+}
+
+/** A triangular prism whose edge along the y axis has the interior dihedral angle `deg`. */
+function wedge(deg = 30): Surface {
+  const a = (deg * Math.PI) / 180;
+  const section = [[0, 0], [1, 0], [Math.cos(a), Math.sin(a)]];
+  const v: number[] = [];
+  for (const y of [0, 1]) for (const s of section) v.push(s[0], y, s[1]);
+  const t = [0, 1, 2, 3, 5, 4];
+  for (let k = 0; k < 3; k++) {
+    const [p, q] = [k, (k + 1) % 3];
+    t.push(q, p, p + 3, q, p + 3, q + 3);
+  }
+  const s = surface(v, t);
+  return surfaceVolume(s) < 0 ? flipped(s) : s;
+}
+
+interface Domain {
+  text: string;
+  surface: Surface;
+  volume: number;
+}
+
+function domain(text: string, s: Surface): Domain {
+  return { text, surface: s, volume: surfaceVolume(s) };
+}
+
+let domainCache: Record<string, Domain> | null = null;
+function domains(): Record<string, Domain> {
+  domainCache ??= {
+    cube: domain('cube', cube()),
+    wedge: domain('wedge (a 30\u00b0 edge)', wedge(30)),
+    icosphere: domain('icosphere (80 triangles)', icosphere(1)),
+    torus: domain('torus (144 triangles)', torus()),
+  };
+  return domainCache;
+}
+
+const DOMAIN_OPTIONS = (): [string, string][] => Object.entries(domains()).map(([k, d]) => [k, d.text]);
+
+/** mesh3d, timed. */
+function timedMesh(s: Surface, options: Mesh3dOptions): { mesh: Mesh3dResult; ms: number } {
+  const t0 = performance.now();
+  const mesh = mesh3d(s, options);
+  return { mesh, ms: performance.now() - t0 };
+}
+
+/** The volume bound for slider value e: the domain's volume / 10^e (0: no bound). */
+function volumeBound(d: Domain, e: number): Mesh3dOptions {
+  return e > 0 ? { maxVolume: d.volume / 10 ** e } : {};
+}
+
+/** A starting volume bound per domain (slider exponent): a few hundred to two thousand tetrahedra. */
+const START_BOUND: Record<string, number> = { cube: 2.5, wedge: 3, icosphere: 2.5, torus: 0 };
+
+// ---- Exact coplanarity (which input edges are flat) ------------------------------------------------
+
+const scratch = new DataView(new ArrayBuffer(8));
+/** x * 2^1100 as an exact BigInt (every finite double times 2^1100 is an integer). */
+function scaled(x: number): bigint {
+  if (x === 0) return 0n;
+  scratch.setFloat64(0, x);
+  const hi = scratch.getUint32(0);
+  const lo = scratch.getUint32(4);
+  const exp = (hi >>> 20) & 0x7ff;
+  let mant = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
+  let e: number;
+  if (exp === 0) e = -1074;
+  else {
+    mant |= 1n << 52n;
+    e = exp - 1075;
+  }
+  const v = mant << BigInt(e + 1100);
+  return x < 0 ? -v : v;
+}
+
+/** Whether four points are exactly coplanar. */
+function coplanar(a: V, b: V, c: V, d: V): boolean {
+  const A = a.map(scaled), B = b.map(scaled), C = c.map(scaled), D = d.map(scaled);
+  const u = [B[0] - A[0], B[1] - A[1], B[2] - A[2]], v = [C[0] - A[0], C[1] - A[1], C[2] - A[2]], w = [D[0] - A[0], D[1] - A[1], D[2] - A[2]];
+  const det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  return det === 0n;
+}
+
+/** The creases of a surface: the input edges whose two triangles are not coplanar (a flat edge, such
+ * as a cube face's diagonal, is part of a face, not a constraint segment). Pairs of ids. */
+function creases(s: Surface): [number, number][] {
+  const apex = new Map<string, number[]>();
+  const t = s.triangles;
+  for (let k = 0; k < t.length; k += 3) {
+    for (let j = 0; j < 3; j++) {
+      const [a, b, c] = [t[k + j], t[k + ((j + 1) % 3)], t[k + ((j + 2) % 3)]];
+      const key = a < b ? `${a},${b}` : `${b},${a}`;
+      (apex.get(key) ?? apex.set(key, []).get(key)!).push(c);
+    }
+  }
+  const out: [number, number][] = [];
+  for (const [key, [c, d]] of apex) {
+    const [a, b] = key.split(',').map(Number);
+    if (d === undefined || !coplanar(at(s.vertices, a), at(s.vertices, b), at(s.vertices, c), at(s.vertices, d))) out.push([a, b]);
+  }
+  return out;
+}
+
+// ---- Boundary recovery, from the mesh ---------------------------------------------------------------
+
+interface Recovery {
+  /** Steiner points on creases, inside input triangles, inside the domain (flat x, y, z). */
+  edgePoints: number[];
+  facePoints: number[];
+  interiorPoints: number[];
+  /** The pieces of the creases: pairs of vertex ids of the mesh. */
+  subsegments: number[];
+}
+
+function recovery(s: Surface, m: Mesh3dResult): Recovery {
+  const n0 = s.vertices.length / 3;
+  const V = m.vertices;
+  const segs = creases(s);
+  const onBoundary = new Set(m.boundary);
+  // Per crease, the vertices on it with their parameter.
+  const along: { t: number; v: number }[][] = segs.map(([a, b]) => [{ t: 0, v: a }, { t: 1, v: b }]);
+  const out: Recovery = { edgePoints: [], facePoints: [], interiorPoints: [], subsegments: [] };
+  for (let v = n0; v < V.length / 3; v++) {
+    const p = at(V, v);
+    let on = -1;
+    let param = 0;
+    if (onBoundary.has(v)) {
+      for (let k = 0; k < segs.length && on < 0; k++) {
+        const A = at(s.vertices, segs[k][0]);
+        const d = sub(at(s.vertices, segs[k][1]), A);
+        const l2 = dot(d, d);
+        const t = dot(sub(p, A), d) / l2;
+        if (t <= 0 || t >= 1) continue;
+        const q = sub(p, [A[0] + t * d[0], A[1] + t * d[1], A[2] + t * d[2]]);
+        if (norm(q) < 1e-9 * Math.sqrt(l2)) {
+          on = k;
+          param = t;
+        }
+      }
+    }
+    if (on >= 0) {
+      out.edgePoints.push(...p);
+      along[on].push({ t: param, v });
+    } else (onBoundary.has(v) ? out.facePoints : out.interiorPoints).push(...p);
+  }
+  for (const list of along) {
+    list.sort((x, y) => x.t - y.t);
+    for (let i = 0; i + 1 < list.length; i++) out.subsegments.push(list[i].v, list[i + 1].v);
+  }
+  return out;
+}
+
+/** Dots on a circle of centre c, radius r, in the plane spanned by the unit vectors e1, e2. */
+function circleDots(out: number[], c: V, r: number, e1: V, e2: V, n = 28): void {
+  for (let i = 0; i < n; i++) {
+    const a = (2 * Math.PI * i) / n;
+    const [x, y] = [r * Math.cos(a), r * Math.sin(a)];
+    out.push(c[0] + x * e1[0] + y * e2[0], c[1] + x * e1[1] + y * e2[1], c[2] + x * e1[2] + y * e2[2]);
+  }
+}
+
+/** Two unit vectors orthogonal to the unit vector u and to each other. */
+function frame(u: V): [V, V] {
+  const t: V = Math.abs(u[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
+  const e1 = cross(u, t);
+  const l1 = norm(e1);
+  const a: V = [e1[0] / l1, e1[1] / l1, e1[2] / l1];
+  return [a, cross(u, a)];
+}
+
+/** Three great circles of the diametral sphere of each subsegment. */
+function diametralDots(V: ArrayLike<number>, subsegments: number[]): number[] {
+  const out: number[] = [];
+  for (let i = 0; i < subsegments.length; i += 2) {
+    const a = at(V, subsegments[i]), b = at(V, subsegments[i + 1]);
+    const d = sub(b, a);
+    const l = norm(d);
+    const u: V = [d[0] / l, d[1] / l, d[2] / l];
+    const c: V = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2, (a[2] + b[2]) / 2];
+    const [e1, e2] = frame(u);
+    circleDots(out, c, l / 2, e1, e2);
+    circleDots(out, c, l / 2, u, e1);
+    circleDots(out, c, l / 2, u, e2);
+  }
+  return out;
+}
+
+/** The equator (circumcircle) of the equatorial sphere of each boundary face. */
+function equatorDots(V: ArrayLike<number>, faces: ArrayLike<number>): number[] {
+  const out: number[] = [];
+  for (let k = 0; k < faces.length; k += 3) {
+    const a = at(V, faces[k]), b = at(V, faces[k + 1]), c = at(V, faces[k + 2]);
+    const u = sub(b, a), v = sub(c, a);
+    const n = cross(u, v);
+    const n2 = dot(n, n);
+    if (n2 === 0) continue;
+    // Circumcentre of a triangle in 3D.
+    const w = cross(n, u), z = cross(v, n);
+    const f = 1 / (2 * n2);
+    const o: V = [0, 1, 2].map((i) => a[i] + f * (dot(v, v) * w[i] + dot(u, u) * z[i])) as V;
+    const r = norm(sub(a, o));
+    const ln = Math.sqrt(n2);
+    const [e1, e2] = frame([n[0] / ln, n[1] / ln, n[2] / ln]);
+    circleDots(out, o, r, e1, e2, 20);
+  }
+  return out;
+}
+
+// ---- Tetrahedron shape, for colouring ---------------------------------------------------------------
+
+/** The smallest dihedral angle (degrees) of each tetrahedron. */
+export function minDihedrals(V: ArrayLike<number>, tets: ArrayLike<number>): Float64Array {
+  const out = new Float64Array(tets.length / 4);
+  const pairs = [[0, 1, 2, 3], [0, 2, 1, 3], [0, 3, 1, 2], [1, 2, 0, 3], [1, 3, 0, 2], [2, 3, 0, 1]];
+  for (let t = 0; t < out.length; t++) {
+    const p = [0, 1, 2, 3].map((k) => at(V, tets[4 * t + k]));
+    let least = 180;
+    for (const [i, j, k, l] of pairs) {
+      const e = sub(p[j], p[i]);
+      const n1 = cross(e, sub(p[k], p[i]));
+      const n2 = cross(e, sub(p[l], p[i]));
+      const cos = dot(n1, n2) / (norm(n1) * norm(n2) || 1);
+      least = Math.min(least, (Math.acos(Math.max(-1, Math.min(1, cos))) * 180) / Math.PI);
+    }
+    out[t] = least;
+  }
+  return out;
+}
+
+/** Which side of the plane x = c each tetrahedron is on: -1 all vertices at or below, 1 all above,
+ * 0 cut by the plane. */
+function sides(V: ArrayLike<number>, tets: ArrayLike<number>, c: number): Int8Array {
+  const out = new Int8Array(tets.length / 4);
+  for (let t = 0; t < out.length; t++) {
+    let below = 0;
+    for (let k = 0; k < 4; k++) if (V[3 * tets[4 * t + k]] <= c) below++;
+    out[t] = below === 4 ? -1 : below === 0 ? 1 : 0;
+  }
+  return out;
+}
+
+/** The x range of a mesh's vertices. */
+function xRange(V: ArrayLike<number>): [number, number] {
+  let lo = Infinity, hi = -Infinity;
+  for (let i = 0; i < V.length; i += 3) {
+    lo = Math.min(lo, V[i]);
+    hi = Math.max(hi, V[i]);
+  }
+  return [lo, hi];
+}
+
+const NEUTRAL = 0xd4d4d4ff;
+
+// ---- Lesson 1 ---------------------------------------------------------------------------------------
+
+export const boundaryRecoveryLesson: Lesson = {
+  id: 'mesh3d-boundary',
+  title: '3D constraints and encroachment',
+  chapter: 'meshing',
+  idea:
+    'In 3D the input is a polyhedron: its constraints are <b>edges</b> and <b>faces</b>, and the Delaunay ' +
+    'tetrahedralization of its vertices need not contain them. <b>Boundary recovery</b> adds Steiner points until ' +
+    'every input edge is a chain of Delaunay edges (<b>subsegments</b>) and every input face a union of Delaunay ' +
+    'triangles (<b>subfaces</b>). A subsegment is <b>encroached</b> by a vertex inside its <b>diametral sphere</b>: split ' +
+    'it at its midpoint (red points). A subface is encroached by a vertex inside its <b>equatorial sphere</b> (the ' +
+    'smallest sphere through its corners, centred on it): split it at its circumcentre (blue points), unless that ' +
+    'point encroaches a subsegment, which is split instead. A circumcentre that refinement wants to insert inside ' +
+    'may encroach edges or faces too: it yields to them. Tighten the volume bound to see the cascade.',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    const stage = new Stage3d(host);
+    let shape = 'cube';
+    let exponent = 2.5;
+    let spheres = true;
+    let equators = false;
+    let mesh: Mesh3dResult | null = null;
+    let rec: Recovery | null = null;
+    let dia: number[] = [];
+    let eq: number[] = [];
+
+    function compute() {
+      const d = domains()[shape];
+      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), odtIterations: 0, perturbationRounds: 0 });
+      mesh = m;
+      rec = recovery(d.surface, m);
+      dia = diametralDots(m.vertices, rec.subsegments);
+      eq = equatorDots(m.vertices, m.boundary);
+      const r = m.report;
+      host.setStat('input', 'input vertices / triangles', `${d.surface.vertices.length / 3} / ${d.surface.triangles.length / 3}`);
+      host.setStat('edge-points', 'points on edges', r.conform.edgePoints);
+      host.setStat('face-points', 'points on faces', r.conform.facePoints);
+      host.setStat('interior-points', 'points inside', r.refine.interiorPoints);
+      host.setStat('yielded', 'circumcentres that yielded', r.refine.yielded);
+      host.setStat('subsegments', 'subsegments', rec.subsegments.length / 2);
+      host.setStat('subfaces', 'subfaces', m.boundary.length / 3);
+      host.setStat('tetrahedra', 'tetrahedra', m.tetrahedra.length / 4);
+      host.setStat('complete', 'recovered', r.conform.complete ? 'yes' : 'no');
+      host.setStat('drawn-edge-points', 'drawn: vermillion / blue', `${rec.edgePoints.length / 3} / ${rec.facePoints.length / 3}`);
+      host.setStat('mesh-ms', 'mesh3d (ms)', ms.toFixed(0));
+      stage.changed(true);
+    }
+
+    stage.onFill = (view: View3d) => {
+      if (!mesh || !rec) return;
+      const d = domains()[shape];
+      view.surface(mesh.vertices, mesh.boundary, { color: NEUTRAL, back: 'hidden', wireframe: fade(colors.ink, 0.3) });
+      view.segments(d.surface.vertices, creases(d.surface).flat(), { color: colors.ink, width: 2.5 });
+      if (spheres) view.points(dia, { color: fade(colors.point, 0.55), radius: 1 });
+      if (equators) view.points(eq, { color: fade(colors.edge, 0.5), radius: 1 });
+      view.points(d.surface.vertices, { color: colors.ink, radius: 4 });
+      view.points(rec.edgePoints, { color: colors.point, radius: 3.5 });
+      view.points(rec.facePoints, { color: colors.edge, radius: 3 });
+    };
+
+    host.select('shape', 'domain', DOMAIN_OPTIONS(), shape, (v) => {
+      shape = v;
+      compute();
+    });
+    host.slider('volume', 'volume bound: domain volume / 10^', 0, 3, 0.25, exponent, (v) => {
+      exponent = v;
+      compute();
+    });
+    host.toggle('spheres', 'diametral spheres of the subsegments', spheres, (on) => {
+      spheres = on;
+      stage.changed();
+    });
+    host.toggle('equators', 'equators of the subfaces\u2019 equatorial spheres', equators, (on) => {
+      equators = on;
+      stage.changed();
+    });
+    viewControls(host, stage);
+    compute();
+    return { unmount: () => stage.free() };
+  },
+};
+
+// ---- Lesson 2 ---------------------------------------------------------------------------------------
+
+export const refinement3dLesson: Lesson = {
+  id: 'mesh3d-refine',
+  title: 'Refinement in 3D',
+  chapter: 'meshing',
+  idea:
+    '<b>Delaunay refinement in 3D</b> (Shewchuk): after boundary recovery, insert the circumcentre of every ' +
+    'tetrahedron whose <b>radius-edge ratio</b> (circumradius over shortest edge) exceeds the bound B, or whose volume ' +
+    'exceeds the size bound; a circumcentre that encroaches a subsegment or a subface is not inserted, the encroached ' +
+    'piece is split instead. For B &ge; 2 refinement provably terminates with a mesh of size O(optimal); in practice ' +
+    'much smaller bounds work. The plane x = c cuts the mesh: the tetrahedra entirely on its near side are drawn, ' +
+    'those it cuts in yellow. A radius-edge bound does not rule out <b>slivers</b> (next lesson).',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    const stage = new Stage3d(host);
+    let shape = 'torus';
+    let ratio = 2;
+    let exponent = 0;
+    let clip = 0.5;
+    let mesh: Mesh3dResult | null = null;
+
+    function compute() {
+      const d = domains()[shape];
+      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), radiusEdge: ratio, odtIterations: 0, perturbationRounds: 0 });
+      mesh = m;
+      const q = m.report.quality;
+      host.setStat('tetrahedra', 'tetrahedra', q.tetrahedra);
+      host.setStat('vertices', 'vertices', m.vertices.length / 3);
+      host.setStat('max-radius-edge', 'max radius-edge', q.maxRadiusEdge.toFixed(3));
+      host.setStat('min-dihedral', 'smallest dihedral (deg)', q.minDihedral.toFixed(1));
+      host.setStat('complete', 'bounds met', m.report.complete ? 'yes' : 'no');
+      host.setStat('mesh-ms', 'mesh3d (ms)', ms.toFixed(0));
+      stage.changed(true);
+    }
+
+    stage.onFill = (view: View3d) => {
+      if (!mesh) return;
+      const [lo, hi] = xRange(mesh.vertices);
+      const c = lo + clip * (hi - lo);
+      const side = sides(mesh.vertices, mesh.tetrahedra, c);
+      const cols: number[] = [];
+      let shown = 0, cut = 0;
+      for (let t = 0; t < side.length; t++) {
+        if (side[t] < 0) shown++;
+        else if (side[t] === 0) cut++;
+        cols.push(side[t] < 0 ? NEUTRAL : side[t] === 0 ? colors.yellow : 0);
+      }
+      host.setStat('shown', 'drawn (near side / cut)', `${shown} / ${cut}`);
+      view.tetrahedra(mesh.vertices, mesh.tetrahedra, { colors: cols, explode: 0.08, wireframe: fade(colors.ink, 0.6) });
+    };
+
+    host.select('shape', 'domain', DOMAIN_OPTIONS(), shape, (v) => {
+      shape = v;
+      // Each domain's own starting size bound (the torus's input triangles are already small).
+      exponent = START_BOUND[shape];
+      volume.value = String(exponent);
+      (host.controls.querySelector('#volume-value') as HTMLOutputElement).value = String(exponent);
+      compute();
+    });
+    host.slider('radius-edge', 'radius-edge bound B', 1.6, 4, 0.1, ratio, (v) => {
+      ratio = v;
+      compute();
+    });
+    const volume = host.slider('volume', 'volume bound: domain volume / 10^', 0, 3, 0.25, exponent, (v) => {
+      exponent = v;
+      compute();
+    });
+    host.slider('clip', 'clipping plane x = c (fraction of the width)', 0, 1, 0.02, clip, (v) => {
+      clip = v;
+      stage.changed();
+    });
+    viewControls(host, stage);
+    compute();
+    return { unmount: () => stage.free() };
+  },
+};
+
+// ---- Lesson 3 ---------------------------------------------------------------------------------------
+
+const STAGES: [string, string][] = [
+  ['dr', 'Delaunay refinement (DR)'],
+  ['odt', 'DR + optimization (ODT)'],
+  ['perturbation', 'DR + ODT + sliver perturbation'],
+];
+const STAGE_OPTIONS: Record<string, Mesh3dOptions> = {
+  dr: { odtIterations: 0, perturbationRounds: 0 },
+  odt: { perturbationRounds: 0 },
+  perturbation: {},
+};
+
+export const sliverRemovalLesson: Lesson = {
+  id: 'mesh3d-slivers',
+  title: 'Slivers after refinement',
+  chapter: 'meshing',
+  idea:
+    'Delaunay refinement leaves <b>slivers</b>: flat tetrahedra with a good radius-edge ratio but a tiny ' +
+    '<b>dihedral angle</b> (red: smallest dihedral below the sliver angle, drawn whole; the others grey, shrunk; the ' +
+    'plane x = c cuts the mesh open). <b>Optimization</b> (ODT, Chen: move each interior vertex to the volume-weighted ' +
+    'mean of its tetrahedra\u2019s circumcentres, and re-tetrahedralize) removes many of them; <b>sliver ' +
+    'perturbation</b> (Tournois, Srinivasan, Alliez) tries small moves of the vertices of each remaining sliver, worst ' +
+    'first, and keeps a move when the Delaunay tetrahedra it gives are better. As on the slides (a real model: 1256 ' +
+    'slivers under 15&deg; after DR, 55 after NODT, 0 after perturbation), compare the three stages and the smallest ' +
+    'dihedral angles they reach.',
+
+  mount(host: LessonHost) {
+    const colors = palette();
+    const stage = new Stage3d(host);
+    let shape = 'torus';
+    let which = 'dr';
+    let angle = 15;
+    let clip = 0.5;
+    let onlySlivers = false;
+    const meshes = new Map<string, { mesh: Mesh3dResult; angles: Float64Array; ms: number }>();
+
+    function get(key: string) {
+      let m = meshes.get(key);
+      if (!m) {
+        const d = domains()[shape];
+        const { mesh, ms } = timedMesh(d.surface, { ...volumeBound(d, START_BOUND[shape]), ...STAGE_OPTIONS[key], sliverAngle: 15 });
+        m = { mesh, angles: minDihedrals(mesh.vertices, mesh.tetrahedra), ms };
+        meshes.set(key, m);
+      }
+      return m;
+    }
+
+    /** The numbers of all three stages, from the full run's report (at the slides' 15 degrees). */
+    function compute() {
+      meshes.clear();
+      const full = get('perturbation');
+      const [dr, odt, pert] = ['delaunay refinement', 'odt', 'perturbation'].map((s) => full.mesh.report.stages.find((x) => x.stage === s));
+      host.setStat('slivers-dr', 'slivers < 15\u00b0 after DR', dr?.slivers ?? '-');
+      host.setStat('slivers-odt', 'after ODT', odt?.slivers ?? '-');
+      host.setStat('slivers-perturbation', 'after perturbation', pert?.slivers ?? '-');
+      host.setStat('min-dr', 'smallest dihedral DR / ODT / perturbation (deg)',
+        [dr, odt, pert].map((s) => (s ? s.minDihedral.toFixed(1) : '-')).join(' / '));
+      show(true);
+    }
+
+    function show(reframe = false) {
+      const m = get(which);
+      host.setStat('reported-slivers', 'this mesh: slivers < 15\u00b0 in the report', m.mesh.report.quality.slivers);
+      host.setStat('tetrahedra', 'tetrahedra', m.mesh.tetrahedra.length / 4);
+      let least = 180;
+      for (const a of m.angles) least = Math.min(least, a);
+      host.setStat('min-dihedral', 'smallest dihedral (deg)', least.toFixed(2));
+      host.setStat('mesh-ms', 'mesh3d (ms)', m.ms.toFixed(0));
+      stage.changed(reframe);
+    }
+
+    stage.onFill = (view: View3d) => {
+      const m = get(which);
+      const [lo, hi] = xRange(m.mesh.vertices);
+      const side = sides(m.mesh.vertices, m.mesh.tetrahedra, lo + clip * (hi - lo) + (clip >= 1 ? 1 : 0));
+      // Two items: the slivers at full size, the others shrunk so the red shows between them.
+      let red = 0;
+      const slivers: number[] = [];
+      const others: number[] = [];
+      const T = m.mesh.tetrahedra;
+      for (let t = 0; t < m.angles.length; t++) {
+        const sliver = m.angles[t] < angle;
+        if (sliver) red++;
+        if (side[t] > 0) continue;
+        if (sliver) slivers.push(T[4 * t], T[4 * t + 1], T[4 * t + 2], T[4 * t + 3]);
+        else if (!onlySlivers) others.push(T[4 * t], T[4 * t + 1], T[4 * t + 2], T[4 * t + 3]);
+      }
+      host.setStat('slivers', 'red: slivers below the sliver angle', red);
+      if (others.length) view.tetrahedra(m.mesh.vertices, others, { color: NEUTRAL, explode: 0.3, wireframe: fade(colors.ink, 0.4) });
+      if (slivers.length) view.tetrahedra(m.mesh.vertices, slivers, { color: colors.point, explode: 0, wireframe: colors.ink });
+    };
+
+    host.select('stage', 'stage', STAGES, which, (v) => {
+      which = v;
+      show();
+    });
+    host.select('shape', 'domain', DOMAIN_OPTIONS(), shape, (v) => {
+      shape = v;
+      compute();
+    });
+    host.slider('sliver-angle', 'sliver angle (deg)', 1, 30, 1, angle, (v) => {
+      angle = v;
+      stage.changed();
+    });
+    host.slider('clip', 'clipping plane x = c (fraction of the width)', 0, 1, 0.02, clip, (v) => {
+      clip = v;
+      stage.changed();
+    });
+    host.toggle('only-slivers', 'slivers only', onlySlivers, (on) => {
+      onlySlivers = on;
+      stage.changed();
+    });
+    viewControls(host, stage);
+    compute();
+    return { unmount: () => stage.free() };
+  },
+};
