@@ -206,3 +206,12 @@ test('mesh3d: bad surfaces throw a plain Error naming the problem (and the trian
   // The module still answers.
   checkMesh3d(c, mesh3d(c), 'after the errors');
 });
+
+test('mesh3d: an option set to undefined is an option left out (TypeScript optional fields)', () => {
+  const s = box(1);
+  const a = mesh3d(s, { maxVolume: undefined, radiusEdge: undefined });
+  const b = mesh3d(s, {});
+  assert.deepEqual(a.tetrahedra, b.tetrahedra);
+  assert.deepEqual(a.vertices, b.vertices);
+  assert.throws(() => mesh3d(s, { maxVolume: null }), /options\.maxVolume/);
+});

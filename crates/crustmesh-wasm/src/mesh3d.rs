@@ -234,48 +234,6 @@ impl JsMesh3dReport {
     }
 }
 
-/// The adjacency of `tetrahedra` (four ids each): entry `4 t + k` is the tetrahedron across the
-/// face opposite vertex `k` of `t`, or -1 on the boundary. Sorting the faces by their vertex
-/// sets pairs them (deterministic; no hashing). A face of three tetrahedra cannot come out of a
-/// tetrahedralization; it is reported, not guessed at.
-fn neighbors(tetrahedra: &[u32]) -> Result<Vec<i32>, JsError> {
-    let n = tetrahedra.len() / 4;
-    let mut faces: Vec<([u32; 3], u32)> = Vec::with_capacity(4 * n);
-    for (t, tet) in tetrahedra.chunks_exact(4).enumerate() {
-        for k in 0..4 {
-            let mut f = [tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]];
-            f.sort_unstable();
-            faces.push((f, (4 * t + k) as u32));
-        }
-    }
-    faces.sort_unstable();
-    let mut out = vec![-1i32; 4 * n];
-    let mut i = 0;
-    while i < faces.len() {
-        let mut j = i + 1;
-        while j < faces.len() && faces[j].0 == faces[i].0 {
-            j += 1;
-        }
-        match j - i {
-            1 => {}
-            2 => {
-                let (a, b) = (faces[i].1 as usize, faces[i + 1].1 as usize);
-                out[a] = (b / 4) as i32;
-                out[b] = (a / 4) as i32;
-            }
-            m => {
-                let f = faces[i].0;
-                return Err(JsError::new(&format!(
-                    "crustmesh: internal error: face ({} {} {}) is in {m} tetrahedra",
-                    f[0], f[1], f[2]
-                )));
-            }
-        }
-        i = j;
-    }
-    Ok(out)
-}
-
 /// A tetrahedral mesh of a polyhedron: its arrays, each taken once, and its report.
 #[wasm_bindgen]
 pub struct RawMesh3d {
@@ -339,7 +297,7 @@ pub fn mesh3d(vertices: &[f64], triangles: &[u32], options_value: JsValue) -> Re
     let m = crustmesh::mesh3d::mesh3d(&poly, &o).map_err(mesh3d_error)?;
     let steiner = (m.vertices.len() / 3).saturating_sub(poly.vertex_count());
     let report = JsMesh3dReport::new(&m.report, steiner);
-    let neighbors = neighbors(&m.tetrahedra)?;
+    let neighbors = crustmesh::mesh3d::tetrahedron_neighbors(&m.tetrahedra).map_err(js_error)?;
     let mut triangle_facets = vec![u32::MAX; poly.triangle_count()];
     for (f, ts) in m.facets.iter().enumerate() {
         for &t in ts {
@@ -359,13 +317,5 @@ mod tests {
         assert_eq!(camel("radius_edge"), "radiusEdge");
         assert_eq!(camel("protect_below_degrees"), "protectBelowDegrees");
         assert_eq!(camel("slivers"), "slivers");
-    }
-
-    #[test]
-    fn neighbours_of_two_tetrahedra_sharing_a_face() {
-        // 0 1 2 3 and 1 2 3 4 share the face 1 2 3, opposite vertex 0 of the first and 4 (slot 3)
-        // of the second.
-        let n = neighbors(&[0, 1, 2, 3, 1, 2, 3, 4]).ok().unwrap_or_default();
-        assert_eq!(n, vec![1, -1, -1, -1, -1, -1, -1, 0]);
     }
 }

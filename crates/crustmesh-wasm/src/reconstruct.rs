@@ -22,6 +22,15 @@ pub(crate) fn options<T: for<'de> Deserialize<'de> + Default>(
         return Ok(T::default());
     }
     check_fields(&value, what, allowed)?;
+    // A field set to `undefined` is a field left out (TypeScript's optional fields allow it).
+    let clean = js_sys::Object::new();
+    for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
+        let field = js_sys::Reflect::get(&value, &key).unwrap_or(JsValue::UNDEFINED);
+        if !field.is_undefined() {
+            js_sys::Reflect::set(&clean, &key, &field).map_err(|_| JsError::new(&format!("{what}: unreadable")))?;
+        }
+    }
+    let value: JsValue = clean.into();
     serde_wasm_bindgen::from_value(value.clone()).map_err(|e| {
         // Name the field: read each one alone until one fails.
         for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {

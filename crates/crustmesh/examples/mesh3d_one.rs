@@ -32,6 +32,7 @@ fn main() {
             c
         }
         "torus" => torus(1.0, 0.4, 24, 12),
+        "torus12" => torus(1.0, 0.4, 12, 6),
         "wedge30" => wedge(30.0),
         "wedge60" => wedge(60.0),
         _ => cube(1.0),

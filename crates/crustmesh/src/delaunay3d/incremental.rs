@@ -333,6 +333,9 @@ impl Delaunay3d {
     fn star_slots(&self, ia: u32, t0: u32) -> Vec<u32> {
         let b = &self.builder;
         let mut out = vec![t0];
+        // Linear membership while the star is small, a hash set beyond (stars of a few hundred
+        // tetrahedra around boundary vertices).
+        let mut seen: Option<std::collections::HashSet<u32>> = None;
         let mut i = 0;
         while i < out.len() {
             let t = out[i];
@@ -343,8 +346,15 @@ impl Delaunay3d {
                     continue;
                 }
                 let nb = tet.n[k] >> 2;
-                if !out.contains(&nb) {
+                let new = match &mut seen {
+                    Some(set) => set.insert(nb),
+                    None => !out.contains(&nb),
+                };
+                if new {
                     out.push(nb);
+                    if seen.is_none() && out.len() > 48 {
+                        seen = Some(out.iter().copied().collect());
+                    }
                 }
             }
         }

@@ -277,6 +277,11 @@ pub(super) struct State {
     pub(super) report: ConformReport,
     /// Set when a point could not be added (budget, or it rounded onto a vertex).
     pub(super) stuck: bool,
+    /// While recovering after insertions: the vertices near them (the new vertices and their
+    /// links); only subsegments and subfaces with every vertex in it can have become bad.
+    /// (the first new id, the links of the new vertices): a subsegment or subface with a new
+    /// vertex (new ones always have one) or with all of its vertices in the links.
+    pub(super) watch: Option<(u32, std::collections::HashSet<u32>)>,
 }
 
 /// The inside of the current tetrahedralization (see [`State::classify`]).
@@ -361,7 +366,7 @@ impl State {
             let mut i = 0;
             while i + 1 < self.edge_points[e].len() {
                 let (a, b) = (self.edge_points[e][i].1, self.edge_points[e][i + 1].1);
-                if self.segment_bad(a, b) {
+                if self.watched(&[a, b]) && self.segment_bad(a, b) {
                     bad += 1;
                     if !self.split(e, i)? {
                         if self.stuck {
@@ -525,9 +530,28 @@ impl State {
     /// to the triangle in this pass); returns how many subfaces were bad.
     fn face_pass(&mut self) -> Result<usize> {
         let mut bad = 0;
-        for f in 0..self.facets.len() {
+        let facets: Vec<usize> = match &self.watch {
+            None => (0..self.facets.len()).collect(),
+            Some(w) => {
+                let mut fs: Vec<usize> =
+                    w.1.iter()
+                        .flat_map(|&v| match self.features[v as usize] {
+                            Feature::Corner(c) => self.corner_faces[c as usize].clone(),
+                            Feature::Edge(e) => self.edge_faces[e as usize].clone(),
+                            Feature::Face(f) => vec![f],
+                            Feature::Volume => Vec::new(),
+                        })
+                        .map(|f| f as usize)
+                        .collect();
+                fs.sort_unstable();
+                fs.dedup();
+                fs
+            }
+        };
+        for f in facets {
             let subs = self.subfaces(f)?;
-            let bad_subs: Vec<[u32; 3]> = subs.into_iter().filter(|&s| self.subface_bad(f, s)).collect();
+            let bad_subs: Vec<[u32; 3]> =
+                subs.into_iter().filter(|&s| self.watched(&s) && self.subface_bad(f, s)).collect();
             bad += bad_subs.len();
             let mut added: Vec<[f64; 3]> = Vec::new();
             for s in bad_subs {
@@ -760,7 +784,39 @@ impl State {
             margin: options.encroachment_margin,
             report: ConformReport::default(),
             stuck: false,
+            watch: None,
         })
+    }
+
+    /// Whether every vertex of `ids` is watched (always, outside [`Self::recover_since`]).
+    fn watched(&self, ids: &[u32]) -> bool {
+        self.watch
+            .as_ref()
+            .map_or(true, |(since, w)| ids.iter().any(|&v| v >= *since) || ids.iter().all(|v| w.contains(v)))
+    }
+
+    /// Boundary recovery after the vertices from id `since` on were inserted: only the subsegments
+    /// and subfaces with a new vertex, or with all their vertices in the links of new vertices,
+    /// are tested (a vertex that deletes or encroaches one lies in the circumsphere of a
+    /// tetrahedron on it, so that tetrahedron was in its cavity and its vertices are in the new
+    /// vertex's link), round after round until a round adds nothing.
+    pub(super) fn recover_since(&mut self, mut since: usize) -> Result<()> {
+        while !self.stuck && since < self.features.len() {
+            let mut w = std::collections::HashSet::new();
+            for id in since as u32..self.features.len() as u32 {
+                w.insert(id);
+                for t in self.dt.tetrahedra_around(id) {
+                    w.extend(t);
+                }
+            }
+            self.watch = Some((since as u32, w));
+            let mark = self.features.len();
+            let r = self.edge_pass().and_then(|_| if self.stuck { Ok(0) } else { self.face_pass() });
+            self.watch = None;
+            r?;
+            since = mark;
+        }
+        Ok(())
     }
 
     /// Boundary recovery: edge and face passes until nothing is bad or the budget is spent.

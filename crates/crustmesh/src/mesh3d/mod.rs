@@ -221,11 +221,12 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     let mut stalled = false;
     while bounded && !s.stuck && refine.passes < options.max_passes {
         let before = s.steiner;
+        let first = s.features.len();
         bad = s.quality_pass(options.radius_edge, options.max_volume, options.boundary_sliver_angle, &mut refine)?;
         if bad == 0 {
             break;
         }
-        s.recover()?;
+        s.recover_since(first)?;
         if s.steiner == before {
             // Nothing more can be done: this pass saw every tetrahedron left.
             stalled = true;
@@ -292,4 +293,52 @@ fn count_bad(s: &State, options: &Mesh3dOptions) -> Result<(usize, usize)> {
         }
     }
     Ok((away, near))
+}
+
+/// The adjacency of tetrahedra (four vertex ids each): entry `4 t + k` is the tetrahedron across
+/// the face opposite vertex `k` of `t`, `-1` on the boundary (as [`crate::delaunay3d::TetMesh`]).
+/// Error: a face shared by more than two tetrahedra (not a mesh), naming it.
+///
+/// ```
+/// // 0 1 2 3 and 1 2 3 4 share the face 1 2 3, opposite vertex 0 of the first and 4 of the second.
+/// let n = crustmesh::mesh3d::tetrahedron_neighbors(&[0, 1, 2, 3, 1, 2, 3, 4])?;
+/// assert_eq!(n, vec![1, -1, -1, -1, -1, -1, -1, 0]);
+/// # Ok::<(), crustmesh::Error>(())
+/// ```
+pub fn tetrahedron_neighbors(tetrahedra: &[u32]) -> Result<Vec<i32>> {
+    let n = tetrahedra.len() / 4;
+    let mut faces: Vec<([u32; 3], u32)> = Vec::with_capacity(4 * n);
+    for (t, tet) in tetrahedra.chunks_exact(4).enumerate() {
+        for k in 0..4 {
+            let mut f = [tet[(k + 1) % 4], tet[(k + 2) % 4], tet[(k + 3) % 4]];
+            f.sort_unstable();
+            faces.push((f, (4 * t + k) as u32));
+        }
+    }
+    faces.sort_unstable();
+    let mut out = vec![-1i32; 4 * n];
+    let mut i = 0;
+    while i < faces.len() {
+        let mut j = i + 1;
+        while j < faces.len() && faces[j].0 == faces[i].0 {
+            j += 1;
+        }
+        match j - i {
+            1 => {}
+            2 => {
+                let (a, b) = (faces[i].1 as usize, faces[i + 1].1 as usize);
+                out[a] = (b / 4) as i32;
+                out[b] = (a / 4) as i32;
+            }
+            m => {
+                let f = faces[i].0;
+                return Err(Error::InvalidArgument {
+                    argument: "tetrahedra",
+                    message: format!("face ({} {} {}) is in {m} tetrahedra", f[0], f[1], f[2]),
+                });
+            }
+        }
+        i = j;
+    }
+    Ok(out)
 }
