@@ -31,8 +31,9 @@
 //!
 //! - Conforming, not constrained: the boundary is recovered by Steiner points only.
 //! - Input edges with small dihedral angles are protected from the encroachment cascade
-//!   ([`ConformOptions::protect_below_degrees`]) but tetrahedra near them may stay over the bounds
-//!   (counted in [`RefineReport::bad_left`]).
+//!   ([`ConformOptions::protect_below_degrees`]): tetrahedra touching them that are bad by shape
+//!   alone, and those whose split would cut the boundary there finer than themselves, are left
+//!   (counted in [`RefineReport::protected_left`], not in [`RefineReport::bad_left`]).
 //! - Encroachment tests are in floating point with the named margin
 //!   ([`ConformOptions::encroachment_margin`]); Delaunay decisions are exact.
 //!
@@ -218,11 +219,13 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     let mut refine = RefineReport::default();
     let bounded = options.radius_edge.is_finite() || options.max_volume.is_finite();
     let mut bad = usize::from(bounded);
+    let mut left_in_pass = 0;
     let mut stalled = false;
     while bounded && !s.stuck && refine.passes < options.max_passes {
         let before = s.steiner;
         let first = s.features.len();
-        bad = s.quality_pass(options.radius_edge, options.max_volume, options.boundary_sliver_angle, &mut refine)?;
+        (bad, left_in_pass) =
+            s.quality_pass(options.radius_edge, options.max_volume, options.boundary_sliver_angle, &mut refine)?;
         if bad == 0 {
             break;
         }
@@ -235,11 +238,12 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     }
     if bounded && bad > 0 {
         if stalled {
-            refine.bad_left = bad.saturating_sub(refine.protected_left);
+            refine.bad_left = bad.saturating_sub(left_in_pass);
         } else {
             (refine.bad_left, refine.protected_left) = count_bad(&s, options)?;
         }
-    } else {
+    }
+    if !bounded {
         refine.protected_left = 0;
     }
     refine.complete = refine.bad_left == 0;

@@ -56,16 +56,19 @@ fn sorted3(mut t: [u32; 3]) -> [u32; 3] {
 }
 
 impl State {
-    /// One quality pass over the inside tetrahedra; returns how many were bad at its start.
+    /// One quality pass over the inside tetrahedra; returns how many were bad at its start (those
+    /// left near protected edges at the scan are not counted, see
+    /// [`RefineReport::protected_left`]) and how many of them it left for protection.
     pub(super) fn quality_pass(
         &mut self,
         radius_edge_bound: f64,
         max_volume: f64,
         boundary_sliver_angle: f64,
         report: &mut RefineReport,
-    ) -> Result<usize> {
+    ) -> Result<(usize, usize)> {
         let cls = self.classify()?;
         let mesh = &cls.mesh;
+        report.protected_left = 0;
         let mut outside: HashSet<[u32; 4]> = HashSet::new();
         let mut bad: Vec<(f64, [u32; 4])> = Vec::new();
         for t in 0..mesh.len() {
@@ -94,15 +97,23 @@ impl State {
                 };
             let over = (re / radius_edge_bound).max(vol / max_volume).max(flat).max(sliver);
             if over > 1.0 {
+                // Only its shape is bad and it touches a protected edge: the acute angle there
+                // bounds the shape that can be reached, and splitting would cascade along it.
+                let shape_only = vol <= max_volume && flat == 0.0 && sliver == 0.0;
+                if shape_only && v.iter().any(|&i| self.near_protected(i)) {
+                    report.protected_left += 1;
+                    continue;
+                }
                 bad.push((over, v));
             }
         }
         let count = bad.len();
+        let at_scan = report.protected_left;
+        report.passes += 1;
         if count == 0 || cls.inconsistent > 0 {
-            return Ok(count);
+            return Ok((count, 0));
         }
         bad.sort_by(|a, b| b.0.total_cmp(&a.0));
-        report.protected_left = 0;
         let mut sub_of = cls.sub_of;
         let mut face_keys: Vec<Vec<[u32; 3]>> = vec![Vec::new(); self.facets.len()];
         for (k, &f) in &sub_of {
@@ -249,8 +260,7 @@ impl State {
             }
             self.sync_maps(first_new, &mut seg_of, &mut edge_keys, &mut sub_of, &mut face_keys)?;
         }
-        report.passes += 1;
-        Ok(count)
+        Ok((count, report.protected_left - at_scan))
     }
 
     /// Whether the four vertices of `t` lie on one facet (so `t` is flat, up to rounding).
