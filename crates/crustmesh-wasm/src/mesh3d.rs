@@ -293,7 +293,8 @@ impl RawMesh3d {
 #[wasm_bindgen]
 pub fn mesh3d(vertices: &[f64], triangles: &[u32], options_value: JsValue) -> Result<RawMesh3d, JsError> {
     let o = mesh3d_options(options_value)?;
-    let poly = Polyhedron::validated(vertices, triangles).map_err(mesh3d_error)?;
+    // `mesh3d` validates the polyhedron itself (once).
+    let poly = Polyhedron { vertices: vertices.to_vec(), triangles: triangles.to_vec() };
     let m = crustmesh::mesh3d::mesh3d(&poly, &o).map_err(mesh3d_error)?;
     let steiner = (m.vertices.len() / 3).saturating_sub(poly.vertex_count());
     let report = JsMesh3dReport::new(&m.report, steiner);

@@ -210,6 +210,58 @@ fn norm2(u: [f64; 3]) -> f64 {
     dot3(u, u)
 }
 
+/// The inside of a tetrahedralization by a flood fill: the outside of the hull is outside, and
+/// inside flips across every face for which `is_boundary` (sorted vertex ids) holds. `conflict(t)`
+/// is called at each contradiction met from tetrahedron `t` (none when the faces bound a solid).
+pub(super) fn flood_fill(
+    mesh: &crate::delaunay3d::TetMesh,
+    is_boundary: impl Fn([u32; 3]) -> bool,
+    mut conflict: impl FnMut(usize),
+) -> Vec<Option<bool>> {
+    let key_of = |t: usize, k: usize| {
+        let mut f = FACES[k].map(|j| mesh.tetrahedra[4 * t + j]);
+        f.sort_unstable();
+        f
+    };
+    let mut inside: Vec<Option<bool>> = vec![None; mesh.len()];
+    let mut queue = Vec::new();
+    for (t, slot) in inside.iter_mut().enumerate() {
+        for k in 0..4 {
+            if mesh.neighbors[4 * t + k] == -1 {
+                let v = is_boundary(key_of(t, k));
+                match *slot {
+                    None => {
+                        *slot = Some(v);
+                        queue.push(t);
+                    }
+                    Some(x) if x != v => conflict(t),
+                    _ => {}
+                }
+            }
+        }
+    }
+    while let Some(t) = queue.pop() {
+        let here = inside[t].unwrap_or(false);
+        for k in 0..4 {
+            let nb = mesh.neighbors[4 * t + k];
+            if nb < 0 {
+                continue;
+            }
+            let nb = nb as usize;
+            let v = here ^ is_boundary(key_of(t, k));
+            match inside[nb] {
+                None => {
+                    inside[nb] = Some(v);
+                    queue.push(nb);
+                }
+                Some(x) if x != v => conflict(t),
+                _ => {}
+            }
+        }
+    }
+    inside
+}
+
 /// The power of two nearest `x > 0` on a log scale (`2^round(log2 x)`), from its exponent bits and
 /// one comparison with `sqrt(2)`: the same on every platform (`log2` may round differently).
 fn nearest_power_of_two(x: f64) -> f64 {
@@ -643,16 +695,17 @@ impl State {
 /// [`Polyhedron::validated`]; its problem is the error) and its inside. See the
 /// [module documentation](self).
 pub fn conforming(poly: &Polyhedron, options: &ConformOptions) -> Result<ConformingMesh> {
-    let mut s = State::start(poly, options)?;
+    options.check()?;
+    let poly = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
+    let mut s = State::start(&poly, options)?;
     s.recover()?;
     s.finish()
 }
 
 impl State {
-    /// The Delaunay tetrahedralization of the validated `poly`'s vertices, with its features.
+    /// The Delaunay tetrahedralization of `poly`'s vertices, with its features (`poly` validated
+    /// and `options` checked by the caller).
     pub(super) fn start(poly: &Polyhedron, options: &ConformOptions) -> Result<State> {
-        options.check()?;
-        let poly = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
         let nv = poly.vertex_count();
         let dt = Delaunay3d::new(&poly.vertices)?;
         if dt.tetrahedra().next().is_none() {
@@ -852,49 +905,8 @@ impl State {
     pub(super) fn classify(&self) -> Result<Classified> {
         let sub_of = self.subface_map()?;
         let mesh = self.dt.to_mesh();
-        let m = mesh.len();
-        let key_of = |t: usize, k: usize| {
-            let mut f = FACES[k].map(|j| mesh.tetrahedra[4 * t + j]);
-            f.sort_unstable();
-            f
-        };
-        let mut inside: Vec<Option<bool>> = vec![None; m];
-        let mut queue = Vec::new();
         let mut inconsistent = 0usize;
-        for (t, slot) in inside.iter_mut().enumerate() {
-            for k in 0..4 {
-                if mesh.neighbors[4 * t + k] == -1 {
-                    let v = sub_of.contains_key(&key_of(t, k));
-                    match *slot {
-                        None => {
-                            *slot = Some(v);
-                            queue.push(t);
-                        }
-                        Some(x) if x != v => inconsistent += 1,
-                        _ => {}
-                    }
-                }
-            }
-        }
-        while let Some(t) = queue.pop() {
-            let here = inside[t].unwrap_or(false);
-            for k in 0..4 {
-                let nb = mesh.neighbors[4 * t + k];
-                if nb < 0 {
-                    continue;
-                }
-                let nb = nb as usize;
-                let v = here ^ sub_of.contains_key(&key_of(t, k));
-                match inside[nb] {
-                    None => {
-                        inside[nb] = Some(v);
-                        queue.push(nb);
-                    }
-                    Some(x) if x != v => inconsistent += 1,
-                    _ => {}
-                }
-            }
-        }
+        let inside = flood_fill(&mesh, |f| sub_of.contains_key(&f), |_| inconsistent += 1);
         Ok(Classified { mesh, inside, sub_of, inconsistent })
     }
 

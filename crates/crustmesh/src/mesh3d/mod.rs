@@ -214,7 +214,8 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     options.check()?;
     let mut conform = options.conform;
     conform.max_steiner = options.max_steiner;
-    let mut s = State::start(poly, &conform)?;
+    let polyhedron = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
+    let mut s = State::start(&polyhedron, &conform)?;
     s.recover()?;
     let mut refine = RefineReport::default();
     let bounded = options.radius_edge.is_finite() || options.max_volume.is_finite();
@@ -247,7 +248,6 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
         refine.protected_left = 0;
     }
     refine.complete = refine.bad_left == 0;
-    let polyhedron = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
     let mut m = s.finish()?;
     compact(&mut m, polyhedron.vertex_count());
     let mut stages = vec![StageQuality {

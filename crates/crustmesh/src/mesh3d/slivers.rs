@@ -298,43 +298,8 @@ fn classify(coords: &[f64], boundary: &HashSet<[u32; 3]>) -> Result<Inside> {
     let m = mesh.len();
     let tet = |t: usize| [0, 1, 2, 3].map(|j| mesh.tetrahedra[4 * t + j]);
     let key_of = |t: usize, k: usize| sorted3(FACES[k].map(|j| mesh.tetrahedra[4 * t + j]));
-    let mut inside: Vec<Option<bool>> = vec![None; m];
-    let mut queue = Vec::new();
     let mut problems: Vec<u32> = Vec::new();
-    for (t, slot) in inside.iter_mut().enumerate() {
-        for k in 0..4 {
-            if mesh.neighbors[4 * t + k] == -1 {
-                let v = boundary.contains(&key_of(t, k));
-                match *slot {
-                    None => {
-                        *slot = Some(v);
-                        queue.push(t);
-                    }
-                    Some(x) if x != v => problems.extend(tet(t)),
-                    _ => {}
-                }
-            }
-        }
-    }
-    while let Some(t) = queue.pop() {
-        let here = inside[t].unwrap_or(false);
-        for k in 0..4 {
-            let nb = mesh.neighbors[4 * t + k];
-            if nb < 0 {
-                continue;
-            }
-            let nb = nb as usize;
-            let v = here ^ boundary.contains(&key_of(t, k));
-            match inside[nb] {
-                None => {
-                    inside[nb] = Some(v);
-                    queue.push(nb);
-                }
-                Some(x) if x != v => problems.extend(tet(t)),
-                _ => {}
-            }
-        }
-    }
+    let inside = super::conforming::flood_fill(&mesh, |f| boundary.contains(&f), |t| problems.extend(tet(t)));
     let mut tets = Vec::new();
     let mut used = vec![false; n];
     let mut found = HashSet::new();
