@@ -182,7 +182,7 @@ test('mesh3d --format tetgen: OUT.node and OUT.ele from -o\'s stem, 1-based, the
   }
 });
 
-test('mesh3d flags: -q, -a (attached or apart), --odt, --perturb and -S are the package\'s options', () => {
+test('mesh3d flags: -q, -a (attached or apart), --odt, --perturb, --exude and -S are the package\'s options', () => {
   const dir = tmp();
   const s = box(2, 1, 1);
   writeFileSync(join(dir, 'b.off'), offText(s));
@@ -190,6 +190,8 @@ test('mesh3d flags: -q, -a (attached or apart), --odt, --perturb and -S are the 
     [['-q1.5', '-a', '0.05', '--perturb', '0'], { radiusEdge: 1.5, maxVolume: 0.05, perturbationRounds: 0 }],
     [['-q', '1.5', '-a0.05', '--odt', '0', '--perturb', '0'], { radiusEdge: 1.5, maxVolume: 0.05, odtIterations: 0, perturbationRounds: 0 }],
     [['-a', '0.02', '-S', '10', '--perturb', '0'], { maxVolume: 0.02, maxSteiner: 10, perturbationRounds: 0 }],
+    [['-a', '0.02', '--odt', '0', '--perturb', '0', '--exude', '0'], { maxVolume: 0.02, odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 }],
+    [['-a', '0.02', '--odt', '0', '--perturb', '0', '--exude', '3'], { maxVolume: 0.02, odtIterations: 0, perturbationRounds: 0, exudationRounds: 3 }],
   ];
   for (const [flags, options] of cases) {
     const r = run(['mesh3d', join(dir, 'b.off'), '-o', join(dir, 'b.mesh'), ...flags]);

@@ -156,6 +156,8 @@ export function checkMesh3d(surface, m, where, { complete = m.report.complete, k
   assert.equal(T.length % 4, 0, `${where}: tetrahedra`);
   assert.equal(N.length, T.length, `${where}: one neighbour per tetrahedron face`);
   assert.equal(BF.length * 3, B.length, `${where}: one input triangle per boundary face`);
+  assert.ok(m.weights instanceof Float64Array && m.weights.length === V.length / 3, `${where}: one weight per vertex`);
+  assert.equal(m.weights.filter((w) => w !== 0).length, m.report.exudation.weighted, `${where}: report.exudation.weighted counts the nonzero weights`);
   assert.ok(nT > 0, `${where}: tetrahedra`);
   if (keepsVertices) {
     assert.deepEqual(V.subarray(0, 3 * nIn), Float64Array.from(surface.vertices), `${where}: the surface's vertices keep their ids and coordinates`);

@@ -94,27 +94,35 @@ test('lesson "Refinement in 3D": a smaller radius-edge bound, more tetrahedra, e
   await finish(page, 'mesh3d-refine', errors, context);
 });
 
-test('lesson "Slivers after refinement": DR >= ODT >= perturbation slivers; the red ones are the report\'s slivers', async (t) => {
+test('lesson "Slivers after refinement": DR >= ODT >= perturbation slivers, exudation never lowers the smallest angle; the red ones are the report\'s slivers', async (t) => {
   const { page, errors, context } = await open('mesh3d-slivers');
-  const counts = [await num(page, 'slivers-dr'), await num(page, 'slivers-odt'), await num(page, 'slivers-perturbation')];
-  t.diagnostic(`torus slivers < 15 deg, DR / ODT / perturbation: ${counts.join(' / ')}; smallest dihedral ${await stat(page, 'min-dr')}`);
+  const counts = [await num(page, 'slivers-dr'), await num(page, 'slivers-odt'), await num(page, 'slivers-perturbation'), await num(page, 'slivers-exudation')];
+  const stageMin = (await stat(page, 'min-dr')).split(' / ').map(Number);
+  t.diagnostic(`torus slivers < 15 deg, DR / ODT / perturbation / exudation: ${counts.join(' / ')}; smallest dihedral ${stageMin.join(' / ')}`);
   assert.ok(counts[0] > 0, 'Delaunay refinement leaves slivers');
   assert.ok(counts[0] >= counts[1] && counts[1] >= counts[2], `${counts.join(' >= ')}`);
   assert.ok(counts[2] < counts[0], 'sliver removal removes some');
+  assert.equal(stageMin.length, 4);
+  for (let k = 1; k < 4; k++) assert.ok(stageMin[k] >= stageMin[k - 1], `stage ${k} lowers the smallest angle: ${stageMin.join(' / ')}`);
   const pictures = {};
   const minDihedral = {};
-  for (const [k, stage] of ['dr', 'odt', 'perturbation'].entries()) {
+  const stages = ['dr', 'odt', 'perturbation', 'exudation', 'exudation-only'];
+  for (const [k, stage] of stages.entries()) {
     await select(page, 'stage', stage);
     const red = await num(page, 'slivers');
-    t.diagnostic(`${stage}: ${red} red of ${await num(page, 'tetrahedra')}, smallest dihedral ${await num(page, 'min-dihedral')}, mesh3d ${await num(page, 'mesh-ms')} ms`);
-    assert.equal(red, counts[k], `${stage}: the red tetrahedra are the stage's slivers`);
+    t.diagnostic(`${stage}: ${red} red of ${await num(page, 'tetrahedra')}, smallest dihedral ${await num(page, 'min-dihedral')}, ${await num(page, 'weighted')} weighted vertices, mesh3d ${await num(page, 'mesh-ms')} ms`);
+    if (k < 4) assert.equal(red, counts[k], `${stage}: the red tetrahedra are the stage's slivers`);
     assert.equal(red, await num(page, 'reported-slivers'));
     minDihedral[stage] = await num(page, 'min-dihedral');
     if (red > 0) assert.ok(minDihedral[stage] < 15); else assert.ok(minDihedral[stage] >= 15);
+    // Exudation alone finds weights that help; after perturbation it may find none.
+    if (stage === 'exudation-only') assert.ok((await num(page, 'weighted')) > 0, `${stage}: some vertices weighted`);
+    else if (stage !== 'exudation') assert.equal(await num(page, 'weighted'), 0, `${stage}: no weights`);
     pictures[stage] = await picture(page);
   }
   assert.ok(minDihedral.perturbation > minDihedral.dr, 'the smallest dihedral angle grows');
-  assert.equal(new Set(Object.values(pictures)).size, 3, 'each stage draws another mesh');
+  assert.ok(minDihedral['exudation-only'] > minDihedral.dr, 'exudation alone raises it too');
+  assert.equal(new Set([pictures.dr, pictures.odt, pictures.perturbation, pictures['exudation-only']]).size, 4, 'each stage draws another mesh');
   // The sliver angle: a looser one counts more.
   await select(page, 'stage', 'dr');
   const red15 = await num(page, 'slivers');
@@ -129,7 +137,7 @@ test('lesson "Slivers after refinement": DR >= ODT >= perturbation slivers; the 
   await setSlider(page, 'sliver-angle', 15);
   // Another domain.
   await select(page, 'shape', 'cube');
-  const cube = [await num(page, 'slivers-dr'), await num(page, 'slivers-odt'), await num(page, 'slivers-perturbation')];
+  const cube = [await num(page, 'slivers-dr'), await num(page, 'slivers-odt'), await num(page, 'slivers-perturbation'), await num(page, 'slivers-exudation')];
   t.diagnostic(`cube: ${cube.join(' / ')}`);
   assert.ok(cube[0] >= cube[1] && cube[1] >= cube[2]);
   assert.equal(await num(page, 'slivers'), cube[0]);

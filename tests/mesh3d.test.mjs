@@ -86,13 +86,13 @@ test('mesh3d: options change the mesh as documented (a volume bound, a tighter r
   const tight = mesh3d(s, { radiusEdge: 1.3, maxVolume: 0.05 });
   checkMesh3d(s, tight, 'radiusEdge 1.3');
   assert.ok(tight.report.stages[0].maxRadiusEdge <= 1.3 * (1 + 1e-12), `radius-edge ${tight.report.stages[0].maxRadiusEdge}`);
-  const none = mesh3d(s, { maxVolume: 0.05, odtIterations: 0, perturbationRounds: 0 });
+  const none = mesh3d(s, { maxVolume: 0.05, odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 });
   checkMesh3d(s, none, 'no sliver removal');
-  // Without smoothing or perturbation the Steiner points stay where refinement put them.
+  // Without smoothing, perturbation or exudation the Steiner points stay where refinement put them.
   const first = none.report.stages[0];
   assert.equal(none.report.quality.minDihedral, first.minDihedral);
   // sliverAngle only changes what is counted.
-  const counted = mesh3d(s, { maxVolume: 0.05, odtIterations: 0, perturbationRounds: 0, sliverAngle: 70 });
+  const counted = mesh3d(s, { maxVolume: 0.05, odtIterations: 0, perturbationRounds: 0, exudationRounds: 0, sliverAngle: 70 });
   assert.deepEqual(counted.tetrahedra, none.tetrahedra);
   let below70 = 0;
   for (let t = 0; t < none.tetrahedra.length / 4; t++) {
@@ -103,6 +103,39 @@ test('mesh3d: options change the mesh as documented (a volume bound, a tighter r
     if (Math.min(...dihedralAngles(p)) < 70) below70++;
   }
   assert.equal(counted.report.quality.slivers, below70, 'slivers below 70 degrees, counted here');
+});
+
+test('mesh3d: exudation gives weights within their bound, moves no vertex and never lowers the smallest angle', () => {
+  const s = torus(1, 0.4, 12, 6);
+  const base = { maxVolume: 0.004, odtIterations: 0, perturbationRounds: 0 };
+  const none = mesh3d(s, { ...base, exudationRounds: 0 });
+  const ex = mesh3d(s, base);
+  checkMesh3d(s, ex, 'exudation alone');
+  assert.deepEqual(ex.vertices, none.vertices, 'no vertex moved');
+  assert.deepEqual(ex.boundary, none.boundary, 'the same boundary faces');
+  assert.ok(none.weights.every((w) => w === 0), 'no exudation, no weights');
+  assert.deepEqual(ex.report.stages.map((q) => q.stage), ['delaunay refinement', 'exudation']);
+  const [before, after] = ex.report.stages;
+  assert.ok(after.minDihedral > before.minDihedral, `smallest dihedral ${before.minDihedral} -> ${after.minDihedral}`);
+  assert.ok(after.slivers < before.slivers, `slivers ${before.slivers} -> ${after.slivers}`);
+  assert.ok(ex.report.exudation.weighted > 0 && ex.report.exudation.pumped >= ex.report.exudation.weighted, JSON.stringify(ex.report.exudation));
+  // Each weight is at most (0.45 N)^2, N the shortest edge at the vertex before exudation.
+  const V = none.vertices;
+  const nearest = new Float64Array(V.length / 3).fill(Infinity);
+  for (let t = 0; t < none.tetrahedra.length / 4; t++) {
+    for (let i = 0; i < 4; i++) {
+      for (let j = 0; j < 4; j++) {
+        const [a, b] = [none.tetrahedra[4 * t + i], none.tetrahedra[4 * t + j]];
+        if (a !== b) nearest[a] = Math.min(nearest[a], Math.hypot(V[3 * a] - V[3 * b], V[3 * a + 1] - V[3 * b + 1], V[3 * a + 2] - V[3 * b + 2]));
+      }
+    }
+  }
+  ex.weights.forEach((w, v) => assert.ok(w >= 0 && w <= (0.45 * nearest[v]) ** 2 * (1 + 1e-12), `weight ${w} of vertex ${v}, nearest ${nearest[v]}`));
+  // A smaller ratio bounds the weights tighter.
+  const small = mesh3d(s, { ...base, exudationWeightRatio: 0.1 });
+  small.weights.forEach((w, v) => assert.ok(w <= (0.1 * nearest[v]) ** 2 * (1 + 1e-12), `ratio 0.1: weight ${w} of vertex ${v}`));
+  assert.throws(() => mesh3d(s, { exudationWeightRatio: 0.5 }), /options\.exudationWeightRatio: must be in \(0, 0\.5\), got 0\.5/);
+  assert.throws(() => mesh3d(s, { exudationRounds: -1 }), /options\.exudationRounds: -1: expected a non-negative integer/);
 });
 
 test('mesh3d: a Steiner budget too small gives an incomplete mesh, still of positive tetrahedra with symmetric neighbours, never more points than the budget', () => {

@@ -7,6 +7,7 @@
 //! mesh's own quality.
 #![no_main]
 use crustmesh::delaunay3d::orient3d;
+use crustmesh::mesh3d::exudation::check_regular;
 use crustmesh::mesh3d::quality::tet_quality;
 use crustmesh::mesh3d::{mesh3d, Mesh3dOptions, SliverOptions};
 use crustmesh::polyhedron::{cube, icosphere, octahedron, wedge, Polyhedron};
@@ -59,6 +60,8 @@ fn check(poly: &Polyhedron, o: &Mesh3dOptions) {
     for t in m.tetrahedra.chunks_exact(4) {
         assert!(orient3d(p(v, t[0]), p(v, t[1]), p(v, t[2]), p(v, t[3])) > 0.0, "tetrahedron {t:?} not positive");
     }
+    // Regular for the weights (Delaunay when all are zero), every interior face checked exactly.
+    check_regular(v, &m.tetrahedra, &m.weights).unwrap();
     let want = poly.volume();
     let vol = m.report.quality.total_volume;
     assert!((vol - want).abs() <= 1e-9 * want.abs(), "volume {vol} against {want}");
@@ -120,6 +123,7 @@ fuzz_target!(|data: &[u8]| {
         slivers: SliverOptions {
             odt_iterations: b.below(4),
             perturbation_rounds: b.below(6),
+            exudation_rounds: b.below(4),
             target_angle: [15.0, 25.0, 5.0][b.below(2)],
             ..SliverOptions::default()
         },

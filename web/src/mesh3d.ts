@@ -1,8 +1,9 @@
 // 3D meshing: tetrahedra filling a polyhedral domain (a closed, outward-oriented surface), by
 // Delaunay refinement in three stages: boundary recovery (Steiner points on the input edges and
 // triangles until each is a union of Delaunay edges and faces), quality refinement (circumcentres
-// of tetrahedra over the radius-edge or volume bound), sliver removal (ODT smoothing and sliver
-// perturbation). Arrays as in space.ts: flat, not reordered (3D has no y-down convention).
+// of tetrahedra over the radius-edge or volume bound), sliver removal (ODT smoothing, sliver
+// perturbation and sliver exudation). Arrays as in space.ts: flat, not reordered (3D has no y-down
+// convention).
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
@@ -27,7 +28,14 @@ export interface Mesh3dOptions {
   odtIterations?: number;
   /** Sliver perturbation rounds (default 20; 0: none). */
   perturbationRounds?: number;
-  /** The smallest dihedral angle sliver perturbation aims for (default 15). */
+  /** Sliver exudation rounds (default 10; 0: none): vertices get weights and the mesh becomes
+   * their regular (weighted Delaunay) tetrahedralization, without slivers where weights can do
+   * it. No vertex moves. */
+  exudationRounds?: number;
+  /** Exudation keeps each vertex's weight at most (ratio N)^2, N the distance to its nearest
+   * neighbour; ratio in (0, 0.5) (default 0.45). */
+  exudationWeightRatio?: number;
+  /** The smallest dihedral angle sliver perturbation and exudation aim for (default 15). */
   targetAngle?: number;
   /** Below this dihedral angle a tetrahedron counts as a sliver in the report, in [0, 70]
    * (default 15). */
@@ -73,7 +81,7 @@ export interface TetQuality {
 
 /** The quality after one stage. */
 export interface Mesh3dStage extends TetQuality {
-  /** `"delaunay refinement"`, `"odt"` or `"perturbation"`. */
+  /** `"delaunay refinement"`, `"odt"`, `"perturbation"` or `"exudation"`. */
   stage: string;
 }
 
@@ -112,6 +120,15 @@ export interface Mesh3dReport {
     /** Tetrahedra over the bounds at the end. */
     badLeft: number;
   };
+  /** Sliver exudation (zeros when it did not run). */
+  exudation: {
+    /** Rounds over the slivers made. */
+    rounds: number;
+    /** Weight changes applied. */
+    pumped: number;
+    /** Vertices with a nonzero weight at the end (see `weights`). */
+    weighted: number;
+  };
   /** The quality after each stage, in order (the first is "delaunay refinement"). */
   stages: Mesh3dStage[];
   /** The final quality. */
@@ -127,6 +144,10 @@ export interface Mesh3dResult extends TetMesh {
   tetrahedra: Uint32Array;
   /** Entry `4 t + k`: the tetrahedron across the face opposite vertex k of t, -1 on the boundary. */
   neighbors: Int32Array;
+  /** Per vertex, its weight: the tetrahedra are the regular (weighted Delaunay) tetrahedralization
+   * of the weighted vertices inside the boundary. All zero (a Delaunay mesh) unless exudation gave
+   * weights. */
+  weights: Float64Array;
   /** The boundary faces, three vertex ids each, counter-clockwise seen from outside: each facet
    * (see `triangleFacets`) is the union of some of them. */
   boundary: Uint32Array;
@@ -142,9 +163,9 @@ export interface Mesh3dResult extends TetMesh {
  * Tetrahedral mesh of the solid bounded by `surface` (API.md `Surface`: x, y, z per vertex, three
  * vertex ids per triangle, counter-clockwise seen from outside): Delaunay refinement (boundary
  * recovery by Steiner points, circumcentres of tetrahedra over `radiusEdge` or `maxVolume`), then
- * sliver removal. The tetrahedra are positively oriented and fill the solid exactly: their
- * boundary faces tile the input triangles, their volume is the surface's up to rounding. The
- * surface's vertices keep their ids. Deterministic. Extra fields of `surface` (a reconstruction's
+ * sliver removal (ODT, perturbation, exudation, in CGAL's order). The tetrahedra are positively
+ * oriented and fill the solid exactly: their boundary faces tile the input triangles, their volume
+ * is the surface's up to rounding. The surface's vertices keep their ids. Deterministic. Extra fields of `surface` (a reconstruction's
  * report) are ignored; the input arrays are not modified.
  *
  * Throws an Error naming the problem: `surface.vertices` (length not a multiple of 3, NaN,
@@ -162,6 +183,7 @@ export function mesh3d(surface: Surface, options?: Mesh3dOptions): Mesh3dResult 
     return {
       vertices: m.takeVertices(),
       tetrahedra: m.takeTetrahedra(),
+      weights: m.takeWeights(),
       neighbors: m.takeNeighbors(),
       boundary: m.takeBoundary(),
       boundaryFaces: m.takeBoundaryFaces(),

@@ -62,7 +62,7 @@ usage:
       --png OUT.png    also draws the surface, shaded, from a camera fitted to it.
       --size WxH       its size in pixels (default 800x600).
   crustmesh mesh3d IN -o OUT.mesh [--format medit|tetgen] [-q RADIUS_EDGE] [-a MAX_VOLUME]
-                   [--odt N] [--perturb N] [-S N] [--quiet]
+                   [--odt N] [--perturb N] [--exude N] [-S N] [--quiet]
       Fills the solid bounded by a closed surface (IN: .off, .ply or .obj, outward normals by the
       right-hand rule, not self-intersecting) with tetrahedra: Delaunay refinement (boundary
       recovered by Steiner points), then sliver removal. Writes a Medit .mesh (vertices,
@@ -76,6 +76,9 @@ usage:
       -a MAX_VOLUME    largest tetrahedron volume (default: none).
       --odt N          ODT smoothing iterations of sliver removal (default 10; 0: none).
       --perturb N      sliver perturbation rounds (default 20; 0: none).
+      --exude N        sliver exudation rounds (default 10; 0: none): vertex weights, so the
+                       tetrahedra are the regular (weighted Delaunay) ones of the weighted
+                       vertices; no vertex moves.
       -S N             at most N Steiner points (the summary says whether that was enough).
   crustmesh check FILE.node FILE.ele
       Reads a mesh in Triangle's formats (counter-clockwise, y up, as Triangle writes it) and

@@ -68,6 +68,9 @@ fn parse(args: &[String]) -> Result<Options, Failure> {
             Arg::Flag("--perturb") => {
                 mesh.slivers.perturbation_rounds = a.count("--perturb", "a number of perturbation rounds")?
             }
+            Arg::Flag("--exude") => {
+                mesh.slivers.exudation_rounds = a.count("--exude", "a number of exudation rounds")?
+            }
             Arg::Flag("-S") => mesh.max_steiner = a.count("-S", "a number of Steiner points")?,
             Arg::Flag("--quiet" | "-Q") => quiet = true,
             Arg::Flag(flag) => return Err(ArgReader::unknown(flag)),
@@ -104,7 +107,7 @@ fn read_polyhedron(path: &Path) -> Result<Polyhedron, Failure> {
 }
 
 /// `crustmesh mesh3d IN -o OUT.mesh [--format medit|tetgen] [-q R] [-a V] [--odt N] [--perturb N]
-/// [-S N] [--quiet]`.
+/// [--exude N] [-S N] [--quiet]`.
 pub fn run(args: &[String]) -> Result<(), Failure> {
     let o = parse(args)?;
     let poly = read_polyhedron(&o.input)?;

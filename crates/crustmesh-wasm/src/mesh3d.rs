@@ -20,6 +20,8 @@ const MESH3D_FIELDS: &[&str] = &[
     "maxPasses",
     "odtIterations",
     "perturbationRounds",
+    "exudationRounds",
+    "exudationWeightRatio",
     "targetAngle",
     "sliverAngle",
     "protectBelowDegrees",
@@ -38,6 +40,8 @@ struct JsMesh3dOptions {
     max_passes: f64,
     odt_iterations: f64,
     perturbation_rounds: f64,
+    exudation_rounds: f64,
+    exudation_weight_ratio: f64,
     target_angle: f64,
     sliver_angle: f64,
     protect_below_degrees: f64,
@@ -57,6 +61,8 @@ impl Default for JsMesh3dOptions {
             max_passes: d.max_passes as f64,
             odt_iterations: d.slivers.odt_iterations as f64,
             perturbation_rounds: d.slivers.perturbation_rounds as f64,
+            exudation_rounds: d.slivers.exudation_rounds as f64,
+            exudation_weight_ratio: d.slivers.exudation_weight_ratio,
             target_angle: d.slivers.target_angle,
             sliver_angle: d.sliver_angle,
             protect_below_degrees: d.conform.protect_below_degrees,
@@ -90,6 +96,8 @@ fn mesh3d_options(value: JsValue) -> Result<Mesh3dOptions, JsError> {
     };
     m.slivers.odt_iterations = whole(o.odt_iterations, "odtIterations")?;
     m.slivers.perturbation_rounds = whole(o.perturbation_rounds, "perturbationRounds")?;
+    m.slivers.exudation_rounds = whole(o.exudation_rounds, "exudationRounds")?;
+    m.slivers.exudation_weight_ratio = o.exudation_weight_ratio;
     m.slivers.target_angle = o.target_angle;
     m.conform.protect_below_degrees = o.protect_below_degrees;
     m.conform.encroachment_margin = o.encroachment_margin;
@@ -196,11 +204,20 @@ struct JsRefineReport {
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
+struct JsExudationReport {
+    rounds: usize,
+    pumped: usize,
+    weighted: usize,
+}
+
+#[derive(Serialize)]
+#[serde(rename_all = "camelCase")]
 struct JsMesh3dReport {
     complete: bool,
     steiner_points: usize,
     conform: JsConformReport,
     refine: JsRefineReport,
+    exudation: JsExudationReport,
     stages: Vec<JsTetQuality>,
     quality: JsTetQuality,
 }
@@ -228,6 +245,11 @@ impl JsMesh3dReport {
                 yielded: q.yielded,
                 bad_left: q.bad_left,
             },
+            exudation: JsExudationReport {
+                rounds: r.exudation.rounds,
+                pumped: r.exudation.pumped,
+                weighted: r.exudation.weighted,
+            },
             stages: r.stages.iter().map(|s| JsTetQuality::new(&s.quality, Some(s.stage))).collect(),
             quality: JsTetQuality::new(&r.quality, None),
         }
@@ -239,6 +261,7 @@ impl JsMesh3dReport {
 pub struct RawMesh3d {
     vertices: Vec<f64>,
     tetrahedra: Vec<u32>,
+    weights: Vec<f64>,
     neighbors: Vec<i32>,
     boundary: Vec<u32>,
     boundary_faces: Vec<u32>,
@@ -257,6 +280,11 @@ impl RawMesh3d {
     #[wasm_bindgen(js_name = takeTetrahedra)]
     pub fn take_tetrahedra(&mut self) -> Vec<u32> {
         std::mem::take(&mut self.tetrahedra)
+    }
+    /// Per vertex, its weight (exudation's; all zero without it).
+    #[wasm_bindgen(js_name = takeWeights)]
+    pub fn take_weights(&mut self) -> Vec<f64> {
+        std::mem::take(&mut self.weights)
     }
     /// Entry 4 t + k: the tetrahedron across the face opposite vertex k of t, or -1 on the boundary.
     #[wasm_bindgen(js_name = takeNeighbors)]
@@ -287,7 +315,8 @@ impl RawMesh3d {
 
 /// Tetrahedral mesh of the closed surface `vertices` (x, y, z each), `triangles` (three ids each,
 /// counter-clockwise seen from outside); options `{ radiusEdge?, maxVolume?, maxSteiner?,
-/// maxPasses?, odtIterations?, perturbationRounds?, targetAngle?, sliverAngle?,
+/// maxPasses?, odtIterations?, perturbationRounds?, exudationRounds?, exudationWeightRatio?,
+/// targetAngle?, sliverAngle?,
 /// protectBelowDegrees?, encroachmentMargin?, splitEncroachedSubfaces?, mergeCoplanar?,
 /// boundarySliverAngle? }`.
 #[wasm_bindgen]
@@ -305,8 +334,8 @@ pub fn mesh3d(vertices: &[f64], triangles: &[u32], options_value: JsValue) -> Re
             triangle_facets[t as usize] = f as u32;
         }
     }
-    let Mesh3d { vertices, tetrahedra, boundary, boundary_faces, .. } = m;
-    Ok(RawMesh3d { vertices, tetrahedra, neighbors, boundary, boundary_faces, triangle_facets, report })
+    let Mesh3d { vertices, tetrahedra, weights, boundary, boundary_faces, .. } = m;
+    Ok(RawMesh3d { vertices, tetrahedra, weights, neighbors, boundary, boundary_faces, triangle_facets, report })
 }
 
 #[cfg(test)]

@@ -5,9 +5,10 @@
 //!   `torus.off` (`torus(1.0, 0.4, 24, 12)`) and `wedge30.off` (`wedge(30.0)`), with the shortest
 //!   decimals that read back exactly (`formats::points3d::write_off`), so TetGen and crustmesh mesh
 //!   the same surfaces.
-//! - `... mesh3d_file -- mesh FILE.off RADIUS_EDGE [MAX_VOLUME]` reads the file, runs
-//!   `crustmesh::mesh3d::mesh3d` with that radius-edge bound (and volume bound, default none; the
-//!   default sliver removal) and prints one line
+//! - `... mesh3d_file -- mesh FILE.off RADIUS_EDGE [MAX_VOLUME [STAGES]]` reads the file, runs
+//!   `crustmesh::mesh3d::mesh3d` with that radius-edge bound (and volume bound, default none or
+//!   `inf`; the default sliver removal, or with STAGES the sliver stages it names: `o` ODT, `p`
+//!   perturbation, `e` exudation, `-` none) and prints one line
 //!   `tetrahedra T seconds S wall W refined_min_dihedral A refined_max_radius_edge R min_dihedral
 //!   A max_radius_edge R slivers10 N angles10 K complete B`: `S` is the CPU time of the thread
 //!   during the `mesh3d` call alone (Linux `/proc/thread-self/schedstat`; the wall time elsewhere,
@@ -50,12 +51,18 @@ fn write(dir: &str) {
     }
 }
 
-fn mesh(path: &str, radius_edge: f64, max_volume: f64) {
+fn mesh(path: &str, radius_edge: f64, max_volume: f64, stages: Option<&str>) {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| fail(format!("{path}: {e}")));
     let surface = read_off(&text).unwrap_or_else(|e| fail(format!("{path}: {e}")));
     let poly =
         Polyhedron::validated(&surface.vertices, &surface.triangles).unwrap_or_else(|e| fail(format!("{path}: {e}")));
-    let options = Mesh3dOptions { radius_edge, max_volume, ..Mesh3dOptions::default() };
+    let mut options = Mesh3dOptions { radius_edge, max_volume, ..Mesh3dOptions::default() };
+    if let Some(stages) = stages {
+        let s = &mut options.slivers;
+        s.odt_iterations = if stages.contains('o') { s.odt_iterations } else { 0 };
+        s.perturbation_rounds = if stages.contains('p') { s.perturbation_rounds } else { 0 };
+        s.exudation_rounds = if stages.contains('e') { s.exudation_rounds } else { 0 };
+    }
     let (c, t) = (cpu_seconds(), Instant::now());
     let m = mesh3d(&poly, &options).unwrap_or_else(|e| fail(format!("mesh3d: {e}")));
     let wall = t.elapsed().as_secs_f64();
@@ -89,9 +96,11 @@ fn main() {
     };
     match (args.first().map(String::as_str), args.get(1)) {
         (Some("write"), Some(dir)) => write(dir),
-        (Some("mesh"), Some(path)) if args.len() >= 3 => mesh(path, num(2, 2.0), num(3, f64::INFINITY)),
+        (Some("mesh"), Some(path)) if args.len() >= 3 => {
+            mesh(path, num(2, 2.0), num(3, f64::INFINITY), args.get(4).map(String::as_str))
+        }
         _ => {
-            eprintln!("usage: mesh3d_file write DIR | mesh3d_file mesh FILE.off RADIUS_EDGE [MAX_VOLUME]");
+            eprintln!("usage: mesh3d_file write DIR | mesh3d_file mesh FILE.off RADIUS_EDGE [MAX_VOLUME [STAGES]]");
             std::process::exit(2);
         }
     }

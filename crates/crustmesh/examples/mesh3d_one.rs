@@ -1,4 +1,5 @@
-//! Meshes one test domain: `cargo run --release --example mesh3d_one NAME [radius_edge] [max_volume]`.
+//! Meshes one test domain: `cargo run --release --example mesh3d_one NAME [radius_edge] [max_volume]`
+//! (environment: NOSLIVERS, or STAGES with o, p, e for ODT, perturbation, exudation).
 use crustmesh::mesh3d::{mesh3d, Mesh3dOptions};
 use crustmesh::polyhedron::{cube, icosphere, torus, wedge};
 
@@ -16,6 +17,13 @@ fn main() {
     if std::env::var("NOSLIVERS").is_ok() {
         o.slivers.odt_iterations = 0;
         o.slivers.perturbation_rounds = 0;
+        o.slivers.exudation_rounds = 0;
+    }
+    // STAGES picks the sliver stages: o (ODT), p (perturbation), e (exudation); e.g. STAGES=oe.
+    if let Ok(stages) = std::env::var("STAGES") {
+        o.slivers.odt_iterations = if stages.contains('o') { o.slivers.odt_iterations } else { 0 };
+        o.slivers.perturbation_rounds = if stages.contains('p') { o.slivers.perturbation_rounds } else { 0 };
+        o.slivers.exudation_rounds = if stages.contains('e') { o.slivers.exudation_rounds } else { 0 };
     }
     if let Some(n) = num(3) {
         o.max_steiner = n as usize;

@@ -108,6 +108,7 @@
 use crate::error::{Error, Result};
 
 pub mod incremental;
+pub mod power;
 pub use incremental::{Delaunay3d, Location};
 
 /// The face opposite vertex `k` of a positive tetrahedron, as positions `0..4`, counter-clockwise

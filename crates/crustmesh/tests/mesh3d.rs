@@ -244,7 +244,7 @@ use crustmesh::mesh3d::{mesh3d, Mesh3d, Mesh3dOptions, SliverOptions};
 /// met after refinement (run without sliver removal), then the run with sliver removal.
 fn pipeline(poly: &Polyhedron, name: &str, options: &Mesh3dOptions) -> Mesh3d {
     let mut plain = *options;
-    plain.slivers = SliverOptions { odt_iterations: 0, perturbation_rounds: 0, ..options.slivers };
+    plain.slivers = SliverOptions { odt_iterations: 0, perturbation_rounds: 0, exudation_rounds: 0, ..options.slivers };
     let dr = mesh3d(poly, &plain).unwrap();
     assert!(dr.report.complete, "{name}: {:?}", dr.report);
     for t in dr.tetrahedra.chunks_exact(4) {

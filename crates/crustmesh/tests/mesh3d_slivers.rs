@@ -26,7 +26,13 @@ fn options(max_volume: f64, slivers: SliverOptions) -> Mesh3dOptions {
 }
 
 fn no_slivers() -> SliverOptions {
-    SliverOptions { odt_iterations: 0, perturbation_rounds: 0, ..SliverOptions::default() }
+    SliverOptions { odt_iterations: 0, perturbation_rounds: 0, exudation_rounds: 0, ..SliverOptions::default() }
+}
+
+/// ODT and perturbation, without exudation (which leaves the Delaunay tetrahedralization for a
+/// regular one: `tests/mesh3d_exudation.rs`).
+fn unweighted() -> SliverOptions {
+    SliverOptions { exudation_rounds: 0, ..SliverOptions::default() }
 }
 
 /// A triangle rotated so that its smallest id comes first (orientation kept).
@@ -52,7 +58,7 @@ fn min_angle(c: [[f64; 3]; 4]) -> f64 {
 /// Meshes `poly` without and with sliver removal and checks every property; returns both.
 fn verify(name: &str, poly: &Polyhedron, max_volume: f64) -> (Mesh3d, Mesh3d) {
     let reference = mesh3d(poly, &options(max_volume, no_slivers())).unwrap();
-    let m = mesh3d(poly, &options(max_volume, SliverOptions::default())).unwrap();
+    let m = mesh3d(poly, &options(max_volume, unweighted())).unwrap();
     assert!(m.report.conform.complete, "{name}: {:?}", m.report.conform);
     let names: Vec<&str> = m.report.stages.iter().map(|s| s.stage).collect();
     assert_eq!(names, ["delaunay refinement", "odt", "perturbation"], "{name}");
@@ -202,6 +208,8 @@ fn stages_run_only_when_asked() {
         names(SliverOptions { perturbation_rounds: 2, ..no_slivers() }),
         ["delaunay refinement", "perturbation"]
     );
+    assert_eq!(names(SliverOptions { exudation_rounds: 2, ..no_slivers() }), ["delaunay refinement", "exudation"]);
+    assert_eq!(names(SliverOptions::default()), ["delaunay refinement", "odt", "perturbation", "exudation"]);
     // Nothing run: the mesh is the refinement's, untouched.
     let again = mesh3d(&poly, &options(0.005, no_slivers())).unwrap();
     assert_eq!(again, reference);
@@ -214,7 +222,10 @@ fn stages_run_only_when_asked() {
 #[test]
 fn bad_options_are_named() {
     let poly = cube(1.0);
-    let cases: [(SliverOptions, &str); 7] = [
+    let cases: [(SliverOptions, &str); 10] = [
+        (SliverOptions { exudation_weight_ratio: 0.0, ..SliverOptions::default() }, "exudation_weight_ratio"),
+        (SliverOptions { exudation_weight_ratio: 0.5, ..SliverOptions::default() }, "exudation_weight_ratio"),
+        (SliverOptions { exudation_weight_ratio: f64::NAN, ..SliverOptions::default() }, "exudation_weight_ratio"),
         (SliverOptions { target_angle: f64::NAN, ..SliverOptions::default() }, "target_angle"),
         (SliverOptions { target_angle: 80.0, ..SliverOptions::default() }, "target_angle"),
         (SliverOptions { odt_tolerance: -1.0, ..SliverOptions::default() }, "odt_tolerance"),

@@ -1,7 +1,7 @@
 // Lessons "3D constraints and encroachment", "Refinement in 3D" and "Slivers after refinement"
 // (curriculum idea 30): tetrahedral meshing of polyhedral domains by `mesh3d` (boundary recovery,
-// Delaunay refinement, sliver removal by ODT and perturbation), seen through its report, a clipping
-// plane and the dihedral angles of the tetrahedra (computed here, for colouring).
+// Delaunay refinement, sliver removal by ODT, perturbation and exudation), seen through its report,
+// a clipping plane and the dihedral angles of the tetrahedra (computed here, for colouring).
 
 import { fade, mesh3d, palette, type Mesh3dOptions, type Mesh3dResult, type Surface, type View3d } from 'crustmesh';
 import type { Lesson, LessonHost } from '../lesson.js';
@@ -381,7 +381,7 @@ export const boundaryRecoveryLesson: Lesson = {
 
     function compute() {
       const d = domains()[shape];
-      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), odtIterations: 0, perturbationRounds: 0 });
+      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 });
       mesh = m;
       rec = recovery(d.surface, m);
       dia = diametralDots(m.vertices, rec.subsegments);
@@ -460,7 +460,7 @@ export const refinement3dLesson: Lesson = {
 
     function compute() {
       const d = domains()[shape];
-      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), radiusEdge: ratio, odtIterations: 0, perturbationRounds: 0 });
+      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), radiusEdge: ratio, odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 });
       mesh = m;
       const q = m.report.quality;
       host.setStat('tetrahedra', 'tetrahedra', q.tetrahedra);
@@ -520,11 +520,15 @@ const STAGES: [string, string][] = [
   ['dr', 'Delaunay refinement (DR)'],
   ['odt', 'DR + optimization (ODT)'],
   ['perturbation', 'DR + ODT + sliver perturbation'],
+  ['exudation', 'DR + ODT + perturbation + exudation'],
+  ['exudation-only', 'DR + exudation alone'],
 ];
 const STAGE_OPTIONS: Record<string, Mesh3dOptions> = {
-  dr: { odtIterations: 0, perturbationRounds: 0 },
-  odt: { perturbationRounds: 0 },
-  perturbation: {},
+  dr: { odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 },
+  odt: { perturbationRounds: 0, exudationRounds: 0 },
+  perturbation: { exudationRounds: 0 },
+  exudation: {},
+  'exudation-only': { odtIterations: 0, perturbationRounds: 0 },
 };
 
 export const sliverRemovalLesson: Lesson = {
@@ -537,7 +541,10 @@ export const sliverRemovalLesson: Lesson = {
     'plane x = c cuts the mesh open). <b>Optimization</b> (ODT, Chen: move each interior vertex to the volume-weighted ' +
     'mean of its tetrahedra\u2019s circumcentres, and re-tetrahedralize) removes many of them; <b>sliver ' +
     'perturbation</b> (Tournois, Srinivasan, Alliez) tries small moves of the vertices of each remaining sliver, worst ' +
-    'first, and keeps a move when the Delaunay tetrahedra it gives are better. As on the slides (a real model: 1256 ' +
+    'first, and keeps a move when the Delaunay tetrahedra it gives are better; <b>sliver exudation</b> (Cheng, Dey, ' +
+    'Edelsbrunner, Facello, Teng) moves nothing: it gives vertices weights, below (0.45 N)<sup>2</sup> with N the ' +
+    'nearest-neighbour distance, and the mesh becomes the <b>weighted</b> (regular) Delaunay tetrahedralization, where a ' +
+    'heavier vertex\u2019s star grows over its neighbours and the sliver is flipped away. As on the slides (a real model: 1256 ' +
     'slivers under 15&deg; after DR, 55 after NODT, 0 after perturbation), compare the three stages and the smallest ' +
     'dihedral angles they reach.',
 
@@ -562,16 +569,17 @@ export const sliverRemovalLesson: Lesson = {
       return m;
     }
 
-    /** The numbers of all three stages, from the full run's report (at the slides' 15 degrees). */
+    /** The numbers of all four stages, from the full run's report (at the slides' 15 degrees). */
     function compute() {
       meshes.clear();
-      const full = get('perturbation');
-      const [dr, odt, pert] = ['delaunay refinement', 'odt', 'perturbation'].map((s) => full.mesh.report.stages.find((x) => x.stage === s));
+      const full = get('exudation');
+      const [dr, odt, pert, exud] = ['delaunay refinement', 'odt', 'perturbation', 'exudation'].map((s) => full.mesh.report.stages.find((x) => x.stage === s));
       host.setStat('slivers-dr', 'slivers < 15\u00b0 after DR', dr?.slivers ?? '-');
       host.setStat('slivers-odt', 'after ODT', odt?.slivers ?? '-');
       host.setStat('slivers-perturbation', 'after perturbation', pert?.slivers ?? '-');
-      host.setStat('min-dr', 'smallest dihedral DR / ODT / perturbation (deg)',
-        [dr, odt, pert].map((s) => (s ? s.minDihedral.toFixed(1) : '-')).join(' / '));
+      host.setStat('slivers-exudation', 'after exudation', exud?.slivers ?? '-');
+      host.setStat('min-dr', 'smallest dihedral DR / ODT / perturbation / exudation (deg)',
+        [dr, odt, pert, exud].map((s) => (s ? s.minDihedral.toFixed(1) : '-')).join(' / '));
       show(true);
     }
 
@@ -583,6 +591,7 @@ export const sliverRemovalLesson: Lesson = {
       for (const a of m.angles) least = Math.min(least, a);
       host.setStat('min-dihedral', 'smallest dihedral (deg)', least.toFixed(2));
       host.setStat('mesh-ms', 'mesh3d (ms)', m.ms.toFixed(0));
+      host.setStat('weighted', 'weighted vertices', m.mesh.report.exudation.weighted);
       stage.changed(reframe);
     }
 

@@ -10,9 +10,11 @@
 //! 2. **Quality refinement** ([`refine`]): circumcentres of tetrahedra whose radius-edge ratio
 //!    exceeds [`Mesh3dOptions::radius_edge`] or whose volume exceeds
 //!    [`Mesh3dOptions::max_volume`], yielding to the boundary when they encroach it.
-//! 3. **Sliver removal** ([`slivers`]): Delaunay refinement bounds the radius-edge ratio, not the
-//!    dihedral angles, so slivers (flat tetrahedra with four well-spread vertices) survive; they
-//!    are removed by ODT smoothing and sliver perturbation.
+//! 3. **Sliver removal** ([`slivers`], [`exudation`]): Delaunay refinement bounds the radius-edge
+//!    ratio, not the dihedral angles, so slivers (flat tetrahedra with four well-spread vertices)
+//!    survive; they are removed by ODT smoothing, sliver perturbation and sliver exudation, in
+//!    CGAL's order. Exudation gives vertices weights ([`Mesh3d::weights`]): the final tetrahedra
+//!    are then the regular (weighted Delaunay) tetrahedralization of the weighted vertices.
 //!
 //! The report gives the quality ([`quality::TetQuality`]: dihedral angles, radius-edge ratio,
 //! histogram) after each stage.
@@ -40,6 +42,8 @@
 //! # References
 //!
 //! - J. R. Shewchuk, *Tetrahedral mesh generation by Delaunay refinement*, SoCG 1998.
+//! - S.-W. Cheng, T. K. Dey, H. Edelsbrunner, M. A. Facello and S.-H. Teng, *Sliver exudation*,
+//!   J. ACM 47, 2000.
 //! - S.-W. Cheng, T. K. Dey and J. R. Shewchuk, *Delaunay Mesh Generation*, CRC Press 2012.
 //! - L. Chen, *Mesh smoothing schemes based on optimal Delaunay triangulations*, IMR 2004.
 //! - J. Tournois, R. Srinivasan and P. Alliez, *Perturbing slivers in 3D Delaunay meshes*, IMR 2009.
@@ -55,11 +59,13 @@
 //! ```
 
 pub mod conforming;
+pub mod exudation;
 pub mod quality;
 pub mod refine;
 pub mod slivers;
 
 pub use conforming::{conforming, ConformOptions, ConformReport, ConformingMesh, Feature};
+pub use exudation::ExudationReport;
 pub use quality::TetQuality;
 pub use refine::RefineReport;
 pub use slivers::SliverOptions;
@@ -134,7 +140,7 @@ impl Mesh3dOptions {
 /// The quality after one stage of [`mesh3d`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct StageQuality {
-    /// `"delaunay refinement"`, `"odt"` or `"perturbation"`.
+    /// `"delaunay refinement"`, `"odt"`, `"perturbation"` or `"exudation"`.
     pub stage: &'static str,
     /// The quality of the tetrahedra after it.
     pub quality: TetQuality,
@@ -150,6 +156,8 @@ pub struct Mesh3dReport {
     pub conform: ConformReport,
     /// The quality stage.
     pub refine: RefineReport,
+    /// The exudation stage (all zero when it did not run).
+    pub exudation: ExudationReport,
     /// The quality after each stage, in order.
     pub stages: Vec<StageQuality>,
     /// The final quality.
@@ -175,6 +183,10 @@ pub struct Mesh3d {
     /// The facets: the input triangles of each (groups of exactly coplanar neighbours, see
     /// [`ConformOptions::merge_coplanar`]). Every facet is a union of boundary faces.
     pub facets: Vec<Vec<u32>>,
+    /// Per vertex, its weight: the tetrahedra are the regular (weighted Delaunay)
+    /// tetrahedralization of the weighted vertices inside the boundary (all zero, so Delaunay,
+    /// unless exudation gave some vertices weights; see [`exudation`]).
+    pub weights: Vec<f64>,
     /// What was done.
     pub report: Mesh3dReport,
 }
@@ -254,8 +266,15 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
         stage: "delaunay refinement",
         quality: quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle),
     }];
+    let mut weights = vec![0.0; m.features.len()];
+    let mut exudation = ExudationReport::default();
     if m.report.complete {
         stages.extend(slivers::remove_slivers(&mut m, &polyhedron, &options.slivers, options.sliver_angle)?);
+        if options.slivers.exudation_rounds > 0 {
+            let stage;
+            (weights, exudation, stage) = slivers::exude_slivers(&mut m, &options.slivers, options.sliver_angle)?;
+            stages.push(stage);
+        }
     }
     let quality = quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle);
     Ok(Mesh3d {
@@ -263,9 +282,11 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
             complete: m.report.complete && refine.complete,
             conform: m.report,
             refine,
+            exudation,
             stages,
             quality,
         },
+        weights,
         vertices: m.vertices,
         features: m.features,
         edges: m.edges,

@@ -51,7 +51,8 @@
 //!   the global rebuild confirms or rejects.
 //! - Every sweep or round costs a full re-triangulation (about 180 000 points per second), a few
 //!   more when moves are put back.
-//! - No sliver exudation (weighted Delaunay) and no boundary vertex moves.
+//! - No boundary vertex moves. Sliver exudation, the stage after these two, is
+//!   [`super::exudation`] (weights, not moves).
 //! - The radius-edge bound of refinement is not kept: moves are judged by dihedral angles only
 //!   (the largest radius-edge ratio can grow, e.g. from 2.0 to about 3 on the torus).
 //!
@@ -69,7 +70,7 @@
 //! let options = Mesh3dOptions { max_volume: 0.01, ..Mesh3dOptions::default() };
 //! let m = mesh3d(&sphere, &options)?;
 //! let names: Vec<&str> = m.report.stages.iter().map(|s| s.stage).collect();
-//! assert_eq!(names, ["delaunay refinement", "odt", "perturbation"]);
+//! assert_eq!(names, ["delaunay refinement", "odt", "perturbation", "exudation"]);
 //! let (before, after) = (&m.report.stages[0].quality, &m.report.stages[2].quality);
 //! assert!(after.min_dihedral >= before.min_dihedral);
 //! # Ok::<(), crustmesh::Error>(())
@@ -107,6 +108,13 @@ pub struct SliverOptions {
     /// `[0, 0.5)`): a point `p` is kept out of the ball of centre `c`, radius `r` when
     /// `|p - c|^2 < (1 + guard_margin) r^2`.
     pub guard_margin: f64,
+    /// Sliver exudation rounds (default 10; 0: none), after perturbation: see
+    /// [`super::exudation`]. Stops early when no sliver is left or no weight helps.
+    pub exudation_rounds: usize,
+    /// The largest weight of a vertex in exudation, as a fraction of the distance to its nearest
+    /// neighbour: weights stay at most `(ratio N(v))^2` (default 0.45; in `(0, 0.5)`, below a half
+    /// so that no vertex is hidden).
+    pub exudation_weight_ratio: f64,
 }
 
 impl Default for SliverOptions {
@@ -118,6 +126,8 @@ impl Default for SliverOptions {
             odt_tolerance: 1e-3,
             step: 0.3,
             guard_margin: 1e-6,
+            exudation_rounds: 10,
+            exudation_weight_ratio: 0.45,
         }
     }
 }
@@ -136,6 +146,12 @@ impl SliverOptions {
         }
         if !(self.guard_margin.is_finite() && (0.0..0.5).contains(&self.guard_margin)) {
             return bad("guard_margin", format!("must be in [0, 0.5), got {}", self.guard_margin));
+        }
+        if !(self.exudation_weight_ratio.is_finite()
+            && self.exudation_weight_ratio > 0.0
+            && self.exudation_weight_ratio < 0.5)
+        {
+            return bad("exudation_weight_ratio", format!("must be in (0, 0.5), got {}", self.exudation_weight_ratio));
         }
         Ok(())
     }
@@ -199,6 +215,17 @@ pub(super) fn remove_slivers(
         }
     }
     Ok(stages)
+}
+
+/// The exudation stage (see [`super::exudation`]) on `mesh` in place: the weights per vertex and
+/// the stage's quality.
+pub(super) fn exude_slivers(
+    mesh: &mut ConformingMesh,
+    options: &SliverOptions,
+    sliver_angle: f64,
+) -> Result<(Vec<f64>, super::exudation::ExudationReport, StageQuality)> {
+    let (weights, report) = super::exudation::exude(&mesh.vertices, &mut mesh.tetrahedra, options)?;
+    Ok((weights, report, StageQuality { stage: "exudation", quality: unchanged(mesh, sliver_angle) }))
 }
 
 fn unchanged(mesh: &ConformingMesh, sliver_angle: f64) -> super::quality::TetQuality {
