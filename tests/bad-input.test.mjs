@@ -311,6 +311,40 @@ test('readSurface and writeSurface: the bad-input rows of files and surfaces', (
   }
 });
 
+test('readTriangle and writeTriangle: bad 2D files and meshes named; what is written reads back', () => {
+  const { readTriangle, writeTriangle } = cm;
+  const FILES = [
+    ['.node truncated', '3 2 0 0\n1 0 0\n2 1 0\n', 'node', /line 4: the file ends after 2 of 3 vertices/],
+    ['.node not a number', '3 2 0 0\n1 0 0\n2 1 x\n3 0 1\n', 'node', /line 3: expected y \(a number\), found "x"/],
+    ['.node empty', '', 'node', /line 1: empty file: expected a header/],
+    ['.poly segment to a missing vertex', '3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n2 0\n1 1 2\n2 2 9\n', 'poly', /line 7: vertex 9 does not exist/],
+    ['.poly without segments', '3 2 0 0\n1 0 0\n2 1 0\n3 0 1\n', 'poly', /line 5: the file ends before the segments/],
+    ['x y with one field', '0 0\n1\n', 'xy', /line 2: expected `x y` \(2 numbers\), found 1 fields/],
+    ['x y NaN', '0 0\nNaN 1\n', 'xy', /line 2: x is "NaN": expected a finite number/],
+    ['an unknown format', '0 0\n', 'stl', /format: "stl": expected "node", "poly" or "xy"/],
+  ];
+  for (const [name, text, format, expect] of FILES) row(`readTriangle: ${name}`, null, () => readTriangle(text, format), expect);
+  row('readTriangle: not a string', null, () => readTriangle(new Uint8Array(3), 'xy'), /text: expected a string/);
+  const V = [0, 0, 1, 0, 0, 1];
+  const MESHES = [
+    ['a triangle to a missing vertex', { vertices: V, triangles: [0, 1, 3] }, 'ele', /mesh\.triangles\[2\] = 3: out of range, there are 3 vertices/],
+    ['a negative segment id', { vertices: V, segments: [0, -1] }, 'poly', /mesh\.segments\[1\] is -1: expected a vertex id/],
+    ['NaN vertex', { vertices: [0, NaN] }, 'node', /mesh\.vertices\[1\] is NaN: every coordinate must be a finite number/],
+    ['odd vertices', { vertices: [0, 0, 1] }, 'node', /mesh\.vertices: length 3 is not a multiple of 2/],
+    ['an unknown format', { vertices: V }, 'svg', /format: "svg": expected "node", "ele" or "poly"/],
+  ];
+  for (const [name, mesh, format, expect] of MESHES) row(`writeTriangle ${format}: ${name}`, mesh, (m) => writeTriangle(m, format), expect);
+  row('writeTriangle: no mesh', null, () => writeTriangle(null, 'node'), /mesh: expected \{ vertices, triangles, segments, holes \}/);
+  // Round trips, exact (shortest round-trip decimals), numbered from 1 in the files, 0-based back.
+  const mesh = { vertices: [0.1, 0.2, 1 / 3, 0, 0, 1e-7], triangles: [0, 1, 2], segments: [0, 1, 1, 2, 2, 0], holes: [5, 5] };
+  const poly = readTriangle(writeTriangle(mesh, 'poly'), 'poly');
+  assert.deepEqual([...poly.vertices], mesh.vertices);
+  assert.deepEqual([...poly.segments], mesh.segments);
+  assert.deepEqual([...poly.holes], mesh.holes);
+  assert.deepEqual([...readTriangle(writeTriangle(mesh, 'node'), 'node').vertices], mesh.vertices);
+  assert.match(writeTriangle(mesh, 'ele'), /^1  3  0\n1  1  2  3\n/);
+});
+
 // ---- closed surfaces (x, y, z per vertex, outward triangles): mesh3d ----
 const { mesh3d } = cm;
 // The unit cube, outward: 8 vertices, 12 triangles.

@@ -3,6 +3,8 @@
 // files to lessons/ and a line to lessons/index.ts.
 
 import { Scene, type ViewTransform } from 'crustmesh';
+import type { DataKind, ExportedMesh, LoadedData } from './files.js';
+import { RecordingScene } from './svg.js';
 
 /** The two chapters of the course, in the lecture's order. */
 export type Chapter = 'reconstruction' | 'meshing';
@@ -23,12 +25,37 @@ export interface Lesson {
 export const WORLD_WIDTH = 900;
 export const WORLD_HEIGHT = 600;
 
+/**
+ * What a lesson may offer the page's toolbar (every part optional): data it takes from a file, the
+ * mesh it shows for download, and the state its controls do not hold, for the share link. The
+ * picture (PNG, and SVG for 2D lessons) and the controls' values need nothing from the lesson.
+ */
+export interface LessonOffers {
+  /** The kinds of file data the lesson takes. */
+  accepts?: DataKind[];
+  /** Takes data read from a file (2D data already fitted to the world); `name` is the file's. */
+  load?(data: LoadedData, name: string): void;
+  /** The mesh (or PSLG, or surface) shown now, or null when there is none. */
+  mesh?(): ExportedMesh | null;
+  /** What the controls do not hold (points edited by hand, a loaded file): JSON-able, or undefined. */
+  getState?(): unknown;
+  /** Restores what `getState` gave (after the controls are restored). */
+  setState?(state: unknown): void;
+}
+
+/** An input the host made, whose value the share link keeps. */
+type Control = HTMLInputElement | HTMLSelectElement;
+
 /** Everything a lesson needs from the page. */
 export class LessonHost {
   readonly canvas: HTMLCanvasElement;
   readonly controls: HTMLElement;
   readonly stats: HTMLElement;
   readonly scene: Scene;
+  /** What the lesson offers the toolbar (`offer`). */
+  offers: LessonOffers = {};
+  /** The controls made through `toggle`, `number`, `slider` and `select`, in order, by id. */
+  private readonly inputs = new Map<string, Control>();
   private readonly context: CanvasRenderingContext2D;
   private frame = 0;
   private readonly cleanups: (() => void)[] = [];
@@ -45,7 +72,7 @@ export class LessonHost {
     const context = canvas.getContext('2d');
     if (!context) throw new Error('this browser has no 2D canvas');
     this.context = context;
-    this.scene = new Scene(1, 1);
+    this.scene = new RecordingScene(1, 1);
     this.fit();
     const observer = new ResizeObserver(() => {
       this.fit();
@@ -102,6 +129,62 @@ export class LessonHost {
     });
   }
 
+  /** Offers the toolbar file loading, a mesh to download or a state to share (see `LessonOffers`). */
+  offer(offers: LessonOffers): void {
+    this.offers = { ...this.offers, ...offers };
+  }
+
+  /** The drawing as SVG (2D lessons; null for those that draw their own frame, the 3D ones). */
+  svg(): string | null {
+    if (this.drawFrame || !(this.scene instanceof RecordingScene)) return null;
+    return this.scene.toSvg(this.canvas.clientWidth, this.canvas.clientHeight);
+  }
+
+  /** The values of the controls, by id: a number or text for sliders, numbers and drop-downs, a
+   * boolean for checkboxes. */
+  controlValues(): Record<string, string | boolean> {
+    const out: Record<string, string | boolean> = {};
+    for (const [id, input] of this.inputs) out[id] = input instanceof HTMLInputElement && input.type === 'checkbox' ? input.checked : input.value;
+    return out;
+  }
+
+  /**
+   * Sets controls to `values` (from `controlValues`), in the order they were made, each firing the
+   * event its lesson listens to, as if the student had set it. Unknown ids and values a control
+   * cannot take are skipped; returns their ids.
+   */
+  restoreControls(values: Record<string, unknown>): string[] {
+    const skipped: string[] = [];
+    for (const [id, input] of this.inputs) {
+      if (!(id in values)) continue;
+      const v = values[id];
+      if (input instanceof HTMLInputElement && input.type === 'checkbox') {
+        if (typeof v !== 'boolean') {
+          skipped.push(id);
+          continue;
+        }
+        if (input.checked === v) continue;
+        input.checked = v;
+        input.dispatchEvent(new Event('change'));
+        continue;
+      }
+      if (typeof v !== 'string') {
+        skipped.push(id);
+        continue;
+      }
+      if (input.value === v) continue;
+      input.value = v;
+      // A value the control cannot hold (an option it lacks, a number out of its range) is refused.
+      if (input.value !== v) {
+        skipped.push(id);
+        continue;
+      }
+      input.dispatchEvent(new Event(input instanceof HTMLInputElement && input.type === 'range' ? 'input' : 'change'));
+    }
+    for (const id of Object.keys(values)) if (!this.inputs.has(id)) skipped.push(id);
+    return skipped;
+  }
+
   /** Shows a number in the lesson's statistics line: `<output id="stat-NAME">`. */
   setStat(name: string, label: string, value: number | string): void {
     let out = this.stats.querySelector<HTMLOutputElement>(`#stat-${name}`);
@@ -136,6 +219,7 @@ export class LessonHost {
     input.id = id;
     input.checked = checked;
     input.addEventListener('change', () => onChange(input.checked));
+    this.inputs.set(id, input);
     const wrap = document.createElement('label');
     wrap.append(input, ` ${label}`);
     this.controls.append(wrap);
@@ -161,6 +245,7 @@ export class LessonHost {
     input.value = String(value);
     input.min = String(min);
     input.max = String(max);
+    this.inputs.set(id, input);
     const wrap = document.createElement('label');
     wrap.append(`${label} `, input);
     this.controls.append(wrap);
@@ -183,6 +268,7 @@ export class LessonHost {
       shown.value = input.value;
       onInput(Number(input.value));
     });
+    this.inputs.set(id, input);
     const wrap = document.createElement('label');
     wrap.append(`${label} `, input, ' ', shown);
     this.controls.append(wrap);
@@ -201,6 +287,7 @@ export class LessonHost {
     }
     select.value = value;
     select.addEventListener('change', () => onChange(select.value));
+    this.inputs.set(id, select);
     const wrap = document.createElement('label');
     wrap.append(`${label} `, select);
     this.controls.append(wrap);

@@ -1,8 +1,10 @@
-// The course page: the table of contents by chapter, one lesson at a time at index.html#lesson-id.
+// The course page: the table of contents by chapter, one lesson at a time at index.html#lesson-id
+// (index.html#lesson-id&s=STATE restores a shared state: web/page/toolbar.ts).
 
 import init from 'crustmesh';
 import { LessonHost, type Lesson } from './lesson.js';
 import { chapters, lessons } from './lessons/index.js';
+import { buildToolbar, parseHash, restoreState } from './toolbar.js';
 
 const status = document.getElementById('status') as HTMLElement;
 
@@ -32,9 +34,11 @@ function buildNav(nav: HTMLElement): void {
 
 let current: { lesson: Lesson; host: LessonHost; mounted: { unmount(): void } } | null = null;
 
-function show(id: string): void {
+function show(hash: string): void {
+  const { id, state } = parseHash(hash);
   const lesson = lessons.find((l) => l.id === id) ?? lessons[0];
-  if (current?.lesson === lesson) return;
+  // The same lesson again: kept as it is, unless a link brings a state.
+  if (current?.lesson === lesson && state === null) return;
   if (current) {
     current.mounted.unmount();
     current.host.dispose();
@@ -59,10 +63,16 @@ function show(id: string): void {
   const figure = document.createElement('div');
   figure.className = 'figure';
   figure.append(canvas, stats);
-  article.append(title, idea, controls, figure);
+  const toolbar = document.createElement('div');
+  toolbar.className = 'toolbar';
+  toolbar.setAttribute('role', 'group');
+  toolbar.setAttribute('aria-label', 'your data, export and share');
+  article.append(title, idea, controls, figure, toolbar);
   main.append(article);
   const host = new LessonHost(canvas, controls, stats);
   current = { lesson, host, mounted: lesson.mount(host) };
+  buildToolbar(host, lesson, toolbar);
+  if (state !== null) restoreState(host, state);
   document.title = `${lesson.title} - crustmesh course`;
   for (const a of document.querySelectorAll<HTMLAnchorElement>('nav a[data-lesson]')) {
     if (a.dataset.lesson === lesson.id) a.setAttribute('aria-current', 'page');

@@ -1,8 +1,10 @@
 // What the Meshing lessons share: example PSLGs drawn in the lessons' world (900 x 600, y down),
 // triangle angles, a colour map for "how good is this triangle", drawing a mesh into the scene, and
-// the local feature size of a PSLG by brute force over its features.
+// the local feature size of a PSLG by brute force over its features, and what meshing lessons offer
+// the toolbar (their mesh for download, PSLGs from files and links).
 
 import { fade, palette, type Mesh2D, type Pslg, type Scene } from 'crustmesh';
+import type { LessonHost } from './lesson.js';
 
 /** Every refine call of the lessons stops after this many Steiner points, so nothing can hang. */
 export const STEINER_BUDGET = 20000;
@@ -256,4 +258,51 @@ export function triangleCorners(vertices: ArrayLike<number>, tri: ArrayLike<numb
 /** Degrees with a fixed number of decimals, for the statistics line. */
 export function deg(value: number, digits = 2): string {
   return Number.isFinite(value) ? value.toFixed(digits) : '-';
+}
+
+/** Offers the toolbar a lesson's mesh for download (Triangle's .node/.ele/.poly, .off). */
+export function offerMesh(host: LessonHost, mesh: () => Pslg & { triangles: ArrayLike<number> } | null): void {
+  host.offer({
+    mesh: () => {
+      const m = mesh();
+      return m ? { dimension: 2, vertices: m.vertices, triangles: m.triangles, segments: m.segments, holes: m.holes ?? [] } : null;
+    },
+  });
+}
+
+/** A PSLG of plain number arrays (JSON for a link), or null when `value` is not one. */
+export function plainPslg(value: unknown): { vertices: number[]; segments: number[]; holes: number[]; regions: number[] } | null {
+  const p = (value ?? {}) as Record<string, unknown>;
+  const numbers = (a: unknown) => a === undefined || (Array.isArray(a) && a.every((x) => typeof x === 'number' && Number.isFinite(x)));
+  if (!Array.isArray(p.vertices) || !Array.isArray(p.segments) || ![p.vertices, p.segments, p.holes, p.regions].every(numbers)) return null;
+  return { vertices: p.vertices, segments: p.segments, holes: (p.holes as number[]) ?? [], regions: (p.regions as number[]) ?? [] };
+}
+
+/**
+ * Offers the toolbar PSLGs from files (.poly) and keeps a loaded one in the share link. `use`
+ * meshes a PSLG instead of the lesson's own and returns the library's message when it cannot (the
+ * lesson then keeps what it had); `loaded` is the PSLG from a file in use, or null.
+ */
+export function offerPslgFiles(host: LessonHost, use: (pslg: Pslg) => string | null, loaded: () => Pslg | null): void {
+  const take = (pslg: Pslg, name: string) => {
+    const problem = use(pslg);
+    host.message(problem === null
+      ? `${name}: ${pslg.vertices.length / 2} vertices, ${pslg.segments.length / 2} segments, ${(pslg.holes ?? []).length / 2} hole seeds (pick a domain to go back)`
+      : `${name}: this PSLG cannot be meshed: ${problem}`);
+  };
+  host.offer({
+    accepts: ['pslg'],
+    load(data, name) {
+      if (data.kind === 'pslg') take(data.pslg, name);
+    },
+    getState() {
+      const p = loaded();
+      return p ? { pslg: plainPslg({ vertices: Array.from(p.vertices), segments: Array.from(p.segments), holes: Array.from(p.holes ?? []), regions: Array.from(p.regions ?? []) }) } : undefined;
+    },
+    setState(state) {
+      const p = plainPslg((state as { pslg?: unknown } | null)?.pslg);
+      if (p) take(p, 'the link\u2019s PSLG');
+      else host.message('the link\u2019s PSLG is not lists of numbers');
+    },
+  });
 }

@@ -37,6 +37,10 @@ export {
   type Crust3dOptions, type CoconeOptions, type SurfaceShape, type SurfaceReadFormat, type SurfaceWriteFormat,
 } from './space.js';
 export {
+  readTriangle, writeTriangle,
+  type TriangleFile, type TriangleReadFormat, type TriangleWriteFormat,
+} from './triangle-files.js';
+export {
   mesh3d,
   type Mesh3dOptions, type Mesh3dResult, type Mesh3dReport, type Mesh3dStage, type TetQuality,
 } from './mesh3d.js';

@@ -13,6 +13,7 @@ mod reconstruct;
 mod render;
 mod space;
 mod structured;
+mod triangle_files;
 mod view3d;
 
 pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
@@ -29,6 +30,7 @@ pub use space::{
     RawSurface3d, RawTetMesh,
 };
 pub use structured::{advancing_front_steps, quadtree_cells, structured_mesh, RawFront};
+pub use triangle_files::{read_triangle, write_triangle, RawPslgFile};
 pub use view3d::RawView3d;
 
 use crustmesh::delaunay::Triangulation;

@@ -36,20 +36,47 @@ export const crustLesson: Lesson = {
     let cmp = compareEdges(result.edges, truthEdges(sample.curve));
     const scene = host.scene.order('cells', 'combined', 'curve', 'right', 'missing', 'extra', 'vertices', 'samples');
 
+    /** Points from a file, reconstructed instead of a sample of the curve (no truth to compare with). */
+    let loaded: Float64Array | null = null;
+
     function update() {
-      sample = state.features.sample(eps);
-      result = crust(sample.points, { stages: true });
-      cmp = compareEdges(result.edges, truthEdges(sample.curve));
+      if (loaded) {
+        // Every edge counts as "right": there is no curve to tell right from wrong.
+        result = crust(loaded, { stages: true });
+        sample = { points: loaded, curve: new Uint32Array(loaded.length / 2), vertex: new Uint32Array(loaded.length / 2), complete: true };
+        cmp = { right: Array.from(result.edges), missing: [], extra: [] };
+      } else {
+        sample = state.features.sample(eps);
+        result = crust(sample.points, { stages: true });
+        cmp = compareEdges(result.edges, truthEdges(sample.curve));
+      }
       host.setStat('samples', 'samples', sample.points.length / 2);
       host.setStat('voronoi-vertices', 'Voronoi vertices', (result.stages?.voronoiVertices.length ?? 0) / 2);
-      host.setStat('missing', 'missing curve edges', cmp.missing.length / 2);
-      host.setStat('extra', 'extra edges', cmp.extra.length / 2);
+      host.setStat('edges', 'crust edges', result.edges.length / 2);
+      host.setStat('missing', 'missing curve edges', loaded ? '-' : cmp.missing.length / 2);
+      host.setStat('extra', 'extra edges', loaded ? '-' : cmp.extra.length / 2);
       host.redraw();
     }
-    state.onChange(update);
+    /** Reconstructs points from a file (or a link); the library's message if it cannot. */
+    function useLoaded(points: Float64Array): void {
+      const before = loaded;
+      loaded = points;
+      try {
+        update();
+      } catch (e) {
+        loaded = before;
+        update();
+        host.message(`these points cannot be reconstructed: ${e instanceof Error ? e.message : String(e)}`);
+      }
+    }
+    state.onChange(() => {
+      loaded = null; // another curve: back to its samples
+      update();
+    });
 
     host.onFrame = () => {
-      drawCurve(host, state, picker, fade(colors.ink, step >= 5 ? 0.25 : 0.15));
+      if (loaded) scene.clear('curve');
+      else drawCurve(host, state, picker, fade(colors.ink, step >= 5 ? 0.25 : 0.15));
       for (const l of ['cells', 'combined', 'right', 'missing', 'extra', 'vertices', 'samples']) scene.clear(l);
       const stages = result.stages;
       if (step >= 2 && step <= 3) {
@@ -72,7 +99,27 @@ export const crustLesson: Lesson = {
     });
     host.slider('epsilon', 'epsilon', 0.05, 1.2, 0.01, eps, (v) => {
       eps = v;
+      loaded = null; // a new sample of the curve
       update();
+    });
+    host.offer({
+      accepts: ['points'],
+      load(data, name) {
+        if (data.kind !== 'points') return;
+        useLoaded(data.points);
+        if (loaded === data.points) host.message(`${name}: ${data.points.length / 2} points; their crust (no curve to compare with: move epsilon or pick a curve to go back)`);
+      },
+      // The crust as a PSLG: the samples and the edges kept.
+      mesh: () => ({ dimension: 2, vertices: sample.points, triangles: [], segments: result.edges }),
+      getState: () => (loaded ? { points: Array.from(loaded) } : undefined),
+      setState(s) {
+        const points = (s as { points?: unknown } | null)?.points;
+        if (!Array.isArray(points) || points.length % 2 !== 0 || !points.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+          host.message('the link\u2019s points are not a list of x, y numbers');
+          return;
+        }
+        useLoaded(Float64Array.from(points));
+      },
     });
     update();
     return { unmount: () => state.free() };

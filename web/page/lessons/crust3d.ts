@@ -29,6 +29,49 @@ function loopSegments(r: Reconstruction3d): number[] {
   return ids;
 }
 
+/**
+ * Offers a lesson's toolbar 3D point clouds from files (and links) and its surface for download.
+ * `use` reconstructs a cloud instead of the lesson's own samples; when it throws, `use(null)` goes
+ * back to them and the library's message is shown. `loaded` is the cloud in use, or null.
+ */
+function offerCloud(
+  host: LessonHost,
+  use: (points: Float64Array | null) => void,
+  surface: () => Reconstruction3d | null,
+  loaded: () => Float64Array | null,
+): void {
+  const take = (points: Float64Array, name: string) => {
+    try {
+      use(points);
+      host.message(`${name}: ${points.length / 3} samples reconstructed (the lesson\u2019s drop-down or sample slider brings its own back)`);
+    } catch (e) {
+      use(null);
+      host.message(`${name}: these points cannot be reconstructed: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  };
+  host.offer({
+    accepts: ['cloud'],
+    load(data, name) {
+      if (data.kind === 'cloud') take(data.points, name);
+    },
+    // A cloud from a file goes into the link (too many points for an address: the toolbar keeps
+    // the settings only).
+    getState() {
+      const c = loaded();
+      return c ? { cloud: Array.from(c) } : undefined;
+    },
+    setState(state) {
+      const c = (state as { cloud?: unknown } | null)?.cloud;
+      if (Array.isArray(c) && c.length % 3 === 0 && c.every((v) => typeof v === 'number' && Number.isFinite(v))) take(Float64Array.from(c), 'the link\u2019s samples');
+      else host.message('the link\u2019s samples are not a list of x, y, z numbers');
+    },
+    mesh: () => {
+      const r = surface();
+      return r ? { dimension: 3, vertices: r.vertices, triangles: r.triangles } : null;
+    },
+  });
+}
+
 const CRUST_STEPS: [string, string][] = [
   ['1', '1. the samples'],
   ['2', '2. their poles'],
@@ -59,8 +102,11 @@ export const crust3dLesson: Lesson = {
     let samples: Float64Array = new Float64Array();
     let result: Reconstruction3d | null = null;
 
+    /** A point cloud from a file, reconstructed instead of samples of a surface. */
+    let cloud: Float64Array | null = null;
+
     function compute() {
-      samples = surfaceSamples(SHAPES[shape], n, 5);
+      samples = cloud ?? surfaceSamples(SHAPES[shape], n, 5);
       result = crust3d(samples, { stages: true });
       const s = result.stages!;
       host.setStat('samples', 'samples', samples.length / 3);
@@ -96,13 +142,19 @@ export const crust3dLesson: Lesson = {
     });
     host.select('shape', 'surface', [['sphere', 'sphere'], ['ellipsoid', 'ellipsoid'], ['torus', 'torus']], shape, (v) => {
       shape = v;
+      cloud = null;
       compute();
     });
     host.slider('samples', 'samples', 200, 8000, 100, n, (v) => {
       n = v;
+      cloud = null;
       compute();
     });
     viewControls(host, stage);
+    offerCloud(host, (points) => {
+      cloud = points;
+      compute();
+    }, () => result, () => cloud);
     compute();
     return { unmount: () => stage.free() };
   },
@@ -130,8 +182,11 @@ export const coconeLesson: Lesson = {
     let samples: Float64Array = new Float64Array();
     let result: Reconstruction3d | null = null;
 
+    /** A point cloud from a file, reconstructed instead of samples of a surface. */
+    let cloud: Float64Array | null = null;
+
     function compute(resample: boolean) {
-      if (resample) samples = surfaceSamples(SHAPES[shape], n, 6);
+      if (resample) samples = cloud ?? surfaceSamples(SHAPES[shape], n, 6);
       result = cocone(samples, { theta: (theta * Math.PI) / 180, stages: true });
       host.setStat('samples', 'samples', samples.length / 3);
       host.setStat('candidates', 'candidate triangles', result.stages!.candidates.length / 3);
@@ -149,6 +204,7 @@ export const coconeLesson: Lesson = {
 
     host.select('shape', 'surface', [['sphere', 'sphere'], ['ellipsoid', 'ellipsoid'], ['torus', 'torus']], shape, (v) => {
       shape = v;
+      cloud = null;
       compute(true);
     });
     host.slider('theta', 'theta (deg)', 1, 60, 0.5, theta, (v) => {
@@ -157,8 +213,13 @@ export const coconeLesson: Lesson = {
     });
     host.slider('samples', 'samples', 200, 8000, 100, n, (v) => {
       n = v;
+      cloud = null;
       compute(true);
     });
+    offerCloud(host, (points) => {
+      cloud = points;
+      compute(true);
+    }, () => result, () => cloud);
     host.toggle('candidates', 'candidates before manifold extraction', candidates, (on) => {
       candidates = on;
       stage.changed();
@@ -192,12 +253,20 @@ export const bunnyLesson: Lesson = {
     let result: Reconstruction3d | null = null;
     let alive = true;
 
+    /** Counts the loads: a scan arriving after a newer one (or a file) is dropped. */
+    let generation = 0;
+
+    /** The samples when they came from a file (or a link), not a scan. */
+    let fromFile: Float64Array | null = null;
+
     async function load() {
+      const mine = ++generation;
+      fromFile = null;
       host.message(`loading ${scan}...`);
       const response = await fetch(`web/data/points3d/${scan}.xyz`);
       if (!response.ok) throw new Error(`${scan}.xyz: ${response.status}`);
       const text = await response.text();
-      if (!alive) return;
+      if (!alive || mine !== generation) return;
       samples = readSurface(text, 'xyz').vertices;
       host.message('');
       compute();
@@ -230,6 +299,16 @@ export const bunnyLesson: Lesson = {
       compute();
     });
     viewControls(host, stage);
+    offerCloud(host, (points) => {
+      if (!points) {
+        load().catch((e) => host.message(String(e)));
+        return;
+      }
+      generation++;
+      samples = fromFile = points;
+      compute();
+      stage.changed(true);
+    }, () => result, () => fromFile);
     load().catch((e) => host.message(String(e)));
     return {
       unmount: () => {

@@ -6,7 +6,7 @@
 import { constrained, cvtCells, lloyd, palette, fade, refine, type CvtCells, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { Player } from '../player.js';
-import { STEINER_BUDGET, deg, insideLoops, meshEdges, segmentDistance } from '../pslg.js';
+import { STEINER_BUDGET, deg, offerMesh, insideLoops, meshEdges, segmentDistance } from '../pslg.js';
 import { SMOOTH_DOMAINS, cellPalette, vertexColoring } from '../quality.js';
 
 /** A small seeded generator (mulberry32), so that a seed always gives the same points. */
@@ -215,6 +215,7 @@ export const lloydLesson: Lesson = {
       player.set(false);
       restart();
     });
+    offerMesh(host, () => ({ ...mesh, holes: SMOOTH_DOMAINS[domain].pslg().holes }));
     restart();
     return {
       unmount: () => {

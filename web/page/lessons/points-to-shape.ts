@@ -163,6 +163,28 @@ export const pointsToShape: Lesson = {
       recompute();
     });
 
+    host.offer({
+      accepts: ['points'],
+      load(data) {
+        if (data.kind !== 'points') return;
+        coords = Array.from(data.points);
+        selected = -1;
+        recompute();
+      },
+      mesh: () => ({ dimension: 2, vertices: coords, triangles: delaunay.triangles }),
+      getState: () => ({ points: coords }),
+      setState(state) {
+        const points = (state as { points?: unknown } | null)?.points;
+        if (!Array.isArray(points) || points.length % 2 !== 0 || !points.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+          host.message('the link\u2019s points are not a list of x, y numbers');
+          return;
+        }
+        coords = points;
+        selected = -1;
+        recompute();
+      },
+    });
+
     recompute();
     return { unmount() {} };
   },

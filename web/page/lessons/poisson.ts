@@ -5,7 +5,7 @@
 
 import { palette, fade, quality, refine, solvePoisson, type Mesh2D, type PoissonSolution } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { STEINER_BUDGET, deg, meshEdges, viridis } from '../pslg.js';
+import { STEINER_BUDGET, deg, offerMesh, meshEdges, viridis } from '../pslg.js';
 
 /** Elements per side of the square, per fineness level. */
 const LEVELS = [4, 6, 8, 11, 16, 22, 30, 40];
@@ -156,6 +156,7 @@ export const poissonLesson: Lesson = {
       showEdges = on;
       host.redraw();
     });
+    offerMesh(host, () => ({ ...mesh, segments: [] }));
     update();
     return { unmount: () => {} };
   },

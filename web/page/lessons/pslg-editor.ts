@@ -14,6 +14,11 @@ const HINTS: Record<Mode, string> = {
   holes: 'click inside a closed loop of segments to make it a hole',
 };
 
+/** "1 hole", "2 holes". */
+function count(n: number, one: string, many = `${one}s`): string {
+  return `${n} ${n === 1 ? one : many}`;
+}
+
 /** Whether segments ab and cd cross at a point inside both (the conflict the library rejects). */
 function properlyCross(v: number[], a: number, b: number, c: number, d: number): boolean {
   const orient = (p: number, q: number, r: number) =>
@@ -42,6 +47,8 @@ export const pslgEditorLesson: Lesson = {
     let pending = -1;
     let mesh: Mesh2D | null = null;
     let crossing: number[] = [];
+    /** The library's message when the graph is not a valid PSLG. */
+    let problem: string | null = null;
     const history: string[] = [];
     const scene = host.scene.order('fill', 'edges', 'segments', 'input', 'crossing', 'vertices', 'holes', 'pending');
 
@@ -62,6 +69,7 @@ export const pslgEditorLesson: Lesson = {
           }
         }
       }
+      problem = null;
       try {
         // No segment, no domain: nothing to ask the library yet.
         mesh = segments.length ? constrained({ vertices, segments, holes }) : null;
@@ -69,7 +77,8 @@ export const pslgEditorLesson: Lesson = {
       } catch (e) {
         // The library names the problem (crossing segments, a seed outside the domain, no area...).
         mesh = null;
-        host.message(e instanceof Error ? e.message : String(e));
+        problem = e instanceof Error ? e.message : String(e);
+        host.message(problem);
       }
       host.setStat('triangles', 'triangles', mesh ? mesh.triangles.length / 3 : 0);
       host.redraw();
@@ -157,6 +166,32 @@ export const pslgEditorLesson: Lesson = {
       const p = lake();
       [vertices, segments, holes, pending] = [Array.from(p.vertices), Array.from(p.segments), Array.from(p.holes ?? []), -1];
       update();
+    });
+    /** Replaces the graph (from a file or a link), undoable. */
+    function replace(v: ArrayLike<number>, s: ArrayLike<number>, h: ArrayLike<number>) {
+      save();
+      [vertices, segments, holes, pending] = [Array.from(v), Array.from(s), Array.from(h), -1];
+      update();
+    }
+    host.offer({
+      accepts: ['pslg'],
+      load(data, name) {
+        if (data.kind !== 'pslg') return;
+        replace(data.pslg.vertices, data.pslg.segments, data.pslg.holes);
+        host.message(`${name}: ${problem ?? `${count(vertices.length / 2, 'vertex', 'vertices')}, ${count(segments.length / 2, 'segment')}, ${count(holes.length / 2, 'hole')}; ${HINTS[mode]}`}`);
+      },
+      mesh: () => (mesh ? { dimension: 2, vertices: mesh.vertices, triangles: mesh.triangles, segments: mesh.segments, holes } : { dimension: 2, vertices, triangles: [], segments, holes }),
+      getState: () => ({ vertices, segments, holes }),
+      setState(state) {
+        const st = (state ?? {}) as Record<string, unknown>;
+        const numbers = (a: unknown, ints: boolean) =>
+          Array.isArray(a) && a.every((x) => typeof x === 'number' && (ints ? Number.isInteger(x) && x >= 0 : Number.isFinite(x)));
+        if (!numbers(st.vertices, false) || !numbers(st.segments, true) || !numbers(st.holes, false)) {
+          host.message('the link\u2019s PSLG is not lists of numbers (vertices, segments, holes)');
+          return;
+        }
+        replace(st.vertices as number[], st.segments as number[], st.holes as number[]);
+      },
     });
     update();
     return { unmount: () => {} };

@@ -4,7 +4,7 @@
 
 import { refine, palette, fade, type Mesh2D, type Pslg } from 'crustmesh';
 import { WORLD_HEIGHT, WORLD_WIDTH, type Lesson, type LessonHost } from '../lesson.js';
-import { PslgBuilder, PslgFeatures, STEINER_BUDGET, drawMesh, insideLoops, viridis, type Feature } from '../pslg.js';
+import { PslgBuilder, PslgFeatures, STEINER_BUDGET, offerMesh, drawMesh, insideLoops, viridis, type Feature } from '../pslg.js';
 
 /** A plate with a narrow slot (a small feature between two far-reaching walls) and a square hole. */
 function slotted(): Pslg {
@@ -143,6 +143,7 @@ export const pslgLfsLesson: Lesson = {
       minAngle = a;
       remesh();
     });
+    offerMesh(host, () => ({ ...mesh, holes: pslg.holes }));
     remesh();
     probeAt(px, py);
     return { unmount: () => {} };

@@ -5,7 +5,7 @@
 import { optimize, palette, fade, type Mesh2D, type OptimizePhases } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { Player } from '../player.js';
-import { STEINER_BUDGET, angleColors, deg, drawMesh, minAngles } from '../pslg.js';
+import { STEINER_BUDGET, angleColors, offerMesh, deg, drawMesh, minAngles } from '../pslg.js';
 import { SMOOTH_DOMAINS, drawHistogram, fitPslg, regroup, type Box } from '../quality.js';
 
 const MESH_BOX: Box = { x: 10, y: 20, w: 540, h: 560 };
@@ -141,6 +141,7 @@ export const refineSmoothLesson: Lesson = {
       player.set(false);
       show(v);
     });
+    offerMesh(host, () => ({ ...mesh, holes: fitPslg(SMOOTH_DOMAINS[domain].pslg(), MESH_BOX, 10).holes }));
     run();
     return {
       unmount: () => {

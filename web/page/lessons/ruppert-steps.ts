@@ -2,10 +2,10 @@
 // (a segment split, a Steiner point inserted, a candidate rejected, a triangle skipped) is drawn on
 // the mesh as it is after that step and told in words.
 
-import { Refiner, circumcircle, palette, fade, type Mesh2D, type RefineEvent } from 'crustmesh';
+import { Refiner, circumcircle, palette, fade, type Mesh2D, type Pslg, type RefineEvent } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { Player } from '../player.js';
-import { STEINER_BUDGET, angles, bracket, deg, drawMesh, minAngles, triangleCorners } from '../pslg.js';
+import { STEINER_BUDGET, angles, bracket, deg, drawMesh, minAngles, plainPslg, triangleCorners } from '../pslg.js';
 
 const REASONS: Record<string, string> = {
   smallInputAngle: 'it sits at a small input angle, where refining would only start a cascade of splits',
@@ -27,7 +27,9 @@ export const ruppertStepsLesson: Lesson = {
 
   mount(host: LessonHost) {
     const colors = palette();
-    const pslg = bracket();
+    let pslg: Pslg = bracket();
+    /** Whether `pslg` came from a file (then a link carries it). */
+    let fromFile = false;
     let [minAngle, offCenters, speed] = [25, true, 4];
     let refiner: Refiner;
     let mesh: Mesh2D;
@@ -163,6 +165,50 @@ export const ruppertStepsLesson: Lesson = {
       offCenters = on;
       player.set(false);
       restart();
+    });
+    /** Refines another PSLG (from a file or a link); the library's message if it is not one. */
+    function usePslg(next: Pslg, name: string): boolean {
+      const before = pslg;
+      pslg = next;
+      try {
+        player.set(false);
+        restart();
+        host.message(`${name}: ${pslg.vertices.length / 2} vertices, ${pslg.segments.length / 2} segments; its constrained Delaunay triangulation: press step or play.`);
+        return true;
+      } catch (e) {
+        pslg = before;
+        restart();
+        host.message(`${name}: this PSLG cannot be meshed: ${e instanceof Error ? e.message : String(e)}`);
+        return false;
+      }
+    }
+    host.offer({
+      accepts: ['pslg'],
+      load(data, name) {
+        if (data.kind === 'pslg' && usePslg(data.pslg, name)) fromFile = true;
+      },
+      mesh: () => ({ dimension: 2, vertices: mesh.vertices, triangles: mesh.triangles, segments: mesh.segments, holes: pslg.holes ?? [] }),
+      // The steps taken, and the PSLG when it is not the built-in one.
+      getState: () => ({
+        steps,
+        ...(fromFile ? { pslg: { vertices: Array.from(pslg.vertices), segments: Array.from(pslg.segments), holes: Array.from(pslg.holes ?? []), regions: Array.from(pslg.regions ?? []) } } : {}),
+      }),
+      setState(state) {
+        const st = (state ?? {}) as { steps?: unknown; pslg?: unknown };
+        if (st.pslg !== undefined) {
+          const next = plainPslg(st.pslg);
+          if (!next) {
+            host.message('the link\u2019s PSLG is not lists of numbers');
+            return;
+          }
+          if (!usePslg(next, 'the link\u2019s PSLG')) return;
+          fromFile = true;
+        }
+        const n = typeof st.steps === 'number' && Number.isInteger(st.steps) && st.steps >= 0 ? st.steps : 0;
+        player.set(false);
+        restart();
+        if (n > 0) advance(n);
+      },
     });
     restart();
     return {

@@ -5,7 +5,7 @@
 
 import { refine, palette, fade, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { PslgBuilder, STEINER_BUDGET, angleColors, circlePoints, deg, meshEdges, minAngles } from '../pslg.js';
+import { PslgBuilder, STEINER_BUDGET, offerMesh, angleColors, circlePoints, deg, meshEdges, minAngles } from '../pslg.js';
 
 const APEX: [number, number] = [60, 300];
 
@@ -96,6 +96,7 @@ export const smallAnglesLesson: Lesson = {
       zoom = Number(z);
       host.redraw();
     });
+    offerMesh(host, () => mesh);
     update();
     return { unmount: () => {} };
   },

@@ -6,7 +6,7 @@
 import { advancingFront, palette, fade, quadtreeCells, quality, refine, structuredMesh, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { Player } from '../player.js';
-import { PslgBuilder, STEINER_BUDGET, angleColors, circlePoints, deg, drawPslg, meshEdges, minAngles, triangleCorners } from '../pslg.js';
+import { PslgBuilder, STEINER_BUDGET, offerMesh, angleColors, circlePoints, deg, drawPslg, meshEdges, minAngles, triangleCorners } from '../pslg.js';
 
 type Front = ReturnType<typeof advancingFront>;
 
@@ -200,6 +200,7 @@ export const structuredLesson: Lesson = {
       player.set(false);
       show(total);
     });
+    offerMesh(host, () => (mesh ? { ...mesh, holes: pslg.holes } : null));
     update();
     return {
       unmount: () => {

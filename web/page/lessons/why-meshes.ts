@@ -4,7 +4,7 @@
 
 import { constrained, refine, palette, fade, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { STEINER_BUDGET, angleColors, deg, drawMesh, key, minAngles, plate, triangleCorners } from '../pslg.js';
+import { STEINER_BUDGET, angleColors, deg, drawMesh, key, minAngles, offerMesh, offerPslgFiles, plate, triangleCorners } from '../pslg.js';
 
 const DOMAINS: Record<string, { label: string; pslg: () => Pslg }> = {
   plate: { label: 'plate with holes', pslg: () => plate() },
@@ -48,8 +48,11 @@ export const whyMeshesLesson: Lesson = {
     let worst = -1;
     const scene = host.scene.order('fill', 'edges', 'segments', 'worst');
 
+    /** A PSLG from a file (or a link), meshed instead of the chosen domain. */
+    let loaded: Pslg | null = null;
+
     function update() {
-      const pslg = DOMAINS[domain].pslg();
+      const pslg = loaded ?? DOMAINS[domain].pslg();
       mesh =
         kind === 'poor'
           ? constrained(pslg)
@@ -76,6 +79,7 @@ export const whyMeshesLesson: Lesson = {
 
     host.select('domain', 'domain', Object.entries(DOMAINS).map(([k, d]) => [k, d.label]), domain, (v) => {
       domain = v;
+      loaded = null;
       update();
     });
     host.select('mesh', 'mesh', MESHES, kind, (v) => {
@@ -90,6 +94,19 @@ export const whyMeshesLesson: Lesson = {
       maxArea = v;
       if (kind === 'sized') update();
     });
+    offerMesh(host, () => mesh);
+    offerPslgFiles(host, (pslg) => {
+      const before = loaded;
+      loaded = pslg;
+      try {
+        update();
+        return null;
+      } catch (e) {
+        loaded = before;
+        update();
+        return e instanceof Error ? e.message : String(e);
+      }
+    }, () => loaded);
     update();
     return { unmount: () => {} };
   },

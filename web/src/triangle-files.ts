@@ -1,0 +1,73 @@
+// Triangle's file formats in 2D: `.node` (points), `.poly` (a PSLG: vertices, segments, holes,
+// regions), plain `x y` point files read; `.node`, `.ele` and `.poly` written. The readers and
+// writers are the core's (`crustmesh::formats::triangle`, the CLI's), so a file the page writes is
+// one the CLI and Triangle read. Coordinates are the file's (Triangle's y points up).
+
+import { raw } from './raw.js';
+import { assertReady } from './init.js';
+import { asFloat64, type Coords } from './coords.js';
+
+/** Formats `readTriangle` reads. */
+export type TriangleReadFormat = 'node' | 'poly' | 'xy';
+/** Formats `writeTriangle` writes. */
+export type TriangleWriteFormat = 'node' | 'ele' | 'poly';
+
+/** What a Triangle file holds, as a PSLG (a point file: no segments, holes or regions). */
+export interface TriangleFile {
+  /** x, y per vertex. */
+  vertices: Float64Array;
+  /** Pairs of 0-based vertex ids. */
+  segments: Uint32Array;
+  /** x, y per hole seed. */
+  holes: Float64Array;
+  /** x, y, attribute, maximum area per region. */
+  regions: Float64Array;
+}
+
+/**
+ * Reads a `.node` file, a `.poly` file (with its own vertices: a `.poly` that lists 0 vertices
+ * needs its `.node`, which this does not take) or plain `x y` lines. `#` starts a comment; fields
+ * are separated by spaces, tabs or commas; the numbering starts where the file starts it (0 or 1),
+ * ids come back 0-based. Throws an Error naming the line and what was expected there (`line 4:
+ * expected x (a number), found "abc"`), a truncated file, or a segment naming a missing vertex.
+ */
+export function readTriangle(text: string, format: TriangleReadFormat): TriangleFile {
+  assertReady();
+  if (typeof text !== 'string') throw new Error('text: expected a string (the file content)');
+  const f = raw.readTriangle(text, format);
+  try {
+    return { vertices: f.takeVertices(), segments: f.takeSegments(), holes: f.takeHoles(), regions: f.takeRegions() };
+  } finally {
+    f.free();
+  }
+}
+
+/**
+ * Writes a mesh or a PSLG as Triangle does, numbered from 1: `node` its vertices, `ele` its
+ * triangles (three 0-based ids each in, 1-based out), `poly` its vertices, segments and holes.
+ * Coordinates are written with the shortest decimals that read back exactly. Throws an Error
+ * naming `mesh.vertices` (odd length, a non-finite value), `mesh.triangles` or `mesh.segments` (an
+ * id out of range), or `format`.
+ */
+export function writeTriangle(
+  mesh: { vertices: Coords; triangles?: ArrayLike<number>; segments?: ArrayLike<number>; holes?: Coords },
+  format: TriangleWriteFormat,
+): string {
+  assertReady();
+  if (mesh == null || typeof mesh !== 'object') throw new Error('mesh: expected { vertices, triangles, segments, holes }');
+  const ids = (a: ArrayLike<number> | undefined, argument: string) => {
+    const list = a ?? [];
+    for (let k = 0; k < list.length; k++) {
+      const v = list[k];
+      if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) throw new Error(`${argument}[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
+    }
+    return list instanceof Uint32Array ? list : Uint32Array.from(list);
+  };
+  return raw.writeTriangle(
+    format,
+    asFloat64(mesh.vertices, 'mesh.vertices'),
+    ids(mesh.triangles, 'mesh.triangles'),
+    ids(mesh.segments, 'mesh.segments'),
+    asFloat64(mesh.holes ?? [], 'mesh.holes'),
+  );
+}
