@@ -2,6 +2,7 @@
 // this folder and one entry here.
 
 import type { Chapter, Lesson } from '../lesson.js';
+import { contextLesson } from './context.js';
 import { pointsToShape } from './points-to-shape.js';
 import { medialAxisLesson } from './medial-axis.js';
 import { lfsLesson } from './lfs.js';
@@ -15,12 +16,15 @@ import { sliversLesson } from './slivers.js';
 import { polesLesson, medialAxis3dLesson } from './poles.js';
 import { crust3dLesson, coconeLesson, bunnyLesson } from './crust3d.js';
 import { whyMeshesLesson } from './why-meshes.js';
+import { galleryLesson } from './gallery.js';
 import { structuredLesson } from './structured.js';
 import { pslgEditorLesson } from './pslg-editor.js';
 import { encroachmentLesson } from './encroachment.js';
 import { ruppertStepsLesson } from './ruppert-steps.js';
 import { doublingAngleLesson } from './doubling-angle.js';
 import { pslgLfsLesson } from './pslg-lfs.js';
+import { ruppertConstantsLesson } from './ruppert-constants.js';
+import { sizeOptimalityLesson } from './size-optimality.js';
 import { smallAnglesLesson } from './small-angles.js';
 import { offCentersLesson } from './off-centers.js';
 import { lloydLesson } from './lloyd.js';
@@ -43,6 +47,7 @@ export const chapters: { id: Chapter; title: string; intro: string }[] = [
 ];
 
 export const lessons: Lesson[] = [
+  contextLesson,
   pointsToShape,
   medialAxisLesson,
   lfsLesson,
@@ -59,12 +64,15 @@ export const lessons: Lesson[] = [
   coconeLesson,
   bunnyLesson,
   whyMeshesLesson,
+  galleryLesson,
   structuredLesson,
   pslgEditorLesson,
   encroachmentLesson,
   ruppertStepsLesson,
   doublingAngleLesson,
   pslgLfsLesson,
+  ruppertConstantsLesson,
+  sizeOptimalityLesson,
   smallAnglesLesson,
   offCentersLesson,
   lloydLesson,

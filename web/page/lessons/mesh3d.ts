@@ -114,7 +114,7 @@ function wedge(deg = 30): Surface {
   return surfaceVolume(s) < 0 ? flipped(s) : s;
 }
 
-interface Domain {
+export interface Domain {
   text: string;
   surface: Surface;
   volume: number;
@@ -125,7 +125,8 @@ function domain(text: string, s: Surface): Domain {
 }
 
 let domainCache: Record<string, Domain> | null = null;
-function domains(): Record<string, Domain> {
+/** The solids of the 3D lessons (also the gallery's), built once. */
+export function domains(): Record<string, Domain> {
   domainCache ??= {
     cube: domain('cube', cube()),
     wedge: domain('wedge (a 30\u00b0 edge)', wedge(30)),
