@@ -34,6 +34,9 @@ echo
 echo "## 3D meshing against TetGen, same surfaces, CPU time (bash scripts/bench-mesh3d-peers.sh; wasm from dist/; TetGen skipped if not installed)"
 bash scripts/bench-mesh3d-peers.sh --timeout 120
 echo
+echo "## The sliver stages of 3D meshing side by side (bash scripts/bench-sliver-stages.sh 1.414 3)"
+bash scripts/bench-sliver-stages.sh 1.414 3
+echo
 echo "## 3D reconstruction and the 3D view, natively (cargo bench -p crustmesh --bench reconstruct3d; cargo bench -p crustmesh-render --bench view3d), then in wasm (node bench/space.mjs)"
 cargo bench -q -p crustmesh --bench reconstruct3d
 cargo bench -q -p crustmesh-render --bench view3d

@@ -64,7 +64,11 @@ fn check(poly: &Polyhedron, o: &Mesh3dOptions) {
     check_regular(v, &m.tetrahedra, &m.weights).unwrap();
     let want = poly.volume();
     let vol = m.report.quality.total_volume;
-    assert!((vol - want).abs() <= 1e-9 * want.abs(), "volume {vol} against {want}");
+    // Relative to the volume, or, for a nearly flat polyhedron (vertices moved onto a plane), to
+    // the rounding of the sum: each tetrahedron's volume is off by a few ulps of L^3, L the extent.
+    let extent = poly.vertices.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
+    let rounding = 16.0 * f64::EPSILON * (m.tetrahedra.len() / 4 + 1) as f64 * (2.0 * extent).powi(3);
+    assert!((vol - want).abs() <= 1e-9 * want.abs() + rounding, "volume {vol} against {want}");
     // Each facet tiled: the boundary faces on it add up to its vector area.
     let mut sums = vec![[0.0f64; 3]; m.facets.len()];
     for (k, t) in m.boundary.chunks_exact(3).enumerate() {
