@@ -38,3 +38,6 @@ echo "## 3D reconstruction and the 3D view, natively (cargo bench -p crustmesh -
 cargo bench -q -p crustmesh --bench reconstruct3d
 cargo bench -q -p crustmesh-render --bench view3d
 node bench/space.mjs
+echo
+echo "## the course page: 1M points triangulated in its Web Worker vs on the main thread, frame times meanwhile (node bench/page-worker.mjs)"
+node bench/page-worker.mjs

@@ -42,8 +42,12 @@ export async function open(id) {
   return { page, errors, context, at };
 }
 
-/** Waits for two animation frames (the page has drawn). */
-export const frame = (page) => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+/** Waits until no lesson computes in the page's worker (a computing lesson marks its figure
+ * aria-busy until it has shown the result), then for two animation frames (the page has drawn). */
+export const frame = (page) => page.evaluate(async () => {
+  while (document.querySelector('[aria-busy="true"]')) await new Promise((r) => setTimeout(r, 10));
+  await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+});
 /** The text of the lesson's number `name`. */
 export const stat = async (page, name) => (await page.textContent(`#stat-${name}`)).trim();
 /** The lesson's number `name`, as a number. */

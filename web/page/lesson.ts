@@ -5,6 +5,21 @@
 import { Scene, type ViewTransform } from 'crustmesh';
 import type { DataKind, ExportedMesh, LoadedData } from './files.js';
 import { RecordingScene } from './svg.js';
+import { JobCancelled, jobs, runHere, type Progress } from './jobs.js';
+import type { JobArgs, JobKind, JobResult } from './job-kinds.js';
+
+/** How a lesson runs a job (`LessonHost.compute`). */
+export interface ComputeOptions {
+  /** What the job is, for the progress line and messages (default: its kind). */
+  label?: string;
+  /** The job's error (the library's message); by default shown as the lesson's message. */
+  onError?: (error: Error) => void;
+  /** Runs it on the main thread instead, synchronously (for comparison; no progress, no Cancel). */
+  mainThread?: boolean;
+}
+
+/** The progress line is shown only for jobs that last longer than this (ms): no flicker. */
+const PROGRESS_DELAY = 150;
 
 /** The two chapters of the course, in the lecture's order. */
 export type Chapter = 'reconstruction' | 'meshing';
@@ -64,6 +79,13 @@ export class LessonHost {
   onFrame: (() => void) | null = null;
   /** Draws the frame instead of the 2D scene (the 3D lessons' View3d). */
   drawFrame: ((context: CanvasRenderingContext2D) => void) | null = null;
+  /** The job this lesson waits for (`compute`), and its progress line. */
+  private job: { id: number; label: string; shown: number } | null = null;
+  private readonly progressLine: HTMLElement;
+  private readonly progressBar: HTMLProgressElement;
+  private readonly progressText: HTMLElement;
+  private readonly cancelButton: HTMLButtonElement;
+  private disposed = false;
 
   constructor(canvas: HTMLCanvasElement, controls: HTMLElement, stats: HTMLElement) {
     this.canvas = canvas;
@@ -81,6 +103,124 @@ export class LessonHost {
     });
     observer.observe(canvas);
     this.cleanups.push(() => observer.disconnect());
+
+    // The progress of a job in the worker: a bar, "done / total step", Cancel (also Escape).
+    this.progressLine = document.createElement('div');
+    this.progressLine.className = 'job';
+    this.progressLine.hidden = true;
+    this.progressBar = document.createElement('progress');
+    this.progressBar.id = 'job-progress';
+    this.progressText = document.createElement('span');
+    this.progressText.id = 'job-status';
+    this.progressText.setAttribute('role', 'status');
+    this.progressText.setAttribute('aria-live', 'polite');
+    this.progressBar.setAttribute('aria-labelledby', this.progressText.id);
+    this.cancelButton = document.createElement('button');
+    this.cancelButton.type = 'button';
+    this.cancelButton.id = 'job-cancel';
+    this.cancelButton.textContent = 'Cancel';
+    this.cancelButton.addEventListener('click', () => this.cancel());
+    this.progressLine.append(this.progressBar, ' ', this.progressText, ' ', this.cancelButton);
+    // Over the canvas's top-left corner (index.html's CSS): where the eye is, no layout shift; and
+    // before it in the tab order.
+    canvas.before(this.progressLine);
+    this.listen(window, 'keydown', (e) => {
+      if (e.key === 'Escape' && this.job) {
+        e.preventDefault();
+        this.cancel();
+      }
+    });
+  }
+
+  /**
+   * Runs job `kind` in the page's worker (web/page/worker.ts) and hands its result to `onResult`
+   * on the main thread, where the lesson draws it. While it runs the figure is `aria-busy` and,
+   * after a moment, a progress bar with Cancel shows. A newer `compute` supersedes the one still
+   * running (its result is dropped, the worker stopped); Cancel leaves the last result in place
+   * and says "cancelled"; leaving the lesson cancels quietly. Errors go to `onError`, or the
+   * lesson's message.
+   */
+  compute<K extends JobKind>(kind: K, args: JobArgs<K>, onResult: (result: JobResult<K>) => void, options: ComputeOptions = {}): void {
+    const label = options.label ?? kind;
+    const failed = (e: unknown) => {
+      const error = e instanceof Error ? e : new Error(String(e));
+      if (options.onError) options.onError(error);
+      else this.message(`${label}: ${error.message}`);
+    };
+    if (this.job) jobs.cancel(this.job.id, 'superseded');
+    if (options.mainThread) {
+      this.endJob();
+      let result: JobResult<K>;
+      try {
+        result = runHere(kind, args);
+      } catch (e) {
+        failed(e);
+        return;
+      }
+      onResult(result);
+      return;
+    }
+    const promise = jobs.run(kind, args, { onProgress: (p) => this.showProgress(promise.id, p) });
+    const job = { id: promise.id, label, shown: 0 };
+    this.job = job;
+    this.figure.setAttribute('aria-busy', 'true');
+    this.progressBar.removeAttribute('value');
+    this.progressText.textContent = label;
+    job.shown = window.setTimeout(() => {
+      if (this.job === job) this.progressLine.hidden = false;
+    }, PROGRESS_DELAY);
+    promise.then(
+      (result) => {
+        if (this.job !== job || this.disposed) return;
+        try {
+          onResult(result);
+        } finally {
+          this.endJob();
+        }
+      },
+      (e: unknown) => {
+        if (e instanceof JobCancelled) {
+          // Superseded: the newer job owns the progress line. Left: nothing to say.
+          if (e.reason === 'cancelled' && !this.disposed) this.message(`${label}: cancelled`);
+          if (e.reason !== 'superseded' && this.job === job) this.endJob();
+          return;
+        }
+        if (this.job !== job || this.disposed) return;
+        this.endJob();
+        failed(e);
+      },
+    );
+  }
+
+  /** Whether a job of this lesson is running. */
+  get computing(): boolean {
+    return this.job !== null;
+  }
+
+  /** Cancels the lesson's running job (the Cancel button). */
+  cancel(): void {
+    if (this.job) jobs.cancel(this.job.id, 'cancelled');
+  }
+
+  private get figure(): HTMLElement {
+    return this.stats.parentElement ?? this.canvas;
+  }
+
+  private showProgress(id: number, p: Progress): void {
+    if (this.job?.id !== id) return;
+    this.progressBar.max = Math.max(1, p.total);
+    this.progressBar.value = p.done;
+    this.progressText.textContent = `${p.done} / ${p.total} ${p.label}`;
+  }
+
+  private endJob(): void {
+    if (this.job) clearTimeout(this.job.shown);
+    this.job = null;
+    const hadFocus = this.progressLine.contains(document.activeElement);
+    this.progressLine.hidden = true;
+    this.figure.removeAttribute('aria-busy');
+    // Cancel had the focus: give it to the canvas rather than to nothing.
+    if (hadFocus) this.canvas.focus();
   }
 
   /** Device pixels per CSS pixel now. */
@@ -307,6 +447,9 @@ export class LessonHost {
 
   /** Tears everything down (listeners, the scene's wasm memory). */
   dispose(): void {
+    this.disposed = true;
+    if (this.job) jobs.cancel(this.job.id, 'left');
+    this.endJob();
     if (this.frame) cancelAnimationFrame(this.frame);
     this.cleanups.forEach((f) => f());
     this.resizeHandlers = [];

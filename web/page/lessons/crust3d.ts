@@ -1,8 +1,10 @@
 // Lessons "The crust in 3D, step by step", "The cocone" and "The bunny": surface reconstruction from
-// point clouds, with the stages of the algorithms and the manifold extraction's report.
+// point clouds, with the stages of the algorithms and the manifold extraction's report. The
+// sampling and the reconstructions run in the page's worker (host.compute); drawing stays here.
 
-import { cocone, crust3d, fade, palette, readSurface, surfaceSamples, type Reconstruction3d, type SurfaceShape, type View3d } from 'crustmesh';
+import { fade, palette, readSurface, type Reconstruction3d, type SurfaceShape, type View3d } from 'crustmesh';
 import type { Lesson, LessonHost } from '../lesson.js';
+import type { JobArgs } from '../job-kinds.js';
 import { Stage3d, viewControls } from '../stage3d.js';
 
 const SHAPES: Record<string, SurfaceShape> = {
@@ -29,25 +31,32 @@ function loopSegments(r: Reconstruction3d): number[] {
   return ids;
 }
 
+/** What a reconstruction's result tells the one who asked for it: it worked, or the library's error. */
+interface Outcome {
+  ok(): void;
+  failed(error: Error): void;
+}
+
 /**
  * Offers a lesson's toolbar 3D point clouds from files (and links) and its surface for download.
- * `use` reconstructs a cloud instead of the lesson's own samples; when it throws, `use(null)` goes
- * back to them and the library's message is shown. `loaded` is the cloud in use, or null.
+ * `use` reconstructs a cloud instead of the lesson's own samples (in the worker) and says how it
+ * went; when it fails, `use(null)` goes back to them and the library's message is shown. `loaded`
+ * is the cloud in use, or null.
  */
 function offerCloud(
   host: LessonHost,
-  use: (points: Float64Array | null) => void,
+  use: (points: Float64Array | null, outcome?: Outcome) => void,
   surface: () => Reconstruction3d | null,
   loaded: () => Float64Array | null,
 ): void {
   const take = (points: Float64Array, name: string) => {
-    try {
-      use(points);
-      host.message(`${name}: ${points.length / 3} samples reconstructed (the lesson\u2019s drop-down or sample slider brings its own back)`);
-    } catch (e) {
-      use(null);
-      host.message(`${name}: these points cannot be reconstructed: ${e instanceof Error ? e.message : String(e)}`);
-    }
+    use(points, {
+      ok: () => host.message(`${name}: ${points.length / 3} samples reconstructed (the lesson\u2019s drop-down or sample slider brings its own back)`),
+      failed: (e) => {
+        use(null);
+        host.message(`${name}: these points cannot be reconstructed: ${e.message}`);
+      },
+    });
   };
   host.offer({
     accepts: ['cloud'],
@@ -105,9 +114,17 @@ export const crust3dLesson: Lesson = {
     /** A point cloud from a file, reconstructed instead of samples of a surface. */
     let cloud: Float64Array | null = null;
 
-    function compute() {
-      samples = cloud ?? surfaceSamples(SHAPES[shape], n, 5);
-      result = crust3d(samples, { stages: true });
+    function compute(outcome?: Outcome) {
+      const source: JobArgs<'reconstruct'> = cloud ? { method: 'crust', samples: cloud } : { method: 'crust', shape: { surface: SHAPES[shape], n, seed: 5 } };
+      host.compute('reconstruct', { ...source, options: { stages: true } }, (r) => {
+        [samples, result] = [r.samples, r.result];
+        show();
+        outcome?.ok();
+      }, { label: 'crust3d', onError: outcome?.failed });
+    }
+
+    function show() {
+      if (!result) return;
       const s = result.stages!;
       host.setStat('samples', 'samples', samples.length / 3);
       host.setStat('poles', 'poles', s.poles.poleSet.length / 3);
@@ -151,9 +168,9 @@ export const crust3dLesson: Lesson = {
       compute();
     });
     viewControls(host, stage);
-    offerCloud(host, (points) => {
+    offerCloud(host, (points, outcome) => {
       cloud = points;
-      compute();
+      compute(outcome);
     }, () => result, () => cloud);
     compute();
     return { unmount: () => stage.free() };
@@ -185,13 +202,18 @@ export const coconeLesson: Lesson = {
     /** A point cloud from a file, reconstructed instead of samples of a surface. */
     let cloud: Float64Array | null = null;
 
-    function compute(resample: boolean) {
-      if (resample) samples = cloud ?? surfaceSamples(SHAPES[shape], n, 6);
-      result = cocone(samples, { theta: (theta * Math.PI) / 180, stages: true });
-      host.setStat('samples', 'samples', samples.length / 3);
-      host.setStat('candidates', 'candidate triangles', result.stages!.candidates.length / 3);
-      report(host, result);
-      stage.changed(resample);
+    /** Reconstructs (in the worker) the samples the controls say: a loaded cloud or samples of the
+     * surface (the same seed, so theta alone changes nothing else); `resample` re-frames the view. */
+    function compute(resample: boolean, outcome?: Outcome) {
+      const source: JobArgs<'reconstruct'> = cloud ? { method: 'cocone', samples: cloud } : { method: 'cocone', shape: { surface: SHAPES[shape], n, seed: 6 } };
+      host.compute('reconstruct', { ...source, options: { theta: (theta * Math.PI) / 180, stages: true } }, (r) => {
+        [samples, result] = [r.samples, r.result];
+        host.setStat('samples', 'samples', samples.length / 3);
+        host.setStat('candidates', 'candidate triangles', result.stages!.candidates.length / 3);
+        report(host, result);
+        stage.changed(resample);
+        outcome?.ok();
+      }, { label: 'cocone', onError: outcome?.failed });
     }
 
     stage.onFill = (view: View3d) => {
@@ -216,9 +238,9 @@ export const coconeLesson: Lesson = {
       cloud = null;
       compute(true);
     });
-    offerCloud(host, (points) => {
+    offerCloud(host, (points, outcome) => {
       cloud = points;
-      compute(true);
+      compute(true, outcome);
     }, () => result, () => cloud);
     host.toggle('candidates', 'candidates before manifold extraction', candidates, (on) => {
       candidates = on;
@@ -269,19 +291,22 @@ export const bunnyLesson: Lesson = {
       if (!alive || mine !== generation) return;
       samples = readSurface(text, 'xyz').vertices;
       host.message('');
-      compute();
-      stage.changed(true);
+      compute(true);
     }
 
-    function compute() {
+    function compute(reframe = false, outcome?: Outcome) {
       if (!samples.length) return;
-      const t0 = performance.now();
-      result = method === 'crust' ? crust3d(samples) : cocone(samples);
-      host.setStat('samples', 'samples', samples.length / 3);
-      host.setStat('ms', 'reconstruction (ms)', Math.round(performance.now() - t0));
-      report(host, result);
-      host.setStat('non-manifold-edges', 'non-manifold edges', result.report.nonManifoldEdges);
-      stage.changed();
+      const mine = samples;
+      host.compute('reconstruct', { method: method as 'crust' | 'cocone', samples: mine }, (r) => {
+        // The worker's copy of the samples, to draw with the triangles.
+        [samples, result] = [r.samples, r.result];
+        host.setStat('samples', 'samples', samples.length / 3);
+        host.setStat('ms', 'reconstruction (ms)', Math.round(r.ms));
+        report(host, r.result);
+        host.setStat('non-manifold-edges', 'non-manifold edges', r.result.report.nonManifoldEdges);
+        stage.changed(reframe);
+        outcome?.ok();
+      }, { label: method === 'crust' ? 'crust3d' : 'cocone', onError: outcome?.failed });
     }
 
     stage.onFill = (view: View3d) => {
@@ -299,15 +324,14 @@ export const bunnyLesson: Lesson = {
       compute();
     });
     viewControls(host, stage);
-    offerCloud(host, (points) => {
+    offerCloud(host, (points, outcome) => {
       if (!points) {
         load().catch((e) => host.message(String(e)));
         return;
       }
       generation++;
       samples = fromFile = points;
-      compute();
-      stage.changed(true);
+      compute(true, outcome);
     }, () => result, () => fromFile);
     load().catch((e) => host.message(String(e)));
     return {

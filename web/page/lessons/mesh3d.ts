@@ -1,9 +1,10 @@
 // Lessons "3D constraints and encroachment", "Refinement in 3D" and "Slivers after refinement"
 // (curriculum idea 30): tetrahedral meshing of polyhedral domains by `mesh3d` (boundary recovery,
 // Delaunay refinement, sliver removal by ODT, perturbation and exudation), seen through its report,
-// a clipping plane and the dihedral angles of the tetrahedra (computed here, for colouring).
+// a clipping plane and the dihedral angles of the tetrahedra (computed here, for colouring). The
+// meshing runs in the page's worker (host.compute, web/page/jobs.ts); drawing stays here.
 
-import { fade, mesh3d, palette, type Mesh3dOptions, type Mesh3dResult, type Surface, type View3d } from 'crustmesh';
+import { fade, palette, type Mesh3dOptions, type Mesh3dResult, type Surface, type View3d } from 'crustmesh';
 import type { Lesson, LessonHost } from '../lesson.js';
 import { Stage3d, viewControls } from '../stage3d.js';
 
@@ -136,13 +137,6 @@ function domains(): Record<string, Domain> {
 }
 
 const DOMAIN_OPTIONS = (): [string, string][] => Object.entries(domains()).map(([k, d]) => [k, d.text]);
-
-/** mesh3d, timed. */
-function timedMesh(s: Surface, options: Mesh3dOptions): { mesh: Mesh3dResult; ms: number } {
-  const t0 = performance.now();
-  const mesh = mesh3d(s, options);
-  return { mesh, ms: performance.now() - t0 };
-}
 
 /** The volume bound for slider value e: the domain's volume / 10^e (0: no bound). */
 function volumeBound(d: Domain, e: number): Mesh3dOptions {
@@ -375,14 +369,20 @@ export const boundaryRecoveryLesson: Lesson = {
     let spheres = true;
     let equators = false;
     let mesh: Mesh3dResult | null = null;
+    /** The domain of `mesh` (the drop-down may have moved on while the next one is computed). */
+    let meshDomain: Domain | null = null;
     let rec: Recovery | null = null;
     let dia: number[] = [];
     let eq: number[] = [];
 
     function compute() {
       const d = domains()[shape];
-      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 });
+      host.compute('mesh3d', { surface: d.surface, options: { ...volumeBound(d, exponent), odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 } }, (r) => show(d, r.mesh, r.ms));
+    }
+
+    function show(d: Domain, m: Mesh3dResult, ms: number) {
       mesh = m;
+      meshDomain = d;
       rec = recovery(d.surface, m);
       dia = diametralDots(m.vertices, rec.subsegments);
       eq = equatorDots(m.vertices, m.boundary);
@@ -402,8 +402,8 @@ export const boundaryRecoveryLesson: Lesson = {
     }
 
     stage.onFill = (view: View3d) => {
-      if (!mesh || !rec) return;
-      const d = domains()[shape];
+      if (!mesh || !rec || !meshDomain) return;
+      const d = meshDomain;
       view.surface(mesh.vertices, mesh.boundary, { color: NEUTRAL, back: 'hidden', wireframe: fade(colors.ink, 0.3) });
       view.segments(d.surface.vertices, creases(d.surface).flat(), { color: colors.ink, width: 2.5 });
       if (spheres) view.points(dia, { color: fade(colors.point, 0.55), radius: 1 });
@@ -460,7 +460,10 @@ export const refinement3dLesson: Lesson = {
 
     function compute() {
       const d = domains()[shape];
-      const { mesh: m, ms } = timedMesh(d.surface, { ...volumeBound(d, exponent), radiusEdge: ratio, odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 });
+      host.compute('mesh3d', { surface: d.surface, options: { ...volumeBound(d, exponent), radiusEdge: ratio, odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 } }, (r) => show(r.mesh, r.ms));
+    }
+
+    function show(m: Mesh3dResult, ms: number) {
       mesh = m;
       const q = m.report.quality;
       host.setStat('tetrahedra', 'tetrahedra', q.tetrahedra);
@@ -558,21 +561,20 @@ export const sliverRemovalLesson: Lesson = {
     let onlySlivers = false;
     const meshes = new Map<string, { mesh: Mesh3dResult; angles: Float64Array; ms: number }>();
 
-    function get(key: string) {
-      let m = meshes.get(key);
-      if (!m) {
-        const d = domains()[shape];
-        const { mesh, ms } = timedMesh(d.surface, { ...volumeBound(d, START_BOUND[shape]), ...STAGE_OPTIONS[key], sliverAngle: 15 });
-        m = { mesh, angles: minDihedrals(mesh.vertices, mesh.tetrahedra), ms };
-        meshes.set(key, m);
-      }
-      return m;
+    /** The five stages' meshes, one mesh3d call each, in the worker (progress: stage by stage). */
+    function compute() {
+      const d = domains()[shape];
+      const variants = STAGES.map(([key]): [string, Mesh3dOptions] => [key, { ...volumeBound(d, START_BOUND[shape]), ...STAGE_OPTIONS[key], sliverAngle: 15 }]);
+      host.compute('mesh3dVariants', { surface: d.surface, variants }, (results) => {
+        meshes.clear();
+        for (const { key, mesh, ms } of results) meshes.set(key, { mesh, angles: minDihedrals(mesh.vertices, mesh.tetrahedra), ms });
+        report();
+      }, { label: 'sliver removal stages' });
     }
 
     /** The numbers of all four stages, from the full run's report (at the slides' 15 degrees). */
-    function compute() {
-      meshes.clear();
-      const full = get('exudation');
+    function report() {
+      const full = meshes.get('exudation')!;
       const [dr, odt, pert, exud] = ['delaunay refinement', 'odt', 'perturbation', 'exudation'].map((s) => full.mesh.report.stages.find((x) => x.stage === s));
       host.setStat('slivers-dr', 'slivers < 15\u00b0 after DR', dr?.slivers ?? '-');
       host.setStat('slivers-odt', 'after ODT', odt?.slivers ?? '-');
@@ -584,7 +586,8 @@ export const sliverRemovalLesson: Lesson = {
     }
 
     function show(reframe = false) {
-      const m = get(which);
+      const m = meshes.get(which);
+      if (!m) return;
       host.setStat('reported-slivers', 'this mesh: slivers < 15\u00b0 in the report', m.mesh.report.quality.slivers);
       host.setStat('tetrahedra', 'tetrahedra', m.mesh.tetrahedra.length / 4);
       let least = 180;
@@ -596,7 +599,8 @@ export const sliverRemovalLesson: Lesson = {
     }
 
     stage.onFill = (view: View3d) => {
-      const m = get(which);
+      const m = meshes.get(which);
+      if (!m) return;
       const [lo, hi] = xRange(m.mesh.vertices);
       const side = sides(m.mesh.vertices, m.mesh.tetrahedra, lo + clip * (hi - lo) + (clip >= 1 ? 1 : 0));
       // Two items: the slivers at full size, the others shrunk so the red shows between them.

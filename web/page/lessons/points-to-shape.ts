@@ -1,5 +1,7 @@
 // Lesson "From points to shape": the Delaunay triangulation and the Voronoi diagram of a point set
-// the student edits (click to add, drag to move, right-click or Delete to remove).
+// the student edits (click to add, drag to move, right-click or Delete to remove), on the main
+// thread; and a large set (a million random points) triangulated in the page's worker, timed, with
+// the same job on the main thread for comparison (the page freezes meanwhile).
 
 import { Delaunay, circumcircle, palette, fade } from 'crustmesh';
 import { WORLD_HEIGHT, WORLD_WIDTH, type Lesson, type LessonHost } from '../lesson.js';
@@ -161,6 +163,23 @@ export const pointsToShape: Lesson = {
       coords = [];
       selected = -1;
       recompute();
+    });
+
+    // The large set: counted and timed, not drawn (millions of edges are no picture).
+    const largeCount = host.select('large-count', 'large set', [['100000', '100,000'], ['1000000', '1,000,000'], ['2000000', '2,000,000']], '1000000', () => {});
+    const mainThread = host.toggle('large-main', 'on the main thread (the page freezes)', false, () => {});
+    host.button('large-set', 'triangulate the large set', () => {
+      const n = Number(largeCount.value);
+      const where = mainThread.checked ? 'on the main thread' : 'in a worker';
+      host.message(`triangulating ${n.toLocaleString('en-US')} random points ${where}...`);
+      host.compute('randomTriangulation', { n, seed: 1, width: WORLD_WIDTH, height: WORLD_HEIGHT }, (r) => {
+        host.setStat('large-triangles', 'large set: triangles', r.triangles);
+        host.setStat('large-ms', 'triangulate (ms)', Math.round(r.ms));
+        host.message(
+          `${r.points.toLocaleString('en-US')} random points triangulated ${where}: ${r.triangles.toLocaleString('en-US')} triangles, ` +
+            `${r.hull} on the hull, in ${Math.round(r.ms)} ms (${Math.round(r.generateMs)} ms to draw the points at random); not drawn.`,
+        );
+      }, { label: `${n.toLocaleString('en-US')} points`, mainThread: mainThread.checked });
     });
 
     host.offer({

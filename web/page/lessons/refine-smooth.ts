@@ -1,8 +1,9 @@
 // Lesson "Refine, smooth, repeat": Delaunay refinement alternating with smoothing (optimize). The
 // final mesh is drawn on the left; the angle histogram after each phase is replayed on the right,
-// phase by phase (a slider or play), with the bound and the phase's extreme angles marked.
+// phase by phase (a slider or play), with the bound and the phase's extreme angles marked. The
+// alternation runs in the page's worker (host.compute); the histograms are drawn here.
 
-import { optimize, palette, fade, type Mesh2D, type OptimizePhases } from 'crustmesh';
+import { palette, fade, type Mesh2D, type OptimizePhases } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { Player } from '../player.js';
 import { STEINER_BUDGET, angleColors, offerMesh, deg, drawMesh, minAngles } from '../pslg.js';
@@ -30,23 +31,35 @@ export const refineSmoothLesson: Lesson = {
   mount(host: LessonHost) {
     const colors = palette();
     let [domain, smoothing, minAngle, steps, guard] = ['plate', 'lloyd' as 'lloyd' | 'odt', 28, 5, false];
-    let mesh: Mesh2D;
-    let phases: OptimizePhases;
+    let mesh: Mesh2D | null = null;
+    let phases: OptimizePhases | null = null;
     let mins: Float64Array = new Float64Array(0);
     let [phase, scale] = [0, 1];
-    const player = new Player({ rate: () => SPEED, advance: (n) => show(phase + n), canPlay: () => phase < phases.kind.length - 1 });
+    const player = new Player({ rate: () => SPEED, advance: (n) => show(phase + n), canPlay: () => phases !== null && phase < phases.kind.length - 1 });
     const scene = host.scene.order('fill', 'edges', 'segments', 'hist-first', 'hist', 'hist-marks');
 
-    function run() {
+    /** Optimizes in the worker; then shows phase 0, and plays the phases if `play`. */
+    function run(play = false) {
       const pslg = fitPslg(SMOOTH_DOMAINS[domain].pslg(), MESH_BOX, 10);
-      const out = optimize(pslg, {
+      const options = {
         refine: { minAngle, maxArea: 1800, maxSteiner: STEINER_BUDGET },
         smoothing,
         steps,
         rounds: 4,
         smooth: { keepAngleRange: guard },
-      });
-      [mesh, phases] = [out, out.phases];
+      };
+      // The bound the numbers are compared with is the one of this run.
+      const [bound, smoother] = [minAngle, smoothing];
+      host.compute('optimize', { pslg, options }, (out) => {
+        received(out, out.phases, bound, smoother);
+        if (play) player.set(true);
+      }, { label: 'refine and smooth' });
+    }
+
+    /** The angle bound and the smoother of the run shown (the controls may have moved on). */
+    let [shownBound, shownSmoother] = [minAngle, smoothing];
+    function received(m: Mesh2D, p: OptimizePhases, bound: number, smoother: 'lloyd' | 'odt') {
+      [mesh, phases, shownBound, shownSmoother] = [m, p, bound, smoother];
       mins = minAngles(mesh.vertices, mesh.triangles);
       // One scale for every phase: the tallest bar of any of them fills the box.
       scale = 1e-9;
@@ -62,6 +75,7 @@ export const refineSmoothLesson: Lesson = {
     }
 
     function show(k: number) {
+      if (!phases) return;
       phase = Math.max(0, Math.min(phases.kind.length - 1, k));
       phaseSlider.value = String(phase);
       const shown = host.controls.querySelector<HTMLOutputElement>('#phase-value');
@@ -77,9 +91,9 @@ export const refineSmoothLesson: Lesson = {
       const final = phase === phases.kind.length - 1;
       host.message(
         kind === 'refine'
-          ? `Phase ${phase}: refinement${phase === 0 ? ' of the input' : ''}, every angle at least ${minAngle}\u00b0 again${final ? '; no point was added, so the alternation stops' : ''}.`
-          : `Phase ${phase}: one ${smoothing === 'lloyd' ? 'Lloyd' : 'ODT'} iteration of round ${phases.round[phase]}; ` +
-            (phases.minAngle[phase] < minAngle
+          ? `Phase ${phase}: refinement${phase === 0 ? ' of the input' : ''}, every angle at least ${shownBound}\u00b0 again${final ? '; no point was added, so the alternation stops' : ''}.`
+          : `Phase ${phase}: one ${shownSmoother === 'lloyd' ? 'Lloyd' : 'ODT'} iteration of round ${phases.round[phase]}; ` +
+            (phases.minAngle[phase] < shownBound
               ? `the smallest angle fell below the bound (${deg(phases.minAngle[phase], 1)}\u00b0): the next refinement repairs it.`
               : 'the smallest angle is still above the bound.'),
       );
@@ -87,6 +101,7 @@ export const refineSmoothLesson: Lesson = {
     }
 
     host.onFrame = () => {
+      if (!mesh || !phases) return;
       drawMesh(scene, { fill: 'fill', edges: 'edges', segments: 'segments' }, mesh, angleColors(mins, 0.7));
       scene.clear('hist-first').clear('hist').clear('hist-marks');
       const first = phases.angleHistograms.subarray(0, 180);
@@ -96,7 +111,7 @@ export const refineSmoothLesson: Lesson = {
         scale,
         fill: fade(phases.kind[phase] === 'refine' ? colors.edge : colors.voronoi, 0.75),
         marks: [
-          { angle: minAngle, color: colors.point },
+          { angle: shownBound, color: colors.point },
           { angle: phases.minAngle[phase], color: colors.muted },
           { angle: phases.maxAngle[phase], color: colors.muted },
         ],
@@ -128,11 +143,14 @@ export const refineSmoothLesson: Lesson = {
       rerun();
     });
     host.button('run', 'run', () => {
-      run();
-      player.set(true);
+      // From the first phase at once; the new run plays when the worker has it.
+      player.set(false);
+      show(0);
+      run(true);
     });
     player.attach(
       host.button('play', 'play', () => {
+        if (!phases) return;
         if (!player.playing && phase >= phases.kind.length - 1) show(0);
         player.toggle();
       }),
@@ -141,7 +159,7 @@ export const refineSmoothLesson: Lesson = {
       player.set(false);
       show(v);
     });
-    offerMesh(host, () => ({ ...mesh, holes: fitPslg(SMOOTH_DOMAINS[domain].pslg(), MESH_BOX, 10).holes }));
+    offerMesh(host, () => mesh && ({ ...mesh, holes: fitPslg(SMOOTH_DOMAINS[domain].pslg(), MESH_BOX, 10).holes }));
     run();
     return {
       unmount: () => {

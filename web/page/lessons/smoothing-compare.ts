@@ -1,8 +1,8 @@
 // Lesson "Refinement, then smoothing": one domain refined (Delaunay refinement, DR), then the same
 // mesh smoothed by Lloyd's iteration and by ODT, in three panels, each with its angle histogram and
-// its quality numbers.
+// its quality numbers. The refinement and the smoothing run in the page's worker (host.compute).
 
-import { lloyd, odt, palette, quality, refine, type Mesh2D, type Quality } from 'crustmesh';
+import { palette, type Mesh2D, type Quality } from 'crustmesh';
 import { WORLD_HEIGHT, type Lesson, type LessonHost } from '../lesson.js';
 import { STEINER_BUDGET, angleColors, deg, drawMesh, minAngles } from '../pslg.js';
 import { SMOOTH_DOMAINS, drawHistogram, fitPslg, regroup, type Box } from '../quality.js';
@@ -54,9 +54,16 @@ export const smoothingCompareLesson: Lesson = {
       // One refinement in the left panel's box, smoothed twice; the copies are shifted into their
       // panels for drawing only, so the three start from exactly the same mesh.
       const pslg = fitPslg(SMOOTH_DOMAINS[domain].pslg(), meshBox(0), 4);
-      const dr = refine(pslg, { minAngle, maxArea: 250, maxSteiner: STEINER_BUDGET });
-      meshes = [dr, lloyd(dr, { iterations, tolerance: 0 }), odt(dr, { iterations, tolerance: 0 })];
-      reports = meshes.map((m) => quality(m));
+      const [bound, steps] = [minAngle, iterations];
+      host.compute('refineThenSmooth', { pslg, minAngle: bound, maxArea: 250, maxSteiner: STEINER_BUDGET, iterations: steps }, (r) => {
+        [meshes, reports] = [r.meshes, r.reports];
+        show(bound, steps);
+      }, { label: 'refine, Lloyd, ODT' });
+    }
+
+    let shownBound = minAngle;
+    function show(bound: number, iterations: number) {
+      shownBound = bound;
       fills = meshes.map((m) => angleColors(minAngles(m.vertices, m.triangles), 0.7));
       scale = Math.max(
         1e-9,
@@ -92,7 +99,7 @@ export const smoothingCompareLesson: Lesson = {
         drawHistogram(scene, l.hist, reports[k].angleHistogram, histBox(k), {
           scale,
           fill: [colors.edge, colors.voronoi, colors.point][k],
-          marks: [{ angle: minAngle, color: colors.muted }],
+          marks: [{ angle: shownBound, color: colors.muted }],
         });
       });
       const lines = [PANEL, 0, PANEL, WORLD_HEIGHT, 2 * PANEL, 0, 2 * PANEL, WORLD_HEIGHT];
