@@ -118,6 +118,8 @@ test('Cancel stops a million-point triangulation quietly; the next job runs in a
   await page.selectOption('#large-count', '2000000');
   await page.click('#large-set');
   await page.waitForSelector('#job-progress', { state: 'visible' });
+  // The line shows the job's label first, then the worker's counts as they come.
+  await page.waitForFunction(() => /^\d+ \/ \d+ /.test(document.querySelector('#job-status')?.textContent ?? ''));
   assert.match(await page.textContent('#job-status'), /^\d+ \/ \d+ /);
   // From the keyboard: the Cancel button takes the focus and Enter.
   await page.focus('#job-cancel');
