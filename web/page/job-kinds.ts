@@ -4,6 +4,7 @@
 // itself comes in as an argument (imported by URL in the worker, by name in the page).
 
 import type * as Crustmesh from 'crustmesh';
+import { random } from './random.js';
 import type { Mesh2D, Mesh3dOptions, Mesh3dResult, OptimizeOptions, OptimizePhases, Pslg, Quality, Reconstruction3d, Surface, SurfaceShape } from 'crustmesh';
 
 /** How far a job is: `done` of `total` steps, the current one named by `label`. */
@@ -52,18 +53,6 @@ export type JobFunction<K extends JobKind> = (args: JobArgs<K>, progress: (p: Pr
 
 /** Points generated per progress step of `randomTriangulation`. */
 const BATCH = 100_000;
-
-/** A small seeded generator (mulberry32). */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** The jobs, calling the package `pkg` (after its `init()`). */
 export function jobKinds(pkg: typeof Crustmesh): { [K in JobKind]: JobFunction<K> } {

@@ -54,6 +54,29 @@ export function circlePoints(cx: number, cy: number, r: number, n: number, from 
   return out;
 }
 
+/** A plate with a narrow slot (a small feature between two far-reaching walls) and a square hole. */
+export function slottedPlate(): Pslg {
+  return new PslgBuilder()
+    .ring([100, 100, 440, 100, 440, 380, 460, 380, 460, 100, 800, 100, 800, 500, 100, 500])
+    .ring([620, 270, 680, 270, 680, 330, 620, 330])
+    .hole(650, 300)
+    .build();
+}
+
+/** Input angles all at least 90 degrees, small features in open space: a tiny octagonal hole, a
+ * short crack, two close points and a thin rectangular hole. */
+export function smallFeatures(): Pslg {
+  const b = new PslgBuilder()
+    .ring([100, 60, 800, 60, 800, 540, 100, 540])
+    .ring(circlePoints(300, 200, 10, 8))
+    .hole(300, 200)
+    .chain([560, 400, 580, 408])
+    .ring([600, 150, 700, 150, 700, 158, 600, 158])
+    .hole(650, 154);
+  b.vertices.push(240, 430, 246, 436);
+  return b.build();
+}
+
 /** A plate with two round holes and a slot, shifted by (dx, dy) and scaled by s about the origin. */
 export function plate(s = 1, dx = 0, dy = 0): Pslg {
   const f = (c: number[]) => c.map((v, i) => v * s + (i % 2 ? dy : dx));

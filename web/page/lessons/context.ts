@@ -6,6 +6,7 @@
 
 import { crust, fade, palette, surfaceSamples, type CrustResult } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
+import { random } from '../random.js';
 
 /** A synthetic shape: its samples (x, y, z; built once), its height range and, where it is known
  * in closed form, the number of curves a horizontal plane at height z cuts it in. */
@@ -15,18 +16,6 @@ interface Application {
   samples: () => Float64Array;
   zMax: number;
   sections: ((z: number) => number) | null;
-}
-
-/** A small deterministic generator (mulberry32), for the simulated noise. */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
 }
 
 /** Moves every point by a random vector of about `sigma` per coordinate (sum of uniforms). */

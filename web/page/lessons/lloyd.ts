@@ -5,21 +5,10 @@
 
 import { constrained, cvtCells, lloyd, palette, fade, refine, type CvtCells, type Mesh2D, type Pslg } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
+import { random } from '../random.js';
 import { Player } from '../player.js';
 import { STEINER_BUDGET, deg, offerMesh, insideLoops, meshEdges, segmentDistance } from '../pslg.js';
 import { SMOOTH_DOMAINS, cellPalette, vertexColoring } from '../quality.js';
-
-/** A small seeded generator (mulberry32), so that a seed always gives the same points. */
-function random(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 /** The domain with its segments cut into pieces of about `h` and random points inside (about one per
  * equilateral triangle of side `h`, none closer than 0.4 h to the boundary): a rough start. */

@@ -4,16 +4,7 @@
 
 import { refine, palette, fade, type Mesh2D, type Pslg } from 'crustmesh';
 import { WORLD_HEIGHT, WORLD_WIDTH, type Lesson, type LessonHost } from '../lesson.js';
-import { PslgBuilder, PslgFeatures, STEINER_BUDGET, offerMesh, drawMesh, insideLoops, viridis, type Feature } from '../pslg.js';
-
-/** A plate with a narrow slot (a small feature between two far-reaching walls) and a square hole. */
-function slotted(): Pslg {
-  return new PslgBuilder()
-    .ring([100, 100, 440, 100, 440, 380, 460, 380, 460, 100, 800, 100, 800, 500, 100, 500])
-    .ring([620, 270, 680, 270, 680, 330, 620, 330])
-    .hole(650, 300)
-    .build();
-}
+import { PslgFeatures, STEINER_BUDGET, slottedPlate as slotted, offerMesh, drawMesh, insideLoops, viridis, type Feature } from '../pslg.js';
 
 /** Grid cell size of the heat map, world units. */
 const CELL = 12;

@@ -8,7 +8,7 @@
 
 import { palette, fade, refine, type Mesh2D, type Pslg, type Scene } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { PslgBuilder, PslgFeatures, STEINER_BUDGET, angleColors, circlePoints, deg, drawMesh, minAngles } from '../pslg.js';
+import { PslgFeatures, STEINER_BUDGET, angleColors, deg, drawMesh, minAngles, slottedPlate, smallFeatures } from '../pslg.js';
 import { fitPslg, type Box } from '../quality.js';
 
 /** The largest angle bound the proof covers: 2 sqrt2 sin a < 1, degrees (20.705...). */
@@ -91,32 +91,9 @@ export function drawClosestPair(scene: Scene, layer: string, vertices: ArrayLike
   scene.points(layer, [px, py], { color: colors.highlight, radius: 5 });
 }
 
-/** Input angles all at least 90 degrees (the proof's assumption), small features in open space: a
- * tiny octagonal hole, a short crack, two close points and a thin rectangular hole. */
-function smallFeatures(): Pslg {
-  const b = new PslgBuilder()
-    .ring([100, 60, 800, 60, 800, 540, 100, 540])
-    .ring(circlePoints(300, 200, 10, 8))
-    .hole(300, 200)
-    .chain([560, 400, 580, 408])
-    .ring([600, 150, 700, 150, 700, 158, 600, 158])
-    .hole(650, 154);
-  b.vertices.push(240, 430, 246, 436);
-  return b.build();
-}
-
-/** A plate with a narrow slot and a square hole (the lesson on the lfs of a PSLG). */
-function slotted(): Pslg {
-  return new PslgBuilder()
-    .ring([100, 100, 440, 100, 440, 380, 460, 380, 460, 100, 800, 100, 800, 500, 100, 500])
-    .ring([620, 270, 680, 270, 680, 330, 620, 330])
-    .hole(650, 300)
-    .build();
-}
-
 const DOMAINS: Record<string, { label: string; pslg: () => Pslg }> = {
   features: { label: 'small features in a square', pslg: smallFeatures },
-  slotted: { label: 'plate with a slot', pslg: slotted },
+  slotted: { label: 'plate with a slot', pslg: slottedPlate },
 };
 
 const PLOT: Box = { x: 50, y: 50, w: 380, h: 480 };

@@ -6,7 +6,7 @@
 
 import { palette, fade, type Mesh2D, type Pslg, type Scene } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { PslgBuilder, PslgFeatures, angleColors, circlePoints, deg, drawMesh, minAngles, plate } from '../pslg.js';
+import { PslgBuilder, PslgFeatures, angleColors, circlePoints, deg, drawMesh, minAngles, plate, slottedPlate, smallFeatures } from '../pslg.js';
 import { fitPslg, type Box } from '../quality.js';
 import { closestPair, drawClosestPair, lfsIntegral, proofConstants, ruppertMesh, type ClosestPair } from './ruppert-constants.js';
 
@@ -18,24 +18,10 @@ function channel(w: number): Pslg {
 
 /** The course's domains whose input angles are at least 90 degrees. */
 function courseDomains(): { label: string; pslg: () => Pslg }[] {
-  const smallFeatures = () => {
-    const b = new PslgBuilder()
-      .ring([100, 60, 800, 60, 800, 540, 100, 540])
-      .ring(circlePoints(300, 200, 10, 8))
-      .hole(300, 200)
-      .chain([560, 400, 580, 408])
-      .ring([600, 150, 700, 150, 700, 158, 600, 158])
-      .hole(650, 154);
-    b.vertices.push(240, 430, 246, 436);
-    return b.build();
-  };
   return [
     { label: 'square', pslg: () => new PslgBuilder().ring([100, 100, 800, 100, 800, 500, 100, 500]).build() },
     { label: 'L-shape', pslg: () => new PslgBuilder().ring([150, 60, 450, 60, 450, 300, 750, 300, 750, 540, 150, 540]).build() },
-    {
-      label: 'plate with a slot',
-      pslg: () => new PslgBuilder().ring([100, 100, 440, 100, 440, 380, 460, 380, 460, 100, 800, 100, 800, 500, 100, 500]).ring([620, 270, 680, 270, 680, 330, 620, 330]).hole(650, 300).build(),
-    },
+    { label: 'plate with a slot', pslg: slottedPlate },
     { label: 'plate with holes', pslg: () => plate() },
     { label: 'annulus', pslg: () => new PslgBuilder().ring(circlePoints(450, 300, 260, 48)).ring(circlePoints(450, 300, 90, 20)).hole(450, 300).build() },
     { label: 'small features in a square', pslg: smallFeatures },
