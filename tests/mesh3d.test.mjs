@@ -138,6 +138,27 @@ test('mesh3d: exudation gives weights within their bound, moves no vertex and ne
   assert.throws(() => mesh3d(s, { exudationRounds: -1 }), /options\.exudationRounds: -1: expected a non-negative integer/);
 });
 
+test('mesh3d: onProgress sees every stage in order with counts below their budgets, and changes nothing', () => {
+  const s = torus(1, 0.4, 12, 6);
+  const seen = [];
+  const options = { maxVolume: 0.01, onProgress: (p) => seen.push(p) };
+  const m = mesh3d(s, options);
+  assert.equal(typeof options.onProgress, 'function', 'the options object is not modified');
+  const plain = mesh3d(s, { maxVolume: 0.01 });
+  assert.deepEqual(m.tetrahedra, plain.tetrahedra, 'the same mesh with or without onProgress');
+  const order = ['boundary recovery', 'delaunay refinement', 'odt', 'perturbation', 'exudation'];
+  const stages = [...new Set(seen.map((p) => p.stage))];
+  assert.deepEqual(stages, order.filter((x) => stages.includes(x)), `stages in order: ${stages}`);
+  for (const x of ['boundary recovery', 'delaunay refinement', 'odt']) assert.ok(stages.includes(x), `${x} reported`);
+  for (const p of seen) assert.ok(Number.isInteger(p.done) && p.done >= 0 && p.done < p.total, JSON.stringify(p));
+  const passes = seen.filter((p) => p.stage === 'delaunay refinement');
+  assert.equal(passes.length, m.report.refine.passes, 'one call per refinement pass');
+  assert.ok(passes.every((p, k) => p.done === k && p.total === 200), 'passes counted from 0, of at most maxPasses');
+  // A throwing callback: its error comes out; a non-function is named.
+  assert.throws(() => mesh3d(s, { maxVolume: 0.01, onProgress: () => { throw new Error('stop here'); } }), /stop here/);
+  assert.throws(() => mesh3d(s, { onProgress: 3 }), /options\.onProgress: expected a function/);
+});
+
 test('mesh3d: a Steiner budget too small gives an incomplete mesh, still of positive tetrahedra with symmetric neighbours, never more points than the budget', () => {
   const s = torus(1, 0.4, 12, 6);
   for (const maxSteiner of [0, 5, 40]) {

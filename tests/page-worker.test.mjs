@@ -104,8 +104,11 @@ test('a long job shows a progress bar with done / total counts that increase, th
   const steps = texts.map((s) => s.match(/^(\d+) \/ (\d+) (.+)$/)).filter(Boolean).map((m) => ({ done: Number(m[1]), total: Number(m[2]), label: m[3] }));
   assert.ok(steps.length >= 3, `progress texts: ${JSON.stringify(texts)}`);
   assert.ok(steps.every((s) => s.total === 5), JSON.stringify(steps));
-  for (let k = 1; k < steps.length; k++) assert.ok(steps[k].done > steps[k - 1].done, `increasing: ${JSON.stringify(steps)}`);
+  for (let k = 1; k < steps.length; k++) assert.ok(steps[k].done >= steps[k - 1].done, `never back: ${JSON.stringify(steps)}`);
+  assert.ok(new Set(steps.map((x) => x.done)).size >= 3, `the count of runs grows: ${JSON.stringify(steps)}`);
   assert.match(steps.at(-1).label, /^mesh3d: /);
+  // Within a run, the package's own steps: its stages and their counts.
+  assert.ok(steps.some((x) => /^mesh3d: \S+, (delaunay refinement|odt|perturbation|exudation) \d+ of at most \d+$/.test(x.label)), JSON.stringify(steps.map((x) => x.label)));
   assert.ok((await num(page, 'slivers-dr')) > 0, 'the result is shown');
   await finish(page, 'worker-progress', errors, context);
 });

@@ -5,7 +5,7 @@
 
 import type * as Crustmesh from 'crustmesh';
 import { random } from './random.js';
-import type { Mesh2D, Mesh3dOptions, Mesh3dResult, OptimizeOptions, OptimizePhases, Pslg, Quality, Reconstruction3d, Surface, SurfaceShape } from 'crustmesh';
+import type { Mesh2D, Mesh3dOptions, Mesh3dProgress, Mesh3dResult, OptimizeOptions, OptimizePhases, Pslg, Quality, Reconstruction3d, Surface, SurfaceShape } from 'crustmesh';
 
 /** How far a job is: `done` of `total` steps, the current one named by `label`. */
 export interface Progress {
@@ -58,17 +58,22 @@ const BATCH = 100_000;
 export function jobKinds(pkg: typeof Crustmesh): { [K in JobKind]: JobFunction<K> } {
   return {
     mesh3d({ surface, options }, progress) {
-      progress({ done: 0, total: 1, label: 'mesh3d' });
+      // The package's own steps: passes of refinement (of at most maxPasses), sweeps, rounds.
+      const onProgress = (p: Mesh3dProgress) =>
+        progress({ done: p.done, total: p.total, label: `mesh3d: ${p.stage}${p.stage === 'delaunay refinement' ? ' passes (at most)' : ''}` });
       const t0 = performance.now();
-      const mesh = pkg.mesh3d(surface, options);
+      const mesh = pkg.mesh3d(surface, { ...options, onProgress });
       return { mesh, ms: performance.now() - t0 };
     },
 
     mesh3dVariants({ surface, variants }, progress) {
       return variants.map(([key, options], k) => {
         progress({ done: k, total: variants.length, label: `mesh3d: ${key}` });
+        // Within a variant: its stage and step, after the variants' count.
+        const onProgress = (p: Mesh3dProgress) =>
+          progress({ done: k, total: variants.length, label: `mesh3d: ${key}, ${p.stage} ${p.done + 1} of at most ${p.total}` });
         const t0 = performance.now();
-        const mesh = pkg.mesh3d(surface, options);
+        const mesh = pkg.mesh3d(surface, { ...options, onProgress });
         return { key, mesh, ms: performance.now() - t0 };
       });
     },

@@ -42,5 +42,5 @@ export {
 } from './triangle-files.js';
 export {
   mesh3d,
-  type Mesh3dOptions, type Mesh3dResult, type Mesh3dReport, type Mesh3dStage, type TetQuality,
+  type Mesh3dOptions, type Mesh3dProgress, type Mesh3dResult, type Mesh3dReport, type Mesh3dStage, type TetQuality,
 } from './mesh3d.js';

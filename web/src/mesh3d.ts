@@ -11,8 +11,21 @@ import { asFloat64 } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Surface, TetMesh } from './space.js';
 
+/** Where `mesh3d` is, for a progress bar: step `done` of at most `total` of `stage` (a stage can
+ * end early: refinement when no tetrahedron is bad, smoothing when nothing moves). */
+export interface Mesh3dProgress {
+  /** `"boundary recovery"`, `"delaunay refinement"` (a step is a pass, `total` is `maxPasses`),
+   * `"odt"` (a sweep), `"perturbation"` or `"exudation"` (a round). */
+  stage: string;
+  done: number;
+  total: number;
+}
+
 /** Options of `mesh3d`. Angles in degrees. Integers are non-negative (Infinity: no limit). */
 export interface Mesh3dOptions {
+  /** Called before each step of each stage (the mesh is the same with or without it). If it
+   * throws, `mesh3d` finishes, then throws that. */
+  onProgress?: (progress: Mesh3dProgress) => void;
   /** Largest radius-edge ratio (circumradius over shortest edge) of a tetrahedron, at least 1
    * (default 2; below about 1.2 refinement may not finish within the budget; Infinity: no quality
    * bound). The regular tetrahedron has sqrt(6) / 4 = 0.61. */
@@ -178,7 +191,17 @@ export function mesh3d(surface: Surface, options?: Mesh3dOptions): Mesh3dResult 
   if (surface == null || typeof surface !== 'object') throw new Error('surface: expected { vertices, triangles }');
   const vertices = asFloat64(surface.vertices, 'surface.vertices');
   const triangles = asIds(surface.triangles, 'surface.triangles');
-  const m = raw.mesh3d(vertices, triangles, options);
+  let rest: Omit<Mesh3dOptions, 'onProgress'> | undefined = options;
+  let report: ((stage: string, done: number, total: number) => void) | undefined;
+  if (options != null && typeof options === 'object' && 'onProgress' in options) {
+    const { onProgress, ...others } = options;
+    rest = others;
+    if (onProgress !== undefined) {
+      if (typeof onProgress !== 'function') throw new Error('options.onProgress: expected a function');
+      report = (stage, done, total) => onProgress({ stage, done, total });
+    }
+  }
+  const m = raw.mesh3d(vertices, triangles, rest, report);
   try {
     return {
       vertices: m.takeVertices(),

@@ -319,12 +319,32 @@ impl RawMesh3d {
 /// targetAngle?, sliverAngle?,
 /// protectBelowDegrees?, encroachmentMargin?, splitEncroachedSubfaces?, mergeCoplanar?,
 /// boundarySliverAngle? }`.
+/// `on_progress(stage, done, total)`, when given, is called before each step of each stage (see
+/// `crustmesh::mesh3d::Mesh3dProgress`); if it throws, the first exception is returned after the
+/// mesh is finished, and it is not called again.
 #[wasm_bindgen]
-pub fn mesh3d(vertices: &[f64], triangles: &[u32], options_value: JsValue) -> Result<RawMesh3d, JsError> {
+pub fn mesh3d(
+    vertices: &[f64],
+    triangles: &[u32],
+    options_value: JsValue,
+    on_progress: Option<js_sys::Function>,
+) -> Result<RawMesh3d, JsValue> {
     let o = mesh3d_options(options_value)?;
     // `mesh3d` validates the polyhedron itself (once).
     let poly = Polyhedron { vertices: vertices.to_vec(), triangles: triangles.to_vec() };
-    let m = crustmesh::mesh3d::mesh3d(&poly, &o).map_err(mesh3d_error)?;
+    let mut thrown: Option<JsValue> = None;
+    let mut report = |p: crustmesh::mesh3d::Mesh3dProgress| {
+        if let (Some(f), None) = (&on_progress, &thrown) {
+            let args = [JsValue::from_str(p.stage), JsValue::from(p.done as f64), JsValue::from(p.total as f64)];
+            if let Err(e) = f.call3(&JsValue::NULL, &args[0], &args[1], &args[2]) {
+                thrown = Some(e);
+            }
+        }
+    };
+    let m = crustmesh::mesh3d::mesh3d_with_progress(&poly, &o, &mut report).map_err(mesh3d_error)?;
+    if let Some(e) = thrown {
+        return Err(e);
+    }
     let steiner = (m.vertices.len() / 3).saturating_sub(poly.vertex_count());
     let report = JsMesh3dReport::new(&m.report, steiner);
     let neighbors = crustmesh::mesh3d::tetrahedron_neighbors(&m.tetrahedra).map_err(js_error)?;

@@ -392,10 +392,12 @@ pub(super) fn exude(
     vertices: &[f64],
     tetrahedra: &mut Vec<u32>,
     options: &SliverOptions,
+    progress: &mut dyn FnMut(super::Mesh3dProgress),
 ) -> Result<(Vec<f64>, ExudationReport)> {
     let mut ex = Exuder::new(vertices, tetrahedra, options.exudation_weight_ratio)?;
     let mut report = ExudationReport::default();
-    for _ in 0..options.exudation_rounds {
+    for round in 0..options.exudation_rounds {
+        progress(super::Mesh3dProgress { stage: "exudation", done: round, total: options.exudation_rounds });
         let mut slivers: Vec<u32> = (0..ex.tets.len() as u32)
             .filter(|&t| ex.alive[t as usize] && ex.angle[t as usize] < options.target_angle)
             .collect();

@@ -219,14 +219,51 @@ fn compact(m: &mut ConformingMesh, nv: usize) {
     m.features = features;
 }
 
+/// Where [`mesh3d_with_progress`] is: step `done` of at most `total` of `stage` (a stage can end
+/// early: refinement when no tetrahedron is bad, smoothing when nothing moves).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Mesh3dProgress {
+    /// `"boundary recovery"`, `"delaunay refinement"` (a step is a pass), `"odt"` (a sweep),
+    /// `"perturbation"` or `"exudation"` (a round).
+    pub stage: &'static str,
+    /// Steps of the stage done.
+    pub done: usize,
+    /// The stage's budget of steps (its option: `max_passes`, `odt_iterations`, ...).
+    pub total: usize,
+}
+
 /// Tetrahedral mesh of the polyhedron `poly` (see the [module documentation](self)).
 ///
 /// Errors: the polyhedron's problem ([`Polyhedron::validated`]) or a bad option (named).
 pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
+    mesh3d_with_progress(poly, options, &mut |_| {})
+}
+
+/// [`mesh3d`], calling `progress` before each step of each stage (for a progress bar; the mesh is
+/// the same).
+///
+/// ```
+/// use crustmesh::mesh3d::{mesh3d, mesh3d_with_progress, Mesh3dOptions};
+/// let cube = crustmesh::polyhedron::cube(1.0);
+/// let options = Mesh3dOptions { max_volume: 0.01, ..Mesh3dOptions::default() };
+/// let mut seen = Vec::new();
+/// let m = mesh3d_with_progress(&cube, &options, &mut |p| seen.push(p))?;
+/// assert_eq!(m, mesh3d(&cube, &options)?);
+/// assert_eq!(seen[0].stage, "boundary recovery");
+/// assert!(seen.iter().any(|p| p.stage == "delaunay refinement" && p.done > 0));
+/// assert!(seen.iter().all(|p| p.done < p.total.max(1)));
+/// # Ok::<(), crustmesh::Error>(())
+/// ```
+pub fn mesh3d_with_progress(
+    poly: &Polyhedron,
+    options: &Mesh3dOptions,
+    progress: &mut dyn FnMut(Mesh3dProgress),
+) -> Result<Mesh3d> {
     options.check()?;
     let mut conform = options.conform;
     conform.max_steiner = options.max_steiner;
     let polyhedron = Polyhedron::validated(&poly.vertices, &poly.triangles)?;
+    progress(Mesh3dProgress { stage: "boundary recovery", done: 0, total: 1 });
     let mut s = State::start(&polyhedron, &conform)?;
     s.recover()?;
     let mut refine = RefineReport::default();
@@ -235,6 +272,7 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     let mut left_in_pass = 0;
     let mut stalled = false;
     while bounded && !s.stuck && refine.passes < options.max_passes {
+        progress(Mesh3dProgress { stage: "delaunay refinement", done: refine.passes, total: options.max_passes });
         let before = s.steiner;
         let first = s.features.len();
         (bad, left_in_pass) =
@@ -269,10 +307,11 @@ pub fn mesh3d(poly: &Polyhedron, options: &Mesh3dOptions) -> Result<Mesh3d> {
     let mut weights = vec![0.0; m.features.len()];
     let mut exudation = ExudationReport::default();
     if m.report.complete {
-        stages.extend(slivers::remove_slivers(&mut m, &polyhedron, &options.slivers, options.sliver_angle)?);
+        stages.extend(slivers::remove_slivers(&mut m, &polyhedron, &options.slivers, options.sliver_angle, progress)?);
         if options.slivers.exudation_rounds > 0 {
             let stage;
-            (weights, exudation, stage) = slivers::exude_slivers(&mut m, &options.slivers, options.sliver_angle)?;
+            (weights, exudation, stage) =
+                slivers::exude_slivers(&mut m, &options.slivers, options.sliver_angle, progress)?;
             stages.push(stage);
         }
     }

@@ -165,6 +165,7 @@ pub(super) fn remove_slivers(
     _poly: &Polyhedron,
     options: &SliverOptions,
     sliver_angle: f64,
+    progress: &mut dyn FnMut(super::Mesh3dProgress),
 ) -> Result<Vec<StageQuality>> {
     options.check()?;
     let mut stages = Vec::new();
@@ -175,7 +176,8 @@ pub(super) fn remove_slivers(
     let report = |s: &Smoother| quality_of(s, sliver_angle);
     if options.odt_iterations > 0 {
         if let Some(s) = s.as_mut() {
-            for _ in 0..options.odt_iterations {
+            for k in 0..options.odt_iterations {
+                progress(super::Mesh3dProgress { stage: "odt", done: k, total: options.odt_iterations });
                 if s.odt_sweep()? == 0 {
                     break;
                 }
@@ -190,6 +192,11 @@ pub(super) fn remove_slivers(
         if let Some(s) = s.as_mut() {
             let mut idle = 0;
             for round in 0..options.perturbation_rounds {
+                progress(super::Mesh3dProgress {
+                    stage: "perturbation",
+                    done: round,
+                    total: options.perturbation_rounds,
+                });
                 match s.perturbation_round(round as u64)? {
                     Round::NoSlivers => break,
                     Round::Moved(0) => {
@@ -223,8 +230,9 @@ pub(super) fn exude_slivers(
     mesh: &mut ConformingMesh,
     options: &SliverOptions,
     sliver_angle: f64,
+    progress: &mut dyn FnMut(super::Mesh3dProgress),
 ) -> Result<(Vec<f64>, super::exudation::ExudationReport, StageQuality)> {
-    let (weights, report) = super::exudation::exude(&mesh.vertices, &mut mesh.tetrahedra, options)?;
+    let (weights, report) = super::exudation::exude(&mesh.vertices, &mut mesh.tetrahedra, options, progress)?;
     Ok((weights, report, StageQuality { stage: "exudation", quality: unchanged(mesh, sliver_angle) }))
 }
 
