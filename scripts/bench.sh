@@ -12,6 +12,9 @@ echo
 echo "## rendering: crustmesh-render in wasm vs Canvas2D in Chromium (node bench/render.mjs)"
 node bench/render.mjs
 echo
+echo "## the course page: dragging a point in a 5k-point set (node bench/page-drag.mjs)"
+node bench/page-drag.mjs
+echo
 echo "## quality meshing: crustmesh natively vs Triangle and spade, then in wasm vs cdt2d and earcut (cargo bench -p crustmesh --bench refine, which writes the inputs; node bench/refine.mjs)"
 cargo bench -q -p crustmesh --bench refine
 node bench/refine.mjs

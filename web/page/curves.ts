@@ -112,6 +112,12 @@ export function curvePicker(host: LessonHost, state: CurveState, allowDrawing = 
     stroke.push(...host.worldOf(e));
     host.redraw();
   });
+  // A cancelled stroke (the keyboard's Escape, a touch taken over by the browser) is dropped.
+  host.listen(host.canvas, 'pointercancel', () => {
+    if (!drawing || stroke.length === 0) return;
+    stroke = [];
+    host.redraw();
+  });
   host.listen(host.canvas, 'pointerup', () => {
     if (!drawing || stroke.length === 0) return;
     const points = stroke;
@@ -171,4 +177,63 @@ export function compareEdges(edges: ArrayLike<number>, truth: Set<string>): { ex
   const missing: number[] = [];
   for (const key of truth) if (!found.has(key)) missing.push(...key.split(',').map(Number));
   return { extra, missing, right };
+}
+
+/**
+ * Edges (pairs of point ids into `coords`) cut into dashes `dash` long with `gap` between them (world
+ * units), as new coordinates and id pairs for `scene.segments`: a cue besides colour (missing edges
+ * dashed, for readers who cannot tell the colours apart). An edge shorter than two dashes (a chain of
+ * tiny edges, like the medial axis) is cut by a checkerboard of cells `(dash + gap) / 2` wide instead,
+ * so that the dashes run on along the chain.
+ */
+export function dashed(coords: ArrayLike<number>, edges: ArrayLike<number>, dash: number, gap: number): { coords: Float64Array; ids: Uint32Array } {
+  const out: number[] = [];
+  const period = dash + gap;
+  const cell = period / 2;
+  for (let e = 0; e < edges.length; e += 2) {
+    const [ax, ay, bx, by] = [coords[2 * edges[e]], coords[2 * edges[e] + 1], coords[2 * edges[e + 1]], coords[2 * edges[e + 1] + 1]];
+    // The part of the edge near the world (a Voronoi edge may run far out): parameters [lo, hi].
+    const [lo, hi] = clip(ax, ay, bx, by);
+    const full = Math.hypot(bx - ax, by - ay);
+    const length = (hi - lo) * full;
+    if (!(length > 0)) continue;
+    const piece = (s: number, t: number) => {
+      const [u, v] = [lo + s * (hi - lo), lo + t * (hi - lo)];
+      out.push(ax + u * (bx - ax), ay + u * (by - ay), ax + v * (bx - ax), ay + v * (by - ay));
+    };
+    if (length >= 2 * period) {
+      // Whole dashes centred on the edge.
+      const count = Math.floor((length + gap) / period);
+      const start = (length - (count * period - gap)) / 2;
+      for (let k = 0; k < count; k++) piece((start + k * period) / length, (start + k * period + dash) / length);
+      continue;
+    }
+    const n = Math.max(1, Math.ceil((4 * length) / cell));
+    for (let k = 0; k < n; k++) {
+      const m = lo + ((k + 0.5) / n) * (hi - lo);
+      const on = (Math.floor((ax + m * (bx - ax)) / cell) + Math.floor((ay + m * (by - ay)) / cell)) % 2 === 0;
+      if (on) piece(k / n, (k + 1) / n);
+    }
+  }
+  return { coords: Float64Array.from(out), ids: Uint32Array.from({ length: out.length / 2 }, (_, i) => i) };
+}
+
+/** The parameters [lo, hi] of the part of segment a-b inside the world grown by itself on every side
+ * (Liang-Barsky); lo >= hi when none is. */
+function clip(ax: number, ay: number, bx: number, by: number): [number, number] {
+  let [lo, hi] = [0, 1];
+  const [dx, dy] = [bx - ax, by - ay];
+  const sides: [number, number][] = [
+    [-dx, ax + WORLD_WIDTH],
+    [dx, 2 * WORLD_WIDTH - ax],
+    [-dy, ay + WORLD_HEIGHT],
+    [dy, 2 * WORLD_HEIGHT - ay],
+  ];
+  for (const [p, q] of sides) {
+    if (p === 0) {
+      if (q < 0) return [1, 0];
+    } else if (p < 0) lo = Math.max(lo, q / p);
+    else hi = Math.min(hi, q / p);
+  }
+  return [lo, hi];
 }

@@ -24,6 +24,9 @@ export interface Lesson {
 /** The world every 2D lesson draws in: WORLD_WIDTH x WORLD_HEIGHT units, y down, scaled to fit. */
 export const WORLD_WIDTH = 900;
 export const WORLD_HEIGHT = 600;
+/** The largest canvas pixel buffer (device pixels): one 4K screen's worth. A canvas whose CSS size
+ * times the device pixel ratio would exceed it gets a smaller ratio (each frame costs per pixel). */
+export const MAX_CANVAS_PIXELS = 3840 * 2160;
 
 /**
  * What a lesson may offer the page's toolbar (every part optional): data it takes from a file, the
@@ -62,6 +65,8 @@ export class LessonHost {
   private resizeHandlers: (() => void)[] = [];
   /** Called before each frame is drawn, to refill the scene's layers. */
   onFrame: (() => void) | null = null;
+  /** The event types listened to on the canvas through `listen` (the keyboard layer looks for pointer events). */
+  readonly canvasEvents = new Set<string>();
   /** Draws the frame instead of the 2D scene (the 3D lessons' View3d). */
   drawFrame: ((context: CanvasRenderingContext2D) => void) | null = null;
 
@@ -83,9 +88,11 @@ export class LessonHost {
     this.cleanups.push(() => observer.disconnect());
   }
 
-  /** Device pixels per CSS pixel now. */
+  /** Device pixels per CSS pixel now, capped so that the buffer stays within MAX_CANVAS_PIXELS. */
   get dpr(): number {
-    return window.devicePixelRatio || 1;
+    const ratio = window.devicePixelRatio || 1;
+    const css = Math.max(1, this.canvas.clientWidth * this.canvas.clientHeight);
+    return Math.min(ratio, Math.sqrt(MAX_CANVAS_PIXELS / css));
   }
 
   /** The world-to-CSS-pixel transform in use. */
@@ -297,6 +304,7 @@ export class LessonHost {
   /** Adds an event listener that is removed when the lesson is left. */
   listen<K extends keyof HTMLElementEventMap>(target: HTMLElement | Window, type: K, handler: (e: HTMLElementEventMap[K]) => void, options?: AddEventListenerOptions): void {
     target.addEventListener(type, handler as EventListener, options);
+    if (target === this.canvas) this.canvasEvents.add(type);
     this.cleanups.push(() => target.removeEventListener(type, handler as EventListener, options));
   }
 

@@ -5,6 +5,7 @@ import init from 'crustmesh';
 import { LessonHost, type Lesson } from './lesson.js';
 import { chapters, lessons } from './lessons/index.js';
 import { buildToolbar, parseHash, restoreState } from './toolbar.js';
+import { addSkipLink, installKeyboard } from './keyboard.js';
 
 const status = document.getElementById('status') as HTMLElement;
 
@@ -71,6 +72,7 @@ function show(hash: string): void {
   main.append(article);
   const host = new LessonHost(canvas, controls, stats);
   current = { lesson, host, mounted: lesson.mount(host) };
+  installKeyboard(host, figure, ['pointerdown', 'pointermove'].some((t) => host.canvasEvents.has(t)));
   buildToolbar(host, lesson, toolbar);
   if (state !== null) restoreState(host, state);
   document.title = `${lesson.title} - crustmesh course`;
@@ -83,6 +85,7 @@ function show(hash: string): void {
 try {
   await init();
   buildNav(document.getElementById('toc') as HTMLElement);
+  addSkipLink();
   show(location.hash.slice(1));
   addEventListener('hashchange', () => show(location.hash.slice(1)));
   status.textContent = 'ready';

@@ -5,6 +5,7 @@
 
 import { View3d } from 'crustmesh';
 import type { LessonHost } from './lesson.js';
+import { keyboardOptions } from './keyboard.js';
 
 export class Stage3d {
   readonly view: View3d;
@@ -20,6 +21,7 @@ export class Stage3d {
     this.view = new View3d(Math.max(1, canvas.width), Math.max(1, canvas.height));
     this.view.pixelRatio = host.dpr;
     canvas.style.touchAction = 'none';
+    keyboardOptions(canvas, { cursor: false, hint: 'Keyboard: Tab to the view, then the arrow keys turn it (Shift: faster), + and \u2212 zoom, 0 re-frames.' });
     canvas.setAttribute('aria-label', `${canvas.getAttribute('aria-label') ?? '3D view'}; drag or use the arrow keys to rotate, + and - to zoom, 0 to re-frame`);
     host.drawFrame = (context) => {
       if (this.dirty) {
@@ -77,7 +79,7 @@ export class Stage3d {
       host.redraw();
     }, { passive: false });
     host.listen(canvas, 'keydown', (e) => {
-      const step = 15;
+      const step = e.shiftKey ? 60 : 15;
       const keys: Record<string, () => void> = {
         ArrowLeft: () => this.view.orbit(-step, 0),
         ArrowRight: () => this.view.orbit(step, 0),

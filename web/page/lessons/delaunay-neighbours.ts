@@ -3,7 +3,7 @@
 
 import { Delaunay, palette, fade, type Sample } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { CurveState, curvePicker, drawCurve, truthEdges, compareEdges } from '../curves.js';
+import { CurveState, curvePicker, drawCurve, truthEdges, compareEdges, dashed } from '../curves.js';
 
 export const delaunayNeighboursLesson: Lesson = {
   id: 'delaunay-neighbours',
@@ -14,7 +14,7 @@ export const delaunayNeighboursLesson: Lesson = {
     'along the curve are neighbours in the Delaunay triangulation of S. (The disk through them centred on the curve ' +
     'between them meets the curve in one piece, so by the lemma it holds no medial-axis point, and it is empty.) So the ' +
     'curve we look for is made of Delaunay edges: <b>reconstruction = choosing the right Delaunay edges</b>. Raise ' +
-    '&epsilon; past 1 and watch curve edges (green) drop out of the triangulation (red).',
+    '&epsilon; past 1 and watch curve edges (green) drop out of the triangulation (red, dashed).',
 
   mount(host: LessonHost) {
     const colors = palette();
@@ -46,7 +46,8 @@ export const delaunayNeighboursLesson: Lesson = {
       scene.clear('delaunay').clear('good').clear('bad').clear('samples');
       scene.edges('delaunay', sample.points, delaunay, { color: fade(colors.edge, 0.5), width: 1 });
       scene.segments('good', sample.points, found.right, { color: colors.voronoi, width: 3 });
-      scene.segments('bad', sample.points, found.missing, { color: colors.point, width: 3 });
+      const dash = dashed(sample.points, found.missing, 6 * host.worldPerPixel, 4 * host.worldPerPixel);
+      scene.segments('bad', dash.coords, dash.ids, { color: colors.point, width: 3 });
       scene.points('samples', sample.points, { color: colors.ink, radius: 3 });
     };
 

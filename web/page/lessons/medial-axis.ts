@@ -3,7 +3,7 @@
 
 import { palette } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { CurveState, curvePicker, drawCurve } from '../curves.js';
+import { CurveState, curvePicker, drawCurve, dashed } from '../curves.js';
 
 export const medialAxisLesson: Lesson = {
   id: 'medial-axis',
@@ -12,7 +12,7 @@ export const medialAxisLesson: Lesson = {
   idea:
     'The <b>medial axis</b> of a curve is the locus of the centres of maximal empty disks: disks inside (or outside) ' +
     'the curve that touch it in two or more points, <i>bitangent</i> disks. For a dense sample of the curve, the Voronoi ' +
-    'vertices lie close to it, and the Voronoi edges that do not cross the curve draw it: green inside, purple outside. ' +
+    'vertices lie close to it, and the Voronoi edges that do not cross the curve draw it: green and solid inside, purple and dashed outside. ' +
     'Move the pointer over the picture: the disk centred at the nearest medial-axis point touches the curve twice. ' +
     'Pick another curve, or draw your own.',
 
@@ -44,7 +44,8 @@ export const medialAxisLesson: Lesson = {
         (axis.inner[a] && axis.inner[b] ? innerIds : outerIds).push(a, b);
       }
       scene.segments('inner', axis.vertices, innerIds, { color: colors.voronoi, width: 1.5 });
-      scene.segments('outer', axis.vertices, outerIds, { color: colors.highlight, width: 1 });
+      const dash = dashed(axis.vertices, outerIds, 5 * host.worldPerPixel, 3 * host.worldPerPixel);
+      scene.segments('outer', dash.coords, dash.ids, { color: colors.highlight, width: 1.5 });
       if (pointer && !picker.drawing()) {
         // The medial-axis point nearest to the pointer and its empty disk.
         let best = -1;

@@ -3,7 +3,7 @@
 
 import { crust, nnCrust, palette, fade, type Sample } from 'crustmesh';
 import { WORLD_WIDTH, type Lesson, type LessonHost } from '../lesson.js';
-import { CurveState, curvePicker, truthEdges, compareEdges } from '../curves.js';
+import { CurveState, curvePicker, truthEdges, compareEdges, dashed } from '../curves.js';
 
 export const nnCrustLesson: Lesson = {
   id: 'nn-crust',
@@ -13,7 +13,7 @@ export const nnCrustLesson: Lesson = {
     '<b>NN-crust</b> (Dey, Kumar): join every sample p to its nearest neighbour q, then to the nearest sample s on the ' +
     'other side (the angle qps at least 90&deg;). Both edges are Delaunay edges, found on the triangulation. It is exact ' +
     'for &epsilon; &lt; 1/3 and works in any dimension. Left: the crust; right: NN-crust, on the same sample. Move ' +
-    '&epsilon; and compare where each one starts to fail (red: wrong edges, orange: missed ones).',
+    '&epsilon; and compare where each one starts to fail (thick red: wrong edges, dashed orange: missed ones).',
 
   mount(host: LessonHost) {
     const colors = palette();
@@ -53,8 +53,9 @@ export const nnCrustLesson: Lesson = {
         const pts = half(sample.points, side);
         scene.polyline('curve', half(state.curve.points, side), true, { color: fade(colors.ink, 0.25), width: 1 });
         scene.segments('ok', pts, cmp.right, { color: colors.edge, width: 2 });
-        scene.segments('missing', pts, cmp.missing, { color: colors.circle, width: 2, state: 'muted' });
-        scene.segments('extra', pts, cmp.extra, { color: colors.point, width: 2.5 });
+        const dash = dashed(pts, cmp.missing, 6 * host.worldPerPixel, 4 * host.worldPerPixel);
+        scene.segments('missing', dash.coords, dash.ids, { color: colors.circle, width: 2.5 });
+        scene.segments('extra', pts, cmp.extra, { color: colors.point, width: 4 });
         scene.points('samples', pts, { color: colors.ink, radius: 2.5 });
       });
       scene.polyline('divider', [WORLD_WIDTH / 2, 20, WORLD_WIDTH / 2, 580], false, { color: fade(colors.muted, 0.6), width: 1 });

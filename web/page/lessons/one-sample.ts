@@ -4,7 +4,7 @@
 
 import { crust, palette, fade, FeatureSize, type Sample } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
-import { CurveState, truthEdges, compareEdges, drawCurve, type Picker } from '../curves.js';
+import { CurveState, truthEdges, compareEdges, drawCurve, dashed, type Picker } from '../curves.js';
 
 export const oneSampleLesson: Lesson = {
   id: 'one-sample',
@@ -14,7 +14,7 @@ export const oneSampleLesson: Lesson = {
     'The theorems need &epsilon; &lt; 1, and not by accident: at &epsilon; = 1 a sample can fit two different curves, and ' +
     'no algorithm can tell which one it came from. Here the rose is sampled as sparsely as a 1-sample may be, starting ' +
     'from the point the slider chooses; for many starts the crust joins samples that are not neighbours along the curve ' +
-    '(red) and misses curve edges (dashed orange).',
+    '(thick red) and misses curve edges (dashed orange).',
 
   mount(host: LessonHost) {
     const colors = palette();
@@ -53,8 +53,9 @@ export const oneSampleLesson: Lesson = {
       drawCurve(host, state, none, fade(colors.ink, 0.3));
       scene.clear('right').clear('missing').clear('extra').clear('samples');
       scene.segments('right', sample.points, result.right, { color: colors.edge, width: 2 });
-      scene.segments('missing', sample.points, result.missing, { color: colors.circle, width: 2, state: 'muted' });
-      scene.segments('extra', sample.points, result.extra, { color: colors.point, width: 3 });
+      const dash = dashed(sample.points, result.missing, 6 * host.worldPerPixel, 4 * host.worldPerPixel);
+      scene.segments('missing', dash.coords, dash.ids, { color: colors.circle, width: 2.5 });
+      scene.segments('extra', sample.points, result.extra, { color: colors.point, width: 4 });
       scene.points('samples', sample.points, { color: colors.ink, radius: 3.5 });
     };
 

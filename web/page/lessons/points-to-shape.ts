@@ -79,12 +79,13 @@ export const pointsToShape: Lesson = {
       }
     };
 
-    function pointAt(x: number, y: number): number {
+    /** The point within the grab radius of (x, y) (twice as far for a finger), or -1. */
+    function pointAt(x: number, y: number, touch = false): number {
       if (coords.length === 0) return -1;
       const i = delaunay.find(x, y);
       if (i < 0) return -1;
       const d = Math.hypot(coords[2 * i] - x, coords[2 * i + 1] - y);
-      return d <= GRAB_RADIUS_PX * host.worldPerPixel ? i : -1;
+      return d <= GRAB_RADIUS_PX * (touch ? 2 : 1) * host.worldPerPixel ? i : -1;
     }
 
     function remove(i: number) {
@@ -97,7 +98,7 @@ export const pointsToShape: Lesson = {
     host.listen(canvas, 'pointerdown', (e) => {
       if (e.button !== 0) return;
       const [x, y] = host.worldOf(e);
-      const hit = pointAt(x, y);
+      const hit = pointAt(x, y, e.pointerType === 'touch');
       if (hit >= 0) {
         dragging = hit;
         selected = hit;

@@ -36,7 +36,7 @@ export const pslgEditorLesson: Lesson = {
     'them that must appear in the mesh and may meet only at their ends. Closed loops of segments bound the ' +
     '<b>domain</b>; a <b>hole seed</b> removes the region around it up to the segments. Build one: the ' +
     '<b>constrained Delaunay triangulation</b> of the domain (Delaunay except where a segment forbids it, no new ' +
-    'points) follows every change. Cross two segments to see what the library says.',
+    'points) follows every change. Cross two segments to see what the library says; right-click (or Delete) removes a vertex or a seed.',
 
   mount(host: LessonHost) {
     const colors = palette();
@@ -141,6 +141,34 @@ export const pslgEditorLesson: Lesson = {
           pending = -1;
         }
       }
+      update();
+    });
+
+    // Right-click (or Delete at the keyboard cursor) removes the hole seed or the vertex under the
+    // pointer, with the vertex's segments.
+    host.listen(host.canvas, 'contextmenu', (e) => {
+      e.preventDefault();
+      const [x, y] = host.worldOf(e);
+      const reach = 12 * host.worldPerPixel;
+      for (let h = 0; h < holes.length; h += 2) {
+        if (Math.hypot(holes[h] - x, holes[h + 1] - y) <= reach) {
+          save();
+          holes.splice(h, 2);
+          update();
+          return;
+        }
+      }
+      const v = vertexAt(x, y);
+      if (v < 0) return;
+      save();
+      vertices.splice(2 * v, 2);
+      const kept: number[] = [];
+      for (let s = 0; s < segments.length; s += 2) {
+        const [a, b] = [segments[s], segments[s + 1]];
+        if (a !== v && b !== v) kept.push(a > v ? a - 1 : a, b > v ? b - 1 : b);
+      }
+      segments = kept;
+      pending = -1;
       update();
     });
 

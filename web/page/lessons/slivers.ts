@@ -83,6 +83,8 @@ export const sliversLesson: Lesson = {
         host.setStat('volume', 'volume', s.volume.toFixed(4));
         host.setStat('min-dihedral', 'smallest dihedral angle (deg)', s.minDihedral.toFixed(1));
         host.setStat('radius-edge', 'radius-edge ratio', s.radiusEdge.toFixed(2));
+        // The colour says it (vermillion or sky blue), and so does this, for readers who cannot tell.
+        host.setStat('verdict', 'drawn as', s.minDihedral < threshold ? 'a sliver (vermillion)' : 'not a sliver (sky blue)');
       } else {
         const tets = del.tetrahedra;
         const list: number[] = [];
