@@ -53,6 +53,19 @@ function segments(n, count, rand) {
   return c;
 }
 
+/** Points along a closed curve (a five-petal flower), in curve order: the crust's input, nearly
+ * cocircular neighbourhoods everywhere. */
+function curve(n) {
+  const c = new Float64Array(2 * n);
+  for (let i = 0; i < n; i++) {
+    const t = (2 * Math.PI * i) / n;
+    const r = 200 + 60 * Math.sin(5 * t);
+    c[2 * i] = 450 + r * Math.cos(t);
+    c[2 * i + 1] = 300 + r * Math.sin(t);
+  }
+  return c;
+}
+
 const rand = mulberry32(20261212);
 const sets = [
   ['100k uniform', uniform(100_000, rand), 15],
@@ -60,6 +73,8 @@ const sets = [
   ['1M gaussian', gaussian(1_000_000, rand), 7],
   ['1M grid', grid(1_000_000), 7],
   ['200k on 100 segments', segments(200_000, 100, rand), 7],
+  ['5k on a closed curve', curve(5_000), 31],
+  ['50k on a closed curve', curve(50_000), 3],
 ];
 
 const median = (xs) => xs.slice().sort((a, b) => a - b)[xs.length >> 1];

@@ -141,6 +141,20 @@ pub(crate) fn brio_order(coords: &[f64]) -> Vec<u32> {
     keyed.into_iter().map(|(_, _, i)| i).collect()
 }
 
+/// The insertion order of [`triangulate`]: a scaffold of about one point in 16 (chosen by the same
+/// fixed hash as [`brio_round`]) along the Hilbert curve, then the others along the Hilbert curve.
+/// The scaffold keeps points dense along curves from building long fans that later flip (the
+/// Hilbert order alone took 4-6x longer on 5k to 1M points along a closed curve, the crust's input);
+/// the second pass stays as local as the plain Hilbert order, which BRIO's four rounds are not
+/// (10-25% slower on uniform points).
+pub(crate) fn scaffold_order(coords: &[f64]) -> Vec<u32> {
+    let hilbert = hilbert_order(coords);
+    let mut keyed: Vec<(u32, u32, u32)> =
+        hilbert.iter().enumerate().map(|(k, &i)| (u32::from(brio_round(i, 5) != 0), k as u32, i)).collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, _, i)| i).collect()
+}
+
 /// The number of BRIO rounds for `n` points (1 to 4).
 pub(crate) fn brio_rounds(n: usize) -> u32 {
     (usize::BITS - n.leading_zeros()).saturating_sub(6).clamp(1, 4)
@@ -185,20 +199,17 @@ pub(crate) fn hilbert_order(coords: &[f64]) -> Vec<u32> {
     order.into_iter().map(|(_, i)| i).collect()
 }
 
-/// Inserts the points one by one in [`hilbert_order`], each insertion starting its walk at the
+/// Inserts the points one by one in [`scaffold_order`], each insertion starting its walk at the
 /// previous point, and returns the triangulation with the input index of every vertex. (The
-/// constrained triangulation of the meshing module uses [`brio_order`], much faster on points
-/// dense along curves; here the Hilbert order is kept, measured against Delaunator in
-/// BENCHMARKS.md.)
+/// constrained triangulation of the meshing module uses [`brio_order`].)
 ///
 /// Why not spade's `bulk_load` (a circle sweep): it is as fast on spread-out points but degrades
 /// towards quadratic time when many points are collinear (points along segments, a polygon's
 /// densified edges, medial-axis samples): 3.5 s against 0.3 s here for 128k such points, natively.
-/// Along the curve consecutive points are close, so each walk is short and each insertion is local:
+/// Along the Hilbert curve consecutive points are close, so each walk is short and each insertion is local:
 /// O(n log n) for the sort, and about linear for the insertions on all inputs tried.
-fn insert_in_order(coords: &[f64]) -> Result<(DelaunayTriangulation<Point2<f64>>, Vec<u32>)> {
+fn insert_in_order(coords: &[f64], order: Vec<u32>) -> Result<(DelaunayTriangulation<Point2<f64>>, Vec<u32>)> {
     let n = coords.len() / 2;
-    let order = hilbert_order(coords);
     let mut dt: DelaunayTriangulation<Point2<f64>> = DelaunayTriangulation::with_capacity(n, 3 * n, 2 * n);
     let mut ids = Vec::with_capacity(n);
     let mut hint = None;
@@ -232,12 +243,27 @@ pub fn triangulate(coords: &[f64]) -> Result<Triangulation> {
 /// [`triangulate`] with the triangles built directly in the given [`Orientation`] (the npm package
 /// asks for [`Orientation::Clockwise`], Delaunator's order, at no extra cost).
 pub fn triangulate_oriented(coords: &[f64], orientation: Orientation) -> Result<Triangulation> {
+    triangulate_in_order(coords, orientation, scaffold_order)
+}
+
+/// [`triangulate`] inserting in the plain Hilbert order. 3D meshing's facet triangulations use it:
+/// among cocircular points (a cube's faces) its diagonals are the ones boundary recovery was
+/// tuned with, and another choice, as valid, makes subfaces the tetrahedralization lacks.
+pub(crate) fn triangulate_hilbert(coords: &[f64]) -> Result<Triangulation> {
+    triangulate_in_order(coords, Orientation::CounterClockwise, hilbert_order)
+}
+
+fn triangulate_in_order(
+    coords: &[f64],
+    orientation: Orientation,
+    order: fn(&[f64]) -> Vec<u32>,
+) -> Result<Triangulation> {
     check_coords("coords", coords, 2)?;
     let n = coords.len() / 2;
     if n > MAX_POINTS {
         return Err(Error::TooManyPoints { count: n, limit: MAX_POINTS });
     }
-    let (dt, mut ids) = insert_in_order(coords)?;
+    let (dt, mut ids) = insert_in_order(coords, order(coords))?;
     if ids.len() < n {
         smallest_duplicate_ids(coords, &mut ids);
     }

@@ -465,7 +465,7 @@ impl State {
             let d = sub3(self.p(i), pa);
             flat.extend([dot3(d, u) / lu, dot3(d, w) / lw]);
         }
-        let tri = crate::delaunay::triangulate(&flat)?;
+        let tri = crate::delaunay::triangulate_hilbert(&flat)?;
         let mut out = Vec::with_capacity(tri.triangles.len() / 3);
         for t in tri.triangles.chunks_exact(3) {
             let s = [ids[t[0] as usize], ids[t[1] as usize], ids[t[2] as usize]];
