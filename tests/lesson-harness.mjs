@@ -26,10 +26,11 @@ after(async () => {
 export const shots = join(repoRoot, 'test-output');
 mkdirSync(shots, { recursive: true });
 
-/** Opens index.html#id in a fresh context; `at(x, y)` gives the page coordinates of a world point
- * (the lessons' world is 900 units wide). Console errors are collected in `errors`. */
-export async function open(id) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 } });
+/** Opens index.html#id in a fresh context (Playwright context options, e.g. another viewport or
+ * touch, override the defaults); `at(x, y)` gives the page coordinates of a world point (the
+ * lessons' world is 900 units wide). Console errors are collected in `errors`. */
+export async function open(id, contextOptions = {}) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 }, ...contextOptions });
   const page = await context.newPage();
   const errors = [];
   page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));

@@ -6,32 +6,13 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { join } from 'node:path';
-import { base, browser, shots, frame, stat, num, picture } from './lesson-harness.mjs';
+import { frame, stat, num, picture, open, finish } from './lesson-harness.mjs';
 
 /** The keyboard cursor's step in world units (web/page/keyboard.ts) and the largest canvas buffer
  * (web/page/lesson.ts). */
 const STEP = 5;
 const BIG_STEP = 25;
 const MAX_CANVAS_PIXELS = 3840 * 2160;
-
-async function openPage(id, options = {}) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 1000 }, ...options });
-  const page = await context.newPage();
-  const errors = [];
-  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-  page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`${base}#${id}`);
-  await page.waitForFunction(() => document.getElementById('status')?.textContent === 'ready');
-  await frame(page);
-  return { page, errors, context };
-}
-
-async function close(page, name, errors, context) {
-  await page.screenshot({ path: join(shots, `${name}.png`) });
-  assert.deepEqual(errors, [], `${name}: no console errors`);
-  await context.close();
-}
 
 /** Focuses the canvas by Tab from the last control above it (a keyboard focus: :focus-visible). */
 async function tabToCanvas(page) {
@@ -52,7 +33,7 @@ async function press(page, key, n = 1) {
 }
 
 test('keyboard: "From points to shape": Enter adds, Enter picks up and drops, Escape puts back, Delete removes', async () => {
-  const { page, errors, context } = await openPage('points-to-shape');
+  const { page, errors, context } = await open('points-to-shape');
   await page.click('#clear');
   await tabToCanvas(page);
   assert.equal(await num(page, 'points'), 0);
@@ -99,12 +80,12 @@ test('keyboard: "From points to shape": Enter adds, Enter picks up and drops, Es
   await press(page, 'Shift+ArrowRight', 4); // back on the first point, where it started
   await press(page, 'Backspace');
   assert.equal(await num(page, 'points'), 1, 'Backspace removes the point under the cursor');
-  await close(page, 'a11y-points-to-shape', errors, context);
+  await finish(page, 'a11y-points-to-shape', errors, context);
 });
 
 test('keyboard: the dragging lessons (doubling angle, encroachment, lemma) and the PSLG editor', async () => {
   {
-    const { page, errors, context } = await openPage('doubling-angle');
+    const { page, errors, context } = await open('doubling-angle');
     await tabToCanvas(page);
     const theta = await num(page, 'theta');
     const before = await picture(page);
@@ -117,10 +98,10 @@ test('keyboard: the dragging lessons (doubling angle, encroachment, lemma) and t
     assert.ok(Math.abs((await num(page, 'new-min')) - (await num(page, 'new-bound'))) < 1e-3, 'still the doubled angle');
     await press(page, 'ArrowUp', 3); // not holding any more: nothing moves
     assert.equal(await num(page, 'theta'), moved);
-    await close(page, 'a11y-doubling-angle', errors, context);
+    await finish(page, 'a11y-doubling-angle', errors, context);
   }
   {
-    const { page, errors, context } = await openPage('encroachment');
+    const { page, errors, context } = await open('encroachment');
     await tabToCanvas(page);
     const before = await picture(page);
     const angle = await num(page, 'angle');
@@ -131,10 +112,10 @@ test('keyboard: the dragging lessons (doubling angle, encroachment, lemma) and t
     await press(page, 'Enter');
     assert.notEqual(await num(page, 'angle'), added, 'the held point moved with the cursor');
     assert.notEqual(await picture(page), before);
-    await close(page, 'a11y-encroachment', errors, context);
+    await finish(page, 'a11y-encroachment', errors, context);
   }
   {
-    const { page, errors, context } = await openPage('lemma');
+    const { page, errors, context } = await open('lemma');
     await tabToCanvas(page);
     const pieces = new Set([await num(page, 'pieces')]);
     const before = await picture(page);
@@ -147,10 +128,10 @@ test('keyboard: the dragging lessons (doubling angle, encroachment, lemma) and t
     await press(page, 'Enter');
     assert.ok(pieces.size >= 2, `the disk moved over the curve: pieces ${[...pieces]}`);
     assert.notEqual(await picture(page), before);
-    await close(page, 'a11y-lemma', errors, context);
+    await finish(page, 'a11y-lemma', errors, context);
   }
   {
-    const { page, errors, context } = await openPage('pslg-editor');
+    const { page, errors, context } = await open('pslg-editor');
     await tabToCanvas(page);
     await press(page, 'Enter');
     await press(page, 'Shift+ArrowRight', 6);
@@ -176,13 +157,13 @@ test('keyboard: the dragging lessons (doubling angle, encroachment, lemma) and t
     assert.equal(await num(page, 'triangles'), 1, 'the closed loop is a domain');
     await press(page, 'Delete'); // the vertex under the cursor, with its two segments
     assert.deepEqual([await num(page, 'vertices'), await num(page, 'segments')], [2, 1], 'Delete removes the vertex');
-    await close(page, 'a11y-pslg-editor', errors, context);
+    await finish(page, 'a11y-pslg-editor', errors, context);
   }
 });
 
 test('keyboard: probes follow the cursor (medial axis, lfs, lfs of a PSLG); a curve is drawn with the keys', async () => {
   for (const [id, name] of [['medial-axis', 'radius'], ['lfs', 'lfs-x'], ['pslg-lfs', 'lfs']]) {
-    const { page, errors, context } = await openPage(id);
+    const { page, errors, context } = await open(id);
     await tabToCanvas(page);
     const seen = new Set();
     const before = await picture(page);
@@ -192,10 +173,10 @@ test('keyboard: probes follow the cursor (medial axis, lfs, lfs of a PSLG); a cu
     }
     assert.ok(seen.size >= 2, `${id}: ${name} follows the cursor (${[...seen]})`);
     assert.notEqual(await picture(page), before, `${id}: the probe is drawn where the cursor is`);
-    await close(page, `a11y-${id}`, errors, context);
+    await finish(page, `a11y-${id}`, errors, context);
   }
   // Drawing a curve: "your own (draw it)", then Enter, a loop of arrows, Enter.
-  const { page, errors, context } = await openPage('lfs');
+  const { page, errors, context } = await open('lfs');
   const lo = await num(page, 'lfs-min');
   await page.selectOption('#shape', 'drawn');
   await tabToCanvas(page);
@@ -205,22 +186,22 @@ test('keyboard: probes follow the cursor (medial axis, lfs, lfs of a PSLG); a cu
   await press(page, 'Enter');
   assert.equal(await page.textContent('.note'), '', 'the stroke made a curve');
   assert.notEqual(await num(page, 'lfs-min'), lo, 'the keyboard-drawn curve replaced the neck');
-  await close(page, 'a11y-draw-curve', errors, context);
+  await finish(page, 'a11y-draw-curve', errors, context);
 });
 
 test('keyboard: the 3D view turns with the arrow keys; the crust lesson drags a sample of 5000', async () => {
   {
-    const { page, errors, context } = await openPage('poles');
+    const { page, errors, context } = await open('poles');
     await tabToCanvas(page);
     assert.match(await page.textContent('#keys-hint'), /turn/);
     assert.equal(await page.$('.key-cursor'), null, 'no cursor in 3D: the arrows turn the view');
     const before = await picture(page);
     await press(page, 'Shift+ArrowLeft', 2);
     assert.notEqual(await picture(page), before, 'the view turned');
-    await close(page, 'a11y-poles', errors, context);
+    await finish(page, 'a11y-poles', errors, context);
   }
   {
-    const { page, errors, context } = await openPage('crust');
+    const { page, errors, context } = await open('crust');
     await page.click('#random-on-curve');
     await frame(page);
     assert.equal(await num(page, 'samples'), 5000);
@@ -241,7 +222,7 @@ test('keyboard: the 3D view turns with the arrow keys; the crust lesson drags a 
     assert.notEqual(await picture(page), before, 'the crust follows the dragged sample');
     assert.ok((await num(page, 'extra')) + (await num(page, 'missing')) > 0 || (await num(page, 'edges')) !== edges,
       'a sample dragged off the curve changes the crust');
-    await close(page, 'a11y-crust', errors, context);
+    await finish(page, 'a11y-crust', errors, context);
   }
 });
 
@@ -252,7 +233,7 @@ const focusables = (page) => page.evaluate(() =>
     .map((el) => el.id || `${el.tagName}:${el.textContent?.trim() || el.getAttribute('aria-label') || ''}`));
 
 test('every control of every lesson is reached by Tab, with a visible focus outline', async () => {
-  const { page, errors, context } = await openPage('points-to-shape');
+  const { page, errors, context } = await open('points-to-shape');
   const ids = await page.$$eval('nav a[data-lesson]', (as) => as.map((a) => a.dataset.lesson));
   for (const id of ids) {
     await page.evaluate((id) => { location.hash = id; }, id);
@@ -281,11 +262,11 @@ test('every control of every lesson is reached by Tab, with a visible focus outl
       assert.ok(f.visible && f.outline !== 'none' && f.width >= 2, `${id}: ${key} shows its focus (${f.outline} ${f.width}px)`);
     }
   }
-  await close(page, 'a11y-tab', errors, context);
+  await finish(page, 'a11y-tab', errors, context);
 });
 
 test('a skip link, first in the page, takes the keyboard past the table of contents to the lesson', async () => {
-  const { page, errors, context } = await openPage('crust');
+  const { page, errors, context } = await open('crust');
   await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement?.className), 'skip-link');
   assert.ok(await page.evaluate(() => document.activeElement.getBoundingClientRect().top >= 0), 'shown when focused');
@@ -294,11 +275,11 @@ test('a skip link, first in the page, takes the keyboard past the table of conte
   assert.equal(await page.evaluate(() => location.hash), '#crust', 'the address is still the lesson');
   await page.keyboard.press('Tab');
   assert.equal(await page.evaluate(() => document.activeElement?.id), 'shape', 'the next Tab is the first control');
-  await close(page, 'a11y-skip-link', errors, context);
+  await finish(page, 'a11y-skip-link', errors, context);
 });
 
 test('a 360 x 740 phone: no lesson overflows horizontally, the canvas fits, the lesson comes first', async () => {
-  const { page, errors, context } = await openPage('points-to-shape', { viewport: { width: 360, height: 740 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
+  const { page, errors, context } = await open('points-to-shape', { viewport: { width: 360, height: 740 }, deviceScaleFactor: 2, isMobile: true, hasTouch: true });
   const links = await page.$$eval('nav a[data-lesson]', (as) => as.map((a) => a.dataset.lesson));
   assert.ok(links.length >= 30);
   const order = await page.evaluate(() => document.querySelector('main').getBoundingClientRect().top < document.querySelector('nav').getBoundingClientRect().top);
@@ -316,12 +297,12 @@ test('a 360 x 740 phone: no lesson overflows horizontally, the canvas fits, the 
     assert.ok(m.canvas <= 360, `${id}: canvas ${m.canvas} px wide`);
     assert.ok(m.right <= 360.5, `${id}: everything within the viewport (right edge ${m.right})`);
   }
-  await close(page, 'a11y-phone', errors, context);
+  await finish(page, 'a11y-phone', errors, context);
 });
 
 test('a 3840 x 2160 screen at device pixel ratio 2: a sharp canvas, readable line lengths', async () => {
   for (const id of ['points-to-shape', 'poles']) {
-    const { page, errors, context } = await openPage(id, { viewport: { width: 3840, height: 2160 }, deviceScaleFactor: 2 });
+    const { page, errors, context } = await open(id, { viewport: { width: 3840, height: 2160 }, deviceScaleFactor: 2 });
     const m = await page.evaluate(() => {
       const c = document.querySelector('canvas');
       const idea = document.querySelector('.idea');
@@ -333,12 +314,12 @@ test('a 3840 x 2160 screen at device pixel ratio 2: a sharp canvas, readable lin
     assert.equal(m.height, Math.round(m.cssH * dpr));
     assert.ok(m.css >= 1200, `${id}: the canvas uses the screen (${m.css} CSS px)`);
     assert.ok(m.idea <= 1000, `${id}: the statement's lines stay readable (${m.idea} px)`);
-    await close(page, `a11y-4k-${id}`, errors, context);
+    await finish(page, `a11y-4k-${id}`, errors, context);
   }
 });
 
 test('touch: a tap adds a point, a touch drag moves one (points-to-shape)', async () => {
-  const { page, errors, context } = await openPage('points-to-shape', { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
+  const { page, errors, context } = await open('points-to-shape', { viewport: { width: 390, height: 844 }, deviceScaleFactor: 3, isMobile: true, hasTouch: true });
   assert.equal(await page.evaluate(() => getComputedStyle(document.querySelector('canvas')).touchAction), 'none');
   await page.click('#clear');
   const box = await (await page.$('canvas')).boundingBox();
@@ -356,5 +337,5 @@ test('touch: a tap adds a point, a touch drag moves one (points-to-shape)', asyn
   await frame(page);
   assert.equal(await num(page, 'points'), 3, 'the drag grabbed the point, added none');
   assert.notEqual(await picture(page), before, 'the point moved with the finger');
-  await close(page, 'a11y-touch', errors, context);
+  await finish(page, 'a11y-touch', errors, context);
 });
