@@ -64,6 +64,32 @@ test('crust stages: Voronoi vertices, Del(S u V), kept and discarded edges agree
   }
 });
 
+test('crust with { delaunay: true } returns the Del(S) and Voronoi vertices it used, the same edges', () => {
+  const curve = parametricCurve({ kind: 'rose', a: 0.3, k: 4 }, 2000);
+  const s = epsilonSample(curve, 0.3);
+  const plain = crust(s.points);
+  const r = crust(s.points, { delaunay: true });
+  assert.deepEqual([...r.edges], [...plain.edges]);
+  assert.equal(plain.delaunay, undefined, 'only when asked for');
+  const t = triangulate(s.points);
+  assert.deepEqual([...r.delaunay.triangles], [...t.triangles], 'the triangulation triangulate gives');
+  assert.deepEqual([...r.delaunay.halfedges], [...t.halfedges]);
+  assert.deepEqual([...r.delaunay.hull], [...t.hull]);
+  assert.equal(checkDelaunay(s.points, r.delaunay), null);
+  // Its Voronoi vertices are the staged crust's, and each is the circumcentre of its triangle.
+  const staged = crust(s.points, { stages: true, delaunay: true });
+  assert.deepEqual([...r.voronoiVertices], [...staged.stages.voronoiVertices]);
+  assert.deepEqual([...staged.voronoiVertices], [...r.voronoiVertices]);
+  assert.equal(r.voronoiVertices.length, (2 * t.triangles.length) / 3, 'no triangle of this sample is flat');
+  const p = s.points;
+  for (let k = 0; k < t.triangles.length / 3; k++) {
+    const [cx, cy] = [r.voronoiVertices[2 * k], r.voronoiVertices[2 * k + 1]];
+    const d = [0, 1, 2].map((j) => Math.hypot(p[2 * t.triangles[3 * k + j]] - cx, p[2 * t.triangles[3 * k + j] + 1] - cy));
+    assert.ok(Math.abs(d[0] - d[1]) <= 1e-9 * d[0] && Math.abs(d[0] - d[2]) <= 1e-9 * d[0], `triangle ${k}: ${d}`);
+  }
+  assert.throws(() => crust(s.points, { delaunay: true, voronoi: true }), /voronoi/);
+});
+
 test('the medial axis of an ellipse lies on its major axis between the centres of curvature; lfs matches', () => {
   const [a, b] = [2, 1];
   const curve = parametricCurve({ kind: 'ellipse', a, b }, 2000);

@@ -13,7 +13,7 @@ export { Scene, palette, rgba, fade, type Color, type Style, type HighlightState
 export { View3d, type Camera3d, type SurfaceStyle, type TetStyle } from './view3d.js';
 export {
   crust, nnCrust, medialAxis, lfs, epsilonSample, samplingEpsilon, parametricCurve, freehandCurve, FeatureSize,
-  type Curve, type Curves, type CrustResult, type CrustStages, type MedialAxis, type Sample, type SampleOptions, type ShapeSpec,
+  type Curve, type Curves, type CrustResult, type CrustOptions, type CrustStages, type MedialAxis, type Sample, type SampleOptions, type ShapeSpec,
 } from './reconstruct.js';
 export {
   refine, constrained, conforming, triangulatePolygon, Refiner,

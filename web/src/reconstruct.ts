@@ -28,6 +28,20 @@ export interface CrustResult {
   manifold: boolean[];
   /** With `{ stages: true }`: the steps of the two-step crust. */
   stages?: CrustStages;
+  /** With `{ delaunay: true }`: the samples' Delaunay triangulation the crust was computed from
+   * (Delaunator's order, as `triangulate` gives it), without a second triangulation. */
+  delaunay?: Triangulation;
+  /** With `{ delaunay: true }`: its Voronoi vertices (the circumcentres of its triangles within
+   * the exact predicates' range, as `stages.voronoiVertices`), x, y per vertex. */
+  voronoiVertices?: Float64Array;
+}
+
+/** Options of `crust`. */
+export interface CrustOptions {
+  /** Compute the two-step crust through Del(S u V) and return its stages (slower). */
+  stages?: boolean;
+  /** Return Del(S) and its Voronoi vertices as well (what a picture of the crust draws). */
+  delaunay?: boolean;
 }
 
 /** The stages of the crust: Voronoi vertices, Del(S u V), the edges kept and dropped. */
@@ -95,7 +109,7 @@ function flatCurves(curves: Curves): [Float64Array, Uint32Array, Uint8Array] {
   return [points, offsets, closed];
 }
 
-function reconstruction(r: wb.RawReconstruction): CrustResult {
+function reconstruction(r: wb.RawReconstruction, coords?: Float64Array): CrustResult {
   try {
     const ids = r.chainIds();
     const offsets = r.chainOffsets();
@@ -115,6 +129,10 @@ function reconstruction(r: wb.RawReconstruction): CrustResult {
         discarded: r.discarded(),
       };
     }
+    if (coords && r.hasDelaunay()) {
+      result.delaunay = { coords, triangles: r.delaunayTriangles(), halfedges: r.delaunayHalfedges(), hull: r.delaunayHull() };
+      result.voronoiVertices = r.delaunayVoronoiVertices();
+    }
     return result;
   } finally {
     r.free();
@@ -125,11 +143,13 @@ function reconstruction(r: wb.RawReconstruction): CrustResult {
  * The crust (Amenta, Bern, Eppstein) of samples x0, y0, x1, y1, ...: for an epsilon-sample of smooth
  * closed curves, exactly the polygons through the samples when epsilon <= 0.25, and containing every
  * curve edge when epsilon <= 0.4. Computed from the samples' Delaunay triangulation alone; with
- * `{ stages: true }` through Del(S u V), returning every stage.
+ * `{ stages: true }` through Del(S u V), returning every stage; with `{ delaunay: true }` the
+ * triangulation and Voronoi vertices it used as well.
  */
-export function crust(coords: Coords, options?: { stages?: boolean }): CrustResult {
+export function crust(coords: Coords, options?: CrustOptions): CrustResult {
   assertReady();
-  return reconstruction(raw.crust(asFloat64(coords, 'coords'), options));
+  const c = asFloat64(coords, 'coords');
+  return reconstruction(raw.crust(c, options), c);
 }
 
 /** NN-crust (Dey, Kumar): nearest neighbours and half-neighbours; exact for epsilon < 1/3. */

@@ -104,6 +104,22 @@ pub struct RawReconstruction {
     closed: Vec<u8>,
     manifold: Vec<u8>,
     stages: Option<Stages>,
+    delaunay: Option<DelaunayPart>,
+}
+
+/// Del(S) in Delaunator's order and its Voronoi vertices, when asked for.
+struct DelaunayPart {
+    triangles: Vec<u32>,
+    halfedges: Vec<i32>,
+    hull: Vec<u32>,
+    voronoi_vertices: Vec<f64>,
+}
+
+impl DelaunayPart {
+    fn new(mut t: crustmesh::Triangulation, voronoi_vertices: Vec<f64>) -> DelaunayPart {
+        t.reverse_orientation();
+        DelaunayPart { triangles: t.triangles, halfedges: t.halfedges, hull: t.hull, voronoi_vertices }
+    }
 }
 
 struct Stages {
@@ -117,6 +133,10 @@ struct Stages {
 
 impl RawReconstruction {
     fn new(r: Reconstruction, stages: Option<Stages>) -> RawReconstruction {
+        RawReconstruction::with_delaunay(r, stages, None)
+    }
+
+    fn with_delaunay(r: Reconstruction, stages: Option<Stages>, delaunay: Option<DelaunayPart>) -> RawReconstruction {
         let mut chain_offsets = vec![0u32];
         let mut chain_ids = Vec::new();
         for c in &r.curves {
@@ -130,6 +150,7 @@ impl RawReconstruction {
             closed: r.closed.iter().map(|&b| b as u8).collect(),
             manifold: r.manifold.iter().map(|&b| b as u8).collect(),
             stages,
+            delaunay,
         }
     }
 }
@@ -192,6 +213,31 @@ impl RawReconstruction {
     pub fn discarded(&self) -> Vec<u32> {
         self.stages.as_ref().map(|s| s.discarded.clone()).unwrap_or_default()
     }
+    /// Whether Del(S) was kept.
+    #[wasm_bindgen(js_name = hasDelaunay)]
+    pub fn has_delaunay(&self) -> bool {
+        self.delaunay.is_some()
+    }
+    /// Triangles of Del(S), Delaunator's order.
+    #[wasm_bindgen(js_name = delaunayTriangles)]
+    pub fn delaunay_triangles(&self) -> Vec<u32> {
+        self.delaunay.as_ref().map(|d| d.triangles.clone()).unwrap_or_default()
+    }
+    /// Halfedges of Del(S).
+    #[wasm_bindgen(js_name = delaunayHalfedges)]
+    pub fn delaunay_halfedges(&self) -> Vec<i32> {
+        self.delaunay.as_ref().map(|d| d.halfedges.clone()).unwrap_or_default()
+    }
+    /// Hull of Del(S).
+    #[wasm_bindgen(js_name = delaunayHull)]
+    pub fn delaunay_hull(&self) -> Vec<u32> {
+        self.delaunay.as_ref().map(|d| d.hull.clone()).unwrap_or_default()
+    }
+    /// The Voronoi vertices of Del(S) within the exact range.
+    #[wasm_bindgen(js_name = delaunayVoronoiVertices)]
+    pub fn delaunay_voronoi_vertices(&self) -> Vec<f64> {
+        self.delaunay.as_ref().map(|d| d.voronoi_vertices.clone()).unwrap_or_default()
+    }
 }
 
 #[derive(Deserialize, Default)]
@@ -199,6 +245,8 @@ impl RawReconstruction {
 struct CrustOptions {
     #[serde(default)]
     stages: bool,
+    #[serde(default)]
+    delaunay: bool,
 }
 
 #[derive(Deserialize, Default)]
@@ -208,11 +256,17 @@ struct NoOptions {}
 /// The crust of samples; with `{ stages: true }` the two-step stages as well.
 #[wasm_bindgen]
 pub fn crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction, JsError> {
-    let o: CrustOptions = options(options_value, "options", &["stages"])?;
+    let o: CrustOptions = options(options_value, "options", &["stages", "delaunay"])?;
     if !o.stages {
+        if o.delaunay {
+            let c = crustmesh::crust_with_delaunay(coords).map_err(js_error)?;
+            let d = DelaunayPart::new(c.delaunay, c.voronoi_vertices);
+            return Ok(RawReconstruction::with_delaunay(c.result, None, Some(d)));
+        }
         return Ok(RawReconstruction::new(crustmesh::crust(coords).map_err(js_error)?, None));
     }
     let s = crustmesh::crust_stages(coords).map_err(js_error)?;
+    let d = o.delaunay.then(|| DelaunayPart::new(s.delaunay, s.voronoi_vertices.clone()));
     let mut combined = s.combined;
     combined.reverse_orientation();
     let stages = Stages {
@@ -223,7 +277,7 @@ pub fn crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction
         combined_hull: combined.hull,
         discarded: s.discarded,
     };
-    Ok(RawReconstruction::new(s.result, Some(stages)))
+    Ok(RawReconstruction::with_delaunay(s.result, Some(stages), d))
 }
 
 /// NN-crust of samples.

@@ -76,14 +76,53 @@ pub fn crust(coords: &[f64]) -> Result<Reconstruction> {
     Ok(Reconstruction::from_edges(coords.len() / 2, one_step_edges(coords, &t)))
 }
 
+/// The one-step crust with what it was computed from: the samples' Delaunay triangulation and its
+/// Voronoi vertices, for a picture that draws them beside the crust without triangulating again.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CrustWithDelaunay {
+    /// The crust, as [`crust`] gives it.
+    pub result: Reconstruction,
+    /// The Delaunay triangulation of the samples (counter-clockwise).
+    pub delaunay: Triangulation,
+    /// The Voronoi vertices: circumcentres of the Delaunay triangles within the exact predicates'
+    /// coordinate range (as [`CrustStages::voronoi_vertices`]), x, y per vertex.
+    pub voronoi_vertices: Vec<f64>,
+}
+
+/// [`crust`], returning the Delaunay triangulation and the Voronoi vertices it used as well.
+///
+/// # Errors
+/// The coordinate errors of [`triangulate`].
+pub fn crust_with_delaunay(coords: &[f64]) -> Result<CrustWithDelaunay> {
+    let delaunay = triangulate(coords)?;
+    let centres = circumcenters(coords, &delaunay.triangles);
+    let result = Reconstruction::from_edges(coords.len() / 2, one_step_edges_with(coords, &delaunay, &centres));
+    Ok(CrustWithDelaunay { result, delaunay, voronoi_vertices: in_range_vertices(&centres) })
+}
+
+/// The circumcentres (x, y pairs) whose coordinates are both within the exact range.
+fn in_range_vertices(centres: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(centres.len());
+    for c in centres.chunks_exact(2) {
+        if in_range(c[0]) && in_range(c[1]) {
+            out.extend_from_slice(c);
+        }
+    }
+    out
+}
+
 /// The one-step test on every edge of Del(S) (`t`, counter-clockwise).
 pub(crate) fn one_step_edges(coords: &[f64], t: &Triangulation) -> Vec<[u32; 2]> {
+    one_step_edges_with(coords, t, &circumcenters(coords, &t.triangles))
+}
+
+/// [`one_step_edges`] given the circumcentres of `t`'s triangles.
+fn one_step_edges_with(coords: &[f64], t: &Triangulation, centres: &[f64]) -> Vec<[u32; 2]> {
     let p = |i: u32| [coords[2 * i as usize], coords[2 * i as usize + 1]];
     if t.is_empty() {
         // Collinear samples: the line through them in order is the only curve there is.
         return t.hull.windows(2).map(|w| [w[0], w[1]]).collect();
     }
-    let centres = circumcenters(coords, &t.triangles);
     let centre = |tri: usize| [centres[2 * tri], centres[2 * tri + 1]];
     let inedges = t.inedges(coords.len() / 2);
     let mut kept = Vec::new();
@@ -117,7 +156,7 @@ pub(crate) fn one_step_edges(coords: &[f64], t: &Triangulation) -> Vec<[u32; 2]>
             let (t1, t2) = (along(pa, pb, c1), along(pa, pb, c2));
             (t1.min(t2), t1.max(t2))
         };
-        if room_left(coords, t, &centres, &inedges, e, range) {
+        if room_left(coords, t, centres, &inedges, e, range) {
             kept.push([a, b]);
         }
     }
@@ -184,13 +223,7 @@ fn room_left(coords: &[f64], t: &Triangulation, centres: &[f64], inedges: &[i32]
 pub fn crust_stages(coords: &[f64]) -> Result<CrustStages> {
     let n = coords.len() / 2;
     let delaunay = triangulate(coords)?;
-    let centres = circumcenters(coords, &delaunay.triangles);
-    let mut voronoi_vertices = Vec::with_capacity(centres.len());
-    for c in centres.chunks_exact(2) {
-        if in_range(c[0]) && in_range(c[1]) {
-            voronoi_vertices.extend_from_slice(c);
-        }
-    }
+    let voronoi_vertices = in_range_vertices(&circumcenters(coords, &delaunay.triangles));
     let mut combined_points = coords.to_vec();
     combined_points.extend_from_slice(&voronoi_vertices);
     let combined = triangulate(&combined_points)?;
@@ -267,6 +300,47 @@ mod tests {
                     Triangulation::from_triangles(coords.len() / 2, triangles, Orientation::CounterClockwise).unwrap();
                 let edges = sorted(one_step_edges(&coords, &laid_out));
                 assert_eq!(edges, expected, "corner {rotation}, reversed {reversed}");
+            }
+        }
+    }
+
+    /// The crust with its triangulation is the crust, on the triangulation `triangulate` gives,
+    /// with the Voronoi vertices the two-step crust inserts.
+    #[test]
+    fn the_crust_with_its_delaunay_triangulation_is_the_crust() {
+        let text = include_str!("../tests/fixtures/crust-flat-triangle.txt");
+        let flat: Vec<f64> = text
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .flat_map(|l| l.split_whitespace().map(|x| x.parse::<f64>().unwrap()))
+            .collect();
+        let ellipse: Vec<f64> = (0..300)
+            .flat_map(|i| {
+                let a = i as f64 / 300.0 * std::f64::consts::TAU;
+                [3.0 * a.cos() + 0.2 * (5.0 * a).sin(), 2.0 * a.sin()]
+            })
+            .collect();
+        let collinear: Vec<f64> = (0..5).flat_map(|i| [i as f64, 2.0 * i as f64]).collect();
+        for coords in [flat, ellipse, collinear] {
+            let with = crust_with_delaunay(&coords).unwrap();
+            assert_eq!(with.result, crust(&coords).unwrap());
+            assert_eq!(with.delaunay, triangulate(&coords).unwrap());
+            let staged = crust_stages(&coords).unwrap();
+            assert_eq!(with.voronoi_vertices, staged.voronoi_vertices);
+            // Where no triangle is flat every circumcentre is in range: vertex k is the centre of
+            // triangle k, at one distance from its three corners.
+            if with.voronoi_vertices.len() == 2 * with.delaunay.len() {
+                for (k, tri) in with.delaunay.triangles.chunks_exact(3).enumerate() {
+                    let c = [with.voronoi_vertices[2 * k], with.voronoi_vertices[2 * k + 1]];
+                    let d: Vec<f64> = tri
+                        .iter()
+                        .map(|&v| (coords[2 * v as usize] - c[0]).hypot(coords[2 * v as usize + 1] - c[1]))
+                        .collect();
+                    assert!(
+                        (d[0] - d[1]).abs() <= 1e-9 * d[0] && (d[0] - d[2]).abs() <= 1e-9 * d[0],
+                        "triangle {k}: {d:?}"
+                    );
+                }
             }
         }
     }

@@ -64,10 +64,17 @@ pub fn polygon_area(points: &[[f64; 2]]) -> f64 {
 }
 
 /// The circumcentres of all triangles of a triangulation, `[x, y]` per triangle, flat.
+///
+/// Each is computed from the triangle's corners in increasing id order, so a triangle gets the
+/// same circumcentre to the last bit however it is listed (from which corner, in which sense):
+/// rebuilding a triangulation after one point moved leaves the circumcentres of the triangles it
+/// did not change as they were (a picture redrawing only what changed relies on it).
 pub fn circumcenters(coords: &[f64], triangles: &[u32]) -> Vec<f64> {
     let p = |i: u32| [coords[2 * i as usize], coords[2 * i as usize + 1]];
     let mut out = Vec::with_capacity(triangles.len() / 3 * 2);
     for t in triangles.chunks_exact(3) {
+        let mut t = [t[0], t[1], t[2]];
+        t.sort_unstable();
         let c = circumcenter(p(t[0]), p(t[1]), p(t[2]));
         out.extend_from_slice(&c);
     }

@@ -57,7 +57,7 @@ pub mod smoothing;
 pub mod structured;
 pub mod voronoi;
 
-pub use crust::{crust, crust_stages};
+pub use crust::{crust, crust_stages, crust_with_delaunay};
 pub use curve::Curve;
 pub use delaunay::{triangulate, Orientation, Triangulation};
 pub use error::{Error, Result};
