@@ -27,7 +27,7 @@ test('wasm draws exactly what the native renderer drew into its golden image', a
   scene.free();
 });
 
-test('a frame after moving one point redraws a small rectangle; an unchanged scene redraws nothing', () => {
+test('a frame after moving one point redraws small regions; an unchanged scene redraws nothing', () => {
   const coords = Float64Array.from({ length: 4000 }, (_, k) => (Math.abs(Math.sin(k * 12.9898) * 43758.5453) % 1) * (k % 2 ? 600 : 900));
   const scene = new Scene(900, 600);
   scene.setView({ scale: 1, tx: 0, ty: 0, dpr: 1 });
@@ -44,12 +44,49 @@ test('a frame after moving one point redraws a small rectangle; an unchanged sce
   coords[0] += 4;
   coords[1] += 3;
   const moved = draw();
-  assert.ok(moved.width > 0 && moved.width * moved.height < 0.05 * 900 * 600, `small dirty rectangle: ${JSON.stringify(moved)}`);
+  const area = scene.regions().reduce((a, r) => a + r.width * r.height, 0);
+  assert.ok(moved.width > 0 && area < 0.05 * 900 * 600, `small redrawn regions: ${JSON.stringify(scene.regions())}`);
   // And the picture equals a scene drawn from scratch.
   const fresh = new Scene(900, 600);
   fresh.setView({ scale: 1, tx: 0, ty: 0, dpr: 1 });
   fresh.edges('edges', coords, new Delaunay(coords));
   fresh.points('points', coords);
+  fresh.render();
+  assert.deepEqual(scene.rgba(), fresh.rgba());
+  scene.free();
+  fresh.free();
+});
+
+test('changes far apart redraw separate regions, copied one by one; the frame is the frame drawn from scratch', () => {
+  const scene = new Scene(600, 400);
+  scene.setView({ scale: 1, tx: 0, ty: 0, dpr: 1 });
+  const fill = (s, dx) => {
+    const pts = [20 + dx, 20, 70, 40, 580 - dx, 380, 540, 350, 300, 200];
+    s.clear('edges').clear('points');
+    s.segments('edges', pts, [0, 1, 2, 3]);
+    s.points('points', pts);
+  };
+  fill(scene, 0);
+  scene.render();
+  fill(scene, 8);
+  const union = scene.render();
+  const regions = scene.regions();
+  assert.ok(regions.length >= 2, JSON.stringify(regions));
+  const inside = (r, x, y) => x >= r.x && x < r.x + r.width && y >= r.y && y < r.y + r.height;
+  assert.ok(!regions.some((r) => inside(r, 300, 200)), 'the unchanged middle is not redrawn');
+  for (let i = 0; i < regions.length; i++) {
+    for (let j = i + 1; j < regions.length; j++) {
+      const [a, b] = [regions[i], regions[j]];
+      const apart = a.x + a.width <= b.x || b.x + b.width <= a.x || a.y + a.height <= b.y || b.y + b.height <= a.y;
+      assert.ok(apart, `regions overlap: ${JSON.stringify([a, b])}`);
+    }
+  }
+  const x0 = Math.min(...regions.map((r) => r.x)), y0 = Math.min(...regions.map((r) => r.y));
+  const x1 = Math.max(...regions.map((r) => r.x + r.width)), y1 = Math.max(...regions.map((r) => r.y + r.height));
+  assert.deepEqual(union, { x: x0, y: y0, width: x1 - x0, height: y1 - y0 }, 'render returns their bounding rectangle');
+  const fresh = new Scene(600, 400);
+  fresh.setView({ scale: 1, tx: 0, ty: 0, dpr: 1 });
+  fill(fresh, 8);
   fresh.render();
   assert.deepEqual(scene.rgba(), fresh.rgba());
   scene.free();

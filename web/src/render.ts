@@ -223,6 +223,14 @@ export class Scene {
     return { x: r[0], y: r[1], width: r[2], height: r[3] };
   }
 
+  /** The disjoint rectangles the last `render` redrew (it returns their bounding rectangle). */
+  regions(): Rect[] {
+    const r = this.#live().regions();
+    const out: Rect[] = [];
+    for (let k = 0; k + 3 < r.length; k += 4) out.push({ x: r[k], y: r[k + 1], width: r[k + 2], height: r[k + 3] });
+    return out;
+  }
+
   /** Straight RGBA of a rectangle (the whole canvas by default), as ImageData takes it. */
   rgba(rect: Rect = { x: 0, y: 0, width: this.width, height: this.height }): Uint8ClampedArray {
     return this.#live().rgba(rect.x, rect.y, rect.width, rect.height);
@@ -239,8 +247,12 @@ export class Scene {
         // Zero copy: an ImageData viewing the pixmap in wasm memory (made after rendering, since
         // memory may have grown), of which putImageData copies the dirty rectangle only.
         const { width, height } = this;
+        // Each redrawn region is copied on its own: two small regions far apart are not the
+        // rectangle spanning them.
         const view = new Uint8ClampedArray(wasmMemory().buffer, this.#live().pixelsPtr(), width * height * 4);
-        context.putImageData(new ImageData(view, width, height), 0, 0, rect.x, rect.y, rect.width, rect.height);
+        const image = new ImageData(view, width, height);
+        const r = this.#live().regions();
+        for (let k = 0; k + 3 < r.length; k += 4) context.putImageData(image, 0, 0, r[k], r[k + 1], r[k + 2], r[k + 3]);
       } else {
         const image = new ImageData(this.rgba(rect) as Uint8ClampedArray<ArrayBuffer>, rect.width, rect.height);
         context.putImageData(image, rect.x, rect.y);

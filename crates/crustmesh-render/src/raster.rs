@@ -137,28 +137,73 @@ fn floor_i32(x: f32) -> i32 {
 struct Ink {
     /// Premultiplied channels scaled by 256: r, g, b, a.
     c: [u32; 4],
+    /// For an opaque ink: red and blue as the lanes of one word (`r | b << 16`), green and alpha
+    /// likewise, so one pixel is blended as two 16-bit lanes at a time.
+    rb: u32,
+    ga: u32,
 }
 
 impl Ink {
     fn new(color: Rgba) -> Ink {
         let a = color.a as u32;
-        let pre = |v: u8| (v as u32 * a + 127) / 255;
-        Ink { c: [pre(color.r), pre(color.g), pre(color.b), a] }
+        // Opaque colours (most) are their own premultiplied form: no divisions per primitive.
+        let pre = |v: u8| if a == 255 { v as u32 } else { (v as u32 * a + 127) / 255 };
+        let c = [pre(color.r), pre(color.g), pre(color.b), a];
+        Ink { c, rb: c[0] | c[2] << 16, ga: c[1] | c[3] << 16 }
     }
 
     /// Source-over at `coverage` (0..1) onto one premultiplied RGBA pixel.
-    #[inline]
+    #[inline(always)]
     fn blend(&self, px: &mut [u8], coverage: f32) {
-        let k = (coverage * 256.0) as u32; // 0..=256
-        if k == 0 {
+        self.blend_k(px, ((coverage * 256.0) as u32).min(256));
+    }
+
+    /// One row of [`hairline`]'s fast case: the interval starting at `lo` (fixed point), `len`
+    /// long, at `span` (of 256) of full strength, on the row starting at pixel `base`, the ink
+    /// opaque.
+    #[inline(always)]
+    fn hairline_cells(&self, pixels: &mut [u8], base: usize, minor: usize, lo: i64, len: i64, span: i64) {
+        let c0 = ONE - (lo & (ONE - 1));
+        let rest = len - c0;
+        let c1 = rest.min(ONE);
+        let c2 = rest - c1;
+        let i = base + (lo >> FRAC) as usize * minor;
+        self.blend_cell(cell(pixels, i), ((c0 * span) >> FRAC) as u32);
+        self.blend_cell(cell(pixels, i + minor), ((c1 * span) >> FRAC) as u32);
+        if c2 > 0 {
+            self.blend_cell(cell(pixels, i + 2 * minor), ((c2 * span) >> FRAC) as u32);
+        }
+    }
+
+    /// `blend_k` of an opaque ink onto one pixel.
+    #[inline(always)]
+    fn blend_cell(&self, px: &mut [u8; 4], k: u32) {
+        let d = u32::from_le_bytes(*px);
+        if d >> 24 == 255 {
+            let keep = 256 - k;
+            let rb = (((d & 0x00ff_00ff) * keep + self.rb * k) >> 8) & 0x00ff_00ff;
+            let ga = (((d >> 8) & 0x00ff_00ff) * keep + self.ga * k) & 0xff00_ff00;
+            *px = (rb | ga).to_le_bytes();
+        } else {
+            self.blend_k(px, k);
+        }
+    }
+
+    /// Source-over at coverage `k / 256` (`k` at most 256).
+    #[inline(always)]
+    fn blend_k(&self, px: &mut [u8], k: u32) {
+        let d = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
+        if self.c[3] == 255 && d >> 24 == 255 {
+            // Opaque ink on an opaque pixel (the common case): per channel `d + (s - d) k / 256`
+            // rounded down, written as `(d (256 - k) + s k) / 256`, two channels per multiply
+            // (each lane stays below 2^16); alpha stays 255.
+            let keep = 256 - k;
+            let rb = (((d & 0x00ff_00ff) * keep + self.rb * k) >> 8) & 0x00ff_00ff;
+            let ga = (((d >> 8) & 0x00ff_00ff) * keep + self.ga * k) & 0xff00_ff00;
+            px.copy_from_slice(&(rb | ga).to_le_bytes());
             return;
         }
-        if self.c[3] == 255 && px[3] == 255 {
-            // Opaque ink on an opaque pixel (the common case): a lerp of three channels, alpha stays.
-            let lerp = |s: u32, d: u8| (d as i32 + (((s as i32 - d as i32) * k as i32) >> 8)) as u8;
-            px[0] = lerp(self.c[0], px[0]);
-            px[1] = lerp(self.c[1], px[1]);
-            px[2] = lerp(self.c[2], px[2]);
+        if k == 0 {
             return;
         }
         let keep = 256 - ((self.c[3] * k + 128) >> 8);
@@ -216,6 +261,10 @@ pub fn segment(pixmap: &mut Pixmap, clip: Clip, from: [f32; 2], to: [f32; 2], wi
         }
         return;
     }
+    if w == 1.0 {
+        hairline(pixels, stride, clip, steep, [a0, b0, a1, b1], fade, Ink::new(color));
+        return;
+    }
     let slope = (b1 - b0) / major_len;
     let half = 0.5 * w * (1.0 + slope * slope).sqrt();
     let (lo_major, hi_major, lo_minor, hi_minor) =
@@ -264,6 +313,116 @@ pub fn segment(pixmap: &mut Pixmap, clip: Clip, from: [f32; 2], to: [f32; 2], wi
         let c = start + m as f32 * slope;
         row(m, c - half, c + half, fade);
     }
+}
+
+/// Pixel `i` of RGBA bytes, as one 4-byte cell (a single load and store).
+#[inline(always)]
+fn cell(pixels: &mut [u8], i: usize) -> &mut [u8; 4] {
+    let bytes: &mut [u8] = &mut pixels[4 * i..4 * i + 4];
+    bytes.try_into().expect("four bytes")
+}
+
+/// Fraction bits of the hairline rasterizer's fixed-point minor coordinates.
+const FRAC: u32 = 16;
+const ONE: i64 = 1 << FRAC;
+
+/// A one-pixel-wide segment (`segment`'s common case), in (major, minor) coordinates with the major
+/// increasing, drawn as `segment` describes but with the rows in fixed point: each row's interval
+/// starts at `lo(m) = lo(m0) + (m - m0) S` (16 fraction bits, the same for every row whatever the
+/// clip, so a clipped redraw computes the same pixels) and is `len = sqrt(1 + slope^2)` long, between
+/// 1 and 1.42 pixels, so it touches two or three pixels whose coverages are `1 - frac(lo)`,
+/// `min(rest, 1)` and what remains. Integer arithmetic and no per-pixel branch but the clip test,
+/// skipped when the whole segment is inside the clip: about half the work of the float rows.
+fn hairline(pixels: &mut [u8], stride: usize, clip: Clip, steep: bool, seg: [f32; 4], fade: f32, ink: Ink) {
+    let [a0, b0, a1, b1] = seg.map(f64::from);
+    let slope = (b1 - b0) / (a1 - a0);
+    let half = 0.5 * (1.0 + slope * slope).sqrt();
+    let len = fixed(2.0 * half).max(ONE);
+    let (lo_major, hi_major, lo_minor, hi_minor) =
+        if steep { (clip.y0, clip.y1, clip.x0, clip.x1) } else { (clip.x0, clip.x1, clip.y0, clip.y1) };
+    let (end0, end1) = (floor_i32(seg[0]), floor_i32(seg[2]));
+    let (first, last) = (end0.max(lo_major), (end1 + 1).min(hi_major));
+    if first >= last {
+        return;
+    }
+    let (step_major, step_minor) = if steep { (4 * stride, 4) } else { (4, 4 * stride) };
+    // Whether every row's pixels are inside the clip (with a pixel to spare for rounding).
+    let (reach_lo, reach_hi) = (floor_i32((b0.min(b1) - half) as f32) - 1, floor_i32((b0.max(b1) + half) as f32) + 2);
+    let inside = reach_lo >= lo_minor && reach_hi < hi_minor;
+    let fade_k = fixed_span(fade as f64);
+    let row = |pixels: &mut [u8], m: i32, lo: i64, span: i64| {
+        let n0 = (lo >> FRAC) as i32;
+        let c0 = ONE - (lo & (ONE - 1));
+        let rest = len - c0;
+        let c1 = rest.min(ONE);
+        let c2 = rest - c1;
+        let ks = [(c0 * span) >> FRAC, (c1 * span) >> FRAC, (c2 * span) >> FRAC];
+        let base = m as usize * step_major;
+        for (j, &k) in ks.iter().enumerate() {
+            let n = n0 + j as i32;
+            if k > 0 && (inside || (n >= lo_minor && n < hi_minor)) {
+                let i = base + n as usize * step_minor;
+                ink.blend_k(&mut pixels[i..i + 4], k as u32);
+            }
+        }
+    };
+    let fast = inside && ink.c[3] == 255;
+    // The end rows: the part of the row the segment spans, the centre clamped to the segment.
+    for m in [end0, end1] {
+        if m < first || m >= last || (m == end1 && end1 == end0) {
+            continue;
+        }
+        let mf = m as f64;
+        let span = (a1.min(mf + 1.0) - a0.max(mf)).clamp(0.0, 1.0) * fade as f64;
+        let c = b0 + ((mf + 0.5).clamp(a0, a1) - a0) * slope;
+        if fast {
+            ink.hairline_cells(
+                pixels,
+                m as usize * step_major / 4,
+                step_minor / 4,
+                fixed(c - half),
+                len,
+                fixed_span(span),
+            );
+        } else {
+            row(pixels, m, fixed(c - half), fixed_span(span));
+        }
+    }
+    // The rows between, from the first row's interval in steps of the slope.
+    let (inner0, inner1) = ((end0 + 1).max(first), end1.min(last));
+    if inner0 < inner1 {
+        let m0 = end0 + 1;
+        let lo0 = fixed(b0 + (m0 as f64 + 0.5 - a0) * slope - half);
+        let step = fixed(slope);
+        if fast {
+            // The common case: an opaque ink, every pixel inside the clip, the interval stepped
+            // by addition (the same integers as `lo0 + (m - m0) step`).
+            let (cell_major, cell_minor) = (step_major / 4, step_minor / 4);
+            let mut lo = lo0 + (inner0 - m0) as i64 * step;
+            let mut base = inner0 as usize * cell_major;
+            for _ in inner0..inner1 {
+                ink.hairline_cells(pixels, base, cell_minor, lo, len, fade_k);
+                lo += step;
+                base += cell_major;
+            }
+        } else {
+            for m in inner0..inner1 {
+                row(pixels, m, lo0 + (m - m0) as i64 * step, fade_k);
+            }
+        }
+    }
+}
+
+/// `x` in 16-bit fixed point, rounded.
+#[inline]
+fn fixed(x: f64) -> i64 {
+    (x * ONE as f64 + 0.5).floor() as i64
+}
+
+/// A coverage fraction (0..1) as 0..=256, the blend's scale.
+#[inline]
+fn fixed_span(x: f64) -> i64 {
+    (x.clamp(0.0, 1.0) * 256.0 + 0.5) as i64
 }
 
 /// Length of the overlap of the pixel `[n, n + 1]` with `[lo, hi]`.
@@ -348,6 +507,16 @@ pub fn fill_rect(pixmap: &mut Pixmap, clip: Clip, color: Rgba) {
     let stride = pixmap.width() as usize;
     let clip = clip.intersect(&Clip::full(pixmap));
     let premultiplied = tiny_skia::ColorU8::from_rgba(color.r, color.g, color.b, color.a).premultiply();
+    let [r, g, b, a] = [premultiplied.red(), premultiplied.green(), premultiplied.blue(), premultiplied.alpha()];
+    if r == g && g == b && b == a {
+        // White, transparent: one byte repeated, which fills as plain memory (wasm's memory.fill).
+        let bytes = pixmap.data_mut();
+        for y in clip.y0..clip.y1 {
+            let row = 4 * y as usize * stride;
+            bytes[row + 4 * clip.x0 as usize..row + 4 * clip.x1 as usize].fill(r);
+        }
+        return;
+    }
     let pixels = pixmap.pixels_mut();
     for y in clip.y0..clip.y1 {
         let row = y as usize * stride;

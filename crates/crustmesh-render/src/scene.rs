@@ -78,9 +78,12 @@ struct Layer {
     name: String,
     visible: bool,
     items: Vec<Item>,
-    /// (tile, hash, device box) of every item as last drawn, sorted by (tile, hash).
-    drawn: Vec<(u64, u64, Clip)>,
+    /// (tile, hash, device box, index) of every item as last drawn, sorted by (tile, hash).
+    drawn: Vec<Entry>,
     drawn_visible: bool,
+    /// Whether the items may have changed since the last frame (any call through `layer_mut`):
+    /// if not, and the view is the same, `drawn` is this frame's list as it stands.
+    changed: bool,
 }
 
 /// Named layers drawn into one pixmap; see the [module docs](self).
@@ -91,6 +94,8 @@ pub struct Scene {
     layers: Vec<Layer>,
     /// The view, background and size the pixmap was last drawn with (None: never drawn).
     drawn_state: Option<(View, Rgba)>,
+    /// The disjoint rectangles the last frame redrew.
+    regions: Vec<Clip>,
 }
 
 /// FNV-1a, 64-bit: a fast, deterministic hash of a primitive's bits.
@@ -169,6 +174,7 @@ impl Scene {
             background: crate::style::palette::BACKGROUND,
             layers: Vec::new(),
             drawn_state: None,
+            regions: Vec::new(),
         })
     }
 
@@ -213,12 +219,16 @@ impl Scene {
             items: Vec::new(),
             drawn: Vec::new(),
             drawn_visible: false,
+            changed: true,
         });
         self.layers.len() - 1
     }
 
     fn layer_mut(&mut self, layer: usize) -> Result<&mut Layer> {
         let n = self.layers.len();
+        if let Some(l) = self.layers.get_mut(layer) {
+            l.changed = true;
+        }
         self.layers.get_mut(layer).ok_or_else(|| Error::InvalidArgument {
             argument: "layer",
             message: format!("layer {layer} does not exist (there are {n})"),
@@ -408,8 +418,7 @@ impl Scene {
     }
 
     /// The device-pixel box an item may touch.
-    fn device_box(&self, item: &Item) -> Clip {
-        let v = &self.view;
+    fn device_box(v: &View, item: &Item) -> Clip {
         let dpr = v.dpr as f32;
         let line = 0.5 * item.style.width * dpr + 1.5;
         let boxed = |points: &[[f64; 2]], pad: f32| {
@@ -433,73 +442,169 @@ impl Scene {
     }
 
     /// Draws what changed since the last frame and returns the device-pixel rectangle that was
-    /// redrawn (empty when nothing changed). The first frame, and any frame after the view, the
-    /// background or the size changed, is drawn in full.
+    /// redrawn (empty when nothing changed; the smallest rectangle around the redrawn regions, when
+    /// there are several). The first frame, and any frame after the view, the background or the
+    /// size changed, is drawn in full.
+    ///
+    /// What changed is gathered on a grid of 32-pixel tiles: every item that appeared or went away
+    /// marks the tiles its box covers, and the marked tiles are redrawn as a few rectangles (runs of
+    /// tiles per tile row, merged down the rows). A dragged point whose Voronoi vertex flies to the
+    /// far side of the canvas redraws two small regions, not the rectangle spanning both.
     pub fn render(&mut self) -> Clip {
+        self.frame(false)
+    }
+
+    /// Draws a frame; `force` redraws every pixel.
+    fn frame(&mut self, force: bool) -> Clip {
         let full = Clip::full(&self.pixmap);
         let state = (self.view, self.background);
-        let redraw_all = self.drawn_state != Some(state);
-        let mut dirty = if redraw_all { full } else { Clip::EMPTY };
+        let same_state = self.drawn_state == Some(state);
+        let redraw_all = force || !same_state;
+        let mut dirty = DirtyTiles::new(full);
+        if redraw_all {
+            dirty.mark(&full);
+        }
         // Per layer, (tile, hash, device box, item index) sorted by (tile, hash): the diff's input
-        // and the drawing order.
+        // and the drawing order. A layer untouched since the last frame, under the same view, keeps
+        // its list (the static parts of a picture cost nothing to account for).
+        let order = TileOrder::new(full);
+        let view = self.view;
         let mut now: Vec<Vec<Entry>> = Vec::with_capacity(self.layers.len());
-        for l in &self.layers {
-            let mut list: Vec<Entry> = l
-                .items
-                .iter()
-                .enumerate()
-                .map(|(i, item)| {
-                    let b = self.device_box(item);
-                    (tile_of(&b), hash_item(item), b, i as u32)
-                })
-                .collect();
-            list.sort_unstable_by_key(|e| (e.0, e.1));
+        for l in &mut self.layers {
+            let list = if same_state && !l.changed {
+                std::mem::take(&mut l.drawn)
+            } else {
+                let mut list: Vec<Entry> = l
+                    .items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, item)| {
+                        let b = Scene::device_box(&view, item);
+                        (order.tile_of(&b), hash_item(item), b, i as u32)
+                    })
+                    .collect();
+                order.sort(&mut list);
+                list
+            };
             if !redraw_all {
                 let shown_before = l.drawn_visible;
                 if l.visible != shown_before {
-                    dirty = if l.visible {
-                        list.iter().fold(dirty, |d, e| d.union(&e.2))
+                    if l.visible {
+                        list.iter().for_each(|e| dirty.mark(&e.2));
                     } else {
-                        l.drawn.iter().fold(dirty, |d, e| d.union(&e.2))
-                    };
-                } else if l.visible {
-                    dirty = diff_boxes(&l.drawn, &list, dirty);
+                        l.drawn.iter().for_each(|e| dirty.mark(&e.2));
+                    }
+                } else if l.visible && l.changed {
+                    diff_boxes(&l.drawn, &list, |b| dirty.mark(b));
                 }
             }
             now.push(list);
         }
-        let dirty = dirty.intersect(&full);
-        if !dirty.is_empty() {
-            self.draw_region(dirty, &now);
-        }
+        let regions = dirty.regions();
+        self.draw_regions(&regions, &dirty, &now);
         for (l, list) in self.layers.iter_mut().zip(now) {
-            l.drawn = list.into_iter().map(|(t, h, b, _)| (t, h, b)).collect();
+            l.drawn = list;
             l.drawn_visible = l.visible;
+            l.changed = false;
         }
         self.drawn_state = Some(state);
-        dirty
+        let union = regions.iter().fold(Clip::EMPTY, |d, r| d.union(r));
+        self.regions = regions;
+        union
+    }
+
+    /// The disjoint rectangles the last [`render`](Self::render) redrew (their bounding rectangle
+    /// is what it returned): what a canvas needs copied.
+    pub fn regions(&self) -> &[Clip] {
+        &self.regions
     }
 
     /// Redraws the whole canvas now (what a frame costs without dirty regions; for benchmarks).
     pub fn render_full(&mut self) -> Clip {
-        self.drawn_state = None;
-        self.render()
+        self.frame(true)
     }
 
-    fn draw_region(&mut self, clip: Clip, order: &[Vec<Entry>]) {
-        raster::fill_rect(&mut self.pixmap, clip, self.background);
+    /// Redraws the disjoint `regions` (of `tiles`' grid): every item touching one is drawn clipped
+    /// to each region it touches, in the drawing order, so each pixel sees exactly the items a full
+    /// redraw blends into it, in the same order.
+    fn draw_regions(&mut self, regions: &[Clip], tiles: &DirtyTiles, order: &[Vec<Entry>]) {
+        if regions.is_empty() {
+            return;
+        }
+        for r in regions {
+            raster::fill_rect(&mut self.pixmap, *r, self.background);
+        }
         let dpr = self.view.dpr as f32;
         let full = Clip::full(&self.pixmap);
-        let mask = if clip != full { rect_mask(&self.pixmap, clip) } else { None };
+        let whole = regions.len() == 1 && regions[0] == full;
+        // The region each tile belongs to, and the regions a box touches.
+        let mut owner = vec![u32::MAX; tiles.cols * tiles.rows];
+        if !whole {
+            for (k, r) in regions.iter().enumerate() {
+                let (c0, c1, r0, r1) = tiles.span(r);
+                for row in r0..r1 {
+                    owner[row * tiles.cols + c0..row * tiles.cols + c1].fill(k as u32);
+                }
+            }
+        }
+        let touched = |b: &Clip, out: &mut Vec<u32>| {
+            out.clear();
+            if whole {
+                if !b.intersect(&full).is_empty() {
+                    out.push(0);
+                }
+                return;
+            }
+            let (c0, c1, r0, r1) = tiles.span(b);
+            for row in r0..r1 {
+                for &o in &owner[row * tiles.cols + c0..row * tiles.cols + c1] {
+                    if o != u32::MAX && !out.contains(&o) && !b.intersect(&regions[o as usize]).is_empty() {
+                        out.push(o);
+                    }
+                }
+            }
+        };
+        // tiny-skia draws fills and arrow heads; a mask keeps them inside the regions. It is as
+        // large as the canvas, so it is made only when the regions have something to fill; a full
+        // redraw uses one too, since tiny-skia's masked pipeline rounds differently from its plain
+        // one and a partial frame must be the full frame.
+        let mut hit = Vec::new();
+        let mut needs_mask = false;
+        {
+            'layers: for (l, list) in self.layers.iter().zip(order) {
+                if !l.visible {
+                    continue;
+                }
+                for e in list {
+                    if matches!(l.items[e.3 as usize].shape, Shape::Polygon(_) | Shape::Arrow(..)) {
+                        touched(&e.2, &mut hit);
+                        if !hit.is_empty() {
+                            needs_mask = true;
+                            break 'layers;
+                        }
+                    }
+                }
+            }
+        }
+        let mask = if needs_mask { rect_mask(&self.pixmap, regions) } else { None };
         let view = self.view;
         for (l, list) in self.layers.iter().zip(order) {
             if !l.visible {
                 continue;
             }
-            let visible = || list.iter().filter(|e| !e.2.intersect(&clip).is_empty()).map(|e| &l.items[e.3 as usize]);
+            // The items touching a region, with the regions they touch (`hits[from..to]`).
+            let mut visible: Vec<(&Item, usize, usize)> = Vec::new();
+            let mut hits: Vec<u32> = Vec::new();
+            for e in list {
+                touched(&e.2, &mut hit);
+                if !hit.is_empty() {
+                    visible.push((&l.items[e.3 as usize], hits.len(), hits.len() + hit.len()));
+                    hits.extend_from_slice(&hit);
+                }
+            }
             // Fills, grouped by colour into one path each.
             let mut fills: Vec<(Rgba, PathBuilder)> = Vec::new();
-            for item in visible() {
+            for (item, ..) in &visible {
                 if let Shape::Polygon(points) = &item.shape {
                     let slot = match fills.iter().position(|(c, _)| *c == item.style.color) {
                         Some(i) => i,
@@ -529,34 +634,26 @@ impl Scene {
                 }
             }
             // Lines, circles and arrows, in order.
-            for item in visible() {
+            for &(item, from, to) in &visible {
                 let s = &item.style;
+                let clips = hits[from..to].iter().map(|&k| regions[k as usize]);
                 match &item.shape {
                     Shape::Segment(a, b) => {
-                        raster::segment(
-                            &mut self.pixmap,
-                            clip,
-                            view.to_device(*a),
-                            view.to_device(*b),
-                            s.width * dpr,
-                            s.color,
-                        );
+                        let (a, b) = (view.to_device(*a), view.to_device(*b));
+                        for clip in clips {
+                            raster::segment(&mut self.pixmap, clip, a, b, s.width * dpr, s.color);
+                        }
                     }
                     Shape::Circle(c, r) => {
                         let [x, y] = view.to_device(*c);
-                        raster::ring(
-                            &mut self.pixmap,
-                            clip,
-                            x,
-                            y,
-                            (*r * view.device_scale()) as f32,
-                            s.width * dpr,
-                            s.color,
-                        );
+                        let r = (*r * view.device_scale()) as f32;
+                        for clip in clips {
+                            raster::ring(&mut self.pixmap, clip, x, y, r, s.width * dpr, s.color);
+                        }
                     }
                     Shape::Arrow(a, b) => draw_arrow(
                         &mut self.pixmap,
-                        clip,
+                        &clips.collect::<Vec<_>>(),
                         mask.as_ref(),
                         view.to_device(*a),
                         view.to_device(*b),
@@ -567,10 +664,19 @@ impl Scene {
                 }
             }
             // Points on top.
-            for item in visible() {
+            for &(item, from, to) in &visible {
                 if let Shape::Disc(c) = &item.shape {
                     let [x, y] = view.to_device(*c);
-                    raster::disc(&mut self.pixmap, clip, x, y, item.style.radius * dpr, item.style.color);
+                    for &k in &hits[from..to] {
+                        raster::disc(
+                            &mut self.pixmap,
+                            regions[k as usize],
+                            x,
+                            y,
+                            item.style.radius * dpr,
+                            item.style.color,
+                        );
+                    }
                 }
             }
         }
@@ -662,15 +768,62 @@ fn check_ids(argument: &'static str, ids: &[u32], n: usize) -> Result<()> {
 /// (tile, hash, device box, item index): one item as a frame sees it.
 type Entry = (u64, u64, Clip, u32);
 
-/// The 32-pixel tile (row-major) an item's box starts in: the first key of the drawing order.
-fn tile_of(b: &Clip) -> u64 {
-    let t = |v: i32| ((v.clamp(-(1 << 20), 1 << 20) + (1 << 20)) >> 5) as u64;
-    (t(b.y0) << 32) | t(b.x0)
+/// The first key of the drawing order: the 16-pixel tile (row-major) an item's box starts in,
+/// tiles off the canvas clamped to a border of tiles around it (any order fixed by the content
+/// serves; this one keeps the keys few, so that items sort by counting them into their tiles, and
+/// the tiles small, so that few items share one and need sorting by hash).
+struct TileOrder {
+    cols: i32,
+    rows: i32,
 }
 
-/// Union of the boxes of entries present in one sorted list and not the other (a multiset
-/// difference by tile and hash).
-fn diff_boxes(old: &[(u64, u64, Clip)], new: &[Entry], mut dirty: Clip) -> Clip {
+/// The side of a drawing-order tile, in device pixels.
+const ORDER_TILE: i32 = 16;
+
+impl TileOrder {
+    fn new(canvas: Clip) -> TileOrder {
+        TileOrder {
+            cols: (canvas.x1 + ORDER_TILE - 1) / ORDER_TILE + 2,
+            rows: (canvas.y1 + ORDER_TILE - 1) / ORDER_TILE + 2,
+        }
+    }
+
+    fn tile_of(&self, b: &Clip) -> u64 {
+        let t = |v: i32, n: i32| (v.div_euclid(ORDER_TILE) + 1).clamp(0, n - 1);
+        (t(b.y0, self.rows) * self.cols + t(b.x0, self.cols)) as u64
+    }
+
+    /// Sorts by (tile, hash): a counting sort into the tiles, then each tile's few items by hash.
+    fn sort(&self, list: &mut Vec<Entry>) {
+        let tiles = (self.cols * self.rows) as usize;
+        let mut start = vec![0u32; tiles + 1];
+        for e in list.iter() {
+            start[e.0 as usize + 1] += 1;
+        }
+        for k in 0..tiles {
+            start[k + 1] += start[k];
+        }
+        // The permutation, then the entries in its order (no placeholder entries to write first).
+        let mut at = start.clone();
+        let mut perm = vec![0u32; list.len()];
+        for (i, e) in list.iter().enumerate() {
+            let slot = &mut at[e.0 as usize];
+            perm[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+        for k in 0..tiles {
+            let run = &mut perm[start[k] as usize..start[k + 1] as usize];
+            if run.len() > 1 {
+                run.sort_unstable_by_key(|&i| list[i as usize].1);
+            }
+        }
+        *list = perm.iter().map(|&i| list[i as usize]).collect();
+    }
+}
+
+/// Calls `changed` with the box of every entry present in one sorted list and not the other (a
+/// multiset difference by tile and hash).
+fn diff_boxes(old: &[Entry], new: &[Entry], mut changed: impl FnMut(&Clip)) {
     let (mut i, mut j) = (0, 0);
     while i < old.len() || j < new.len() {
         let (ko, kn) = (old.get(i).map(|e| (e.0, e.1)), new.get(j).map(|e| (e.0, e.1)));
@@ -680,36 +833,140 @@ fn diff_boxes(old: &[(u64, u64, Clip)], new: &[Entry], mut dirty: Clip) -> Clip 
                 j += 1;
             }
             (Some(a), Some(b)) if a < b => {
-                dirty = dirty.union(&old[i].2);
+                changed(&old[i].2);
                 i += 1;
             }
             (Some(_), None) => {
-                dirty = dirty.union(&old[i].2);
+                changed(&old[i].2);
                 i += 1;
             }
             _ => {
-                dirty = dirty.union(&new[j].2);
+                changed(&new[j].2);
                 j += 1;
             }
         }
     }
-    dirty
 }
 
-/// A mask letting tiny-skia draw only inside `clip` (None only if allocation fails, in which case
-/// fills are drawn unclipped: a cosmetic fault, never a panic).
-fn rect_mask(pixmap: &Pixmap, clip: Clip) -> Option<Mask> {
+/// The side of a dirty tile, in device pixels.
+const DIRTY_TILE: i32 = 32;
+/// More regions than this are redrawn as their bounding rectangle (each is a copy to the canvas).
+const MAX_REGIONS: usize = 64;
+
+/// The tiles of the canvas that must be redrawn.
+struct DirtyTiles {
+    canvas: Clip,
+    cols: usize,
+    rows: usize,
+    marked: Vec<bool>,
+}
+
+impl DirtyTiles {
+    fn new(canvas: Clip) -> DirtyTiles {
+        let cols = ((canvas.x1 + DIRTY_TILE - 1) / DIRTY_TILE) as usize;
+        let rows = ((canvas.y1 + DIRTY_TILE - 1) / DIRTY_TILE) as usize;
+        DirtyTiles { canvas, cols, rows, marked: vec![false; cols * rows] }
+    }
+
+    /// The tile columns `c0..c1` and rows `r0..r1` a box touches on the canvas (empty ranges when
+    /// it is off the canvas).
+    fn span(&self, b: &Clip) -> (usize, usize, usize, usize) {
+        let b = b.intersect(&self.canvas);
+        if b.is_empty() {
+            return (0, 0, 0, 0);
+        }
+        let t = |v: i32| (v / DIRTY_TILE) as usize;
+        (t(b.x0), t(b.x1 - 1) + 1, t(b.y0), t(b.y1 - 1) + 1)
+    }
+
+    /// Marks the tiles a box touches (the part on the canvas).
+    fn mark(&mut self, b: &Clip) {
+        let b = b.intersect(&self.canvas);
+        if b.is_empty() {
+            return;
+        }
+        let (c0, c1) = ((b.x0 / DIRTY_TILE) as usize, ((b.x1 - 1) / DIRTY_TILE) as usize);
+        for r in (b.y0 / DIRTY_TILE) as usize..=((b.y1 - 1) / DIRTY_TILE) as usize {
+            self.marked[r * self.cols + c0..=r * self.cols + c1].fill(true);
+        }
+    }
+
+    /// Disjoint rectangles covering the marked tiles: the runs of marked tiles of each row, a run
+    /// continuing the same run of the row above extending its rectangle; their bounding rectangle
+    /// when there would be more than [`MAX_REGIONS`].
+    fn regions(&self) -> Vec<Clip> {
+        // (first column, end column, first row): rectangles still open at the previous row.
+        let mut open: Vec<(usize, usize, usize)> = Vec::new();
+        let mut done: Vec<(usize, usize, usize, usize)> = Vec::new();
+        for r in 0..self.rows {
+            let row = &self.marked[r * self.cols..(r + 1) * self.cols];
+            let mut runs = Vec::new();
+            let mut c = 0;
+            while c < self.cols {
+                if row[c] {
+                    let start = c;
+                    while c < self.cols && row[c] {
+                        c += 1;
+                    }
+                    runs.push((start, c));
+                } else {
+                    c += 1;
+                }
+            }
+            let mut next = Vec::with_capacity(runs.len());
+            for &(c0, c1, r0) in &open {
+                if runs.contains(&(c0, c1)) {
+                    next.push((c0, c1, r0));
+                } else {
+                    done.push((c0, c1, r0, r));
+                }
+            }
+            for &(c0, c1) in &runs {
+                if !next.iter().any(|&(a, b, _)| (a, b) == (c0, c1)) {
+                    next.push((c0, c1, r));
+                }
+            }
+            open = next;
+        }
+        done.extend(open.into_iter().map(|(c0, c1, r0)| (c0, c1, r0, self.rows)));
+        let px = |c: usize| c as i32 * DIRTY_TILE;
+        let regions: Vec<Clip> = done
+            .into_iter()
+            .map(|(c0, c1, r0, r1)| Clip { x0: px(c0), y0: px(r0), x1: px(c1), y1: px(r1) }.intersect(&self.canvas))
+            .collect();
+        if regions.len() > MAX_REGIONS {
+            vec![regions.iter().fold(Clip::EMPTY, |d, r| d.union(r))]
+        } else {
+            regions
+        }
+    }
+}
+
+/// A mask letting tiny-skia draw only inside the regions (None only if allocation fails, in which
+/// case fills are drawn unclipped: a cosmetic fault, never a panic).
+fn rect_mask(pixmap: &Pixmap, regions: &[Clip]) -> Option<Mask> {
     let (w, h) = (pixmap.width(), pixmap.height());
     let mut mask = Mask::new(w, h)?;
     let data = mask.data_mut();
-    for y in clip.y0..clip.y1 {
-        let row = y as usize * w as usize;
-        data[row + clip.x0 as usize..row + clip.x1 as usize].fill(255);
+    for clip in regions {
+        for y in clip.y0..clip.y1 {
+            let row = y as usize * w as usize;
+            data[row + clip.x0 as usize..row + clip.x1 as usize].fill(255);
+        }
     }
     Some(mask)
 }
 
-fn draw_arrow(pixmap: &mut Pixmap, clip: Clip, mask: Option<&Mask>, a: [f32; 2], b: [f32; 2], style: &Style, dpr: f32) {
+/// An arrow: its shaft clipped to each of `clips`, its head (a tiny-skia fill) once through `mask`.
+fn draw_arrow(
+    pixmap: &mut Pixmap,
+    clips: &[Clip],
+    mask: Option<&Mask>,
+    a: [f32; 2],
+    b: [f32; 2],
+    style: &Style,
+    dpr: f32,
+) {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len = (dx * dx + dy * dy).sqrt();
     if len.is_nan() || len <= 0.0 {
@@ -718,7 +975,9 @@ fn draw_arrow(pixmap: &mut Pixmap, clip: Clip, mask: Option<&Mask>, a: [f32; 2],
     let head = (head_length(style.width) * dpr).min(0.5 * len);
     let (ux, uy) = (dx / len, dy / len);
     let base = [b[0] - ux * head, b[1] - uy * head];
-    raster::segment(pixmap, clip, a, base, style.width * dpr, style.color);
+    for &clip in clips {
+        raster::segment(pixmap, clip, a, base, style.width * dpr, style.color);
+    }
     let half = 0.45 * head;
     let mut pb = PathBuilder::new();
     pb.move_to(b[0], b[1]);

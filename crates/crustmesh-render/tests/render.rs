@@ -127,6 +127,7 @@ fn incremental_frames_equal_full_redraws() {
     let mut coords: Vec<f64> = (0..120).map(|_| rand() * 300.0).collect();
     let mut live = scene(300, 300);
     let mut dirty_area = 0i64;
+    let mut shown_circles: Vec<f64> = Vec::new();
     for step in 0..40 {
         // Move a point, sometimes hide the circles, sometimes add a point.
         let i = (rand() * (coords.len() / 2) as f64) as usize;
@@ -146,23 +147,34 @@ fn incremental_frames_equal_full_redraws() {
                 [c.center[0], c.center[1], c.radius]
             })
             .collect();
-        let fill = |s: &mut Scene, show_circles: bool| {
+        // The circles layer is refilled every third step only: a layer left alone keeps its list.
+        if step % 3 == 0 {
+            shown_circles = circles;
+        }
+        let fill = |s: &mut Scene, show_circles: bool, refill_circles: bool| {
             let (c, e, p) = (s.layer("circles"), s.layer("edges"), s.layer("points"));
-            for l in [c, e, p] {
+            if refill_circles {
+                s.clear(c).unwrap();
+                s.circles(c, &shown_circles, Style::CIRCLES).unwrap();
+            }
+            for l in [e, p] {
                 s.clear(l).unwrap();
             }
-            s.circles(c, &circles, Style::CIRCLES).unwrap();
-            s.set_visible(c, show_circles).unwrap();
+            if step % 5 == 2 || step % 5 == 3 {
+                s.set_visible(c, show_circles).unwrap();
+            }
             s.triangulation_edges(e, &coords, &t.triangles, &t.halfedges, Style::EDGES).unwrap();
             s.points(p, &coords, Style::POINTS).unwrap();
         };
         let show = step % 5 != 2;
-        fill(&mut live, show);
+        fill(&mut live, show, step % 3 == 0);
         let d = live.render();
 
         dirty_area += ((d.x1 - d.x0) * (d.y1 - d.y0)) as i64;
         let mut fresh = scene(300, 300);
-        fill(&mut fresh, show);
+        fill(&mut fresh, show, true);
+        let c = fresh.layer("circles");
+        fresh.set_visible(c, show).unwrap();
         fresh.render();
         if live.pixmap().data() != fresh.pixmap().data() {
             let (a, b) = (live.pixmap().data(), fresh.pixmap().data());
@@ -172,6 +184,58 @@ fn incremental_frames_equal_full_redraws() {
     }
     assert!(dirty_area < 40 * 300 * 300 / 2, "frames redraw less than the whole canvas on average ({dirty_area})");
     assert!(live.render().is_empty(), "an unchanged scene redraws nothing");
+}
+
+/// Two changes at opposite corners redraw two small regions, not the rectangle between them, and
+/// the frame is still the frame drawn from scratch.
+#[test]
+fn far_apart_changes_redraw_separate_regions() {
+    let fill = |s: &mut Scene, dx: f64| {
+        let (f, e, p) = (s.layer("fills"), s.layer("edges"), s.layer("points"));
+        for l in [f, e, p] {
+            s.clear(l).unwrap();
+        }
+        let pts =
+            [20.0 + dx, 20.0, 60.0, 30.0, 280.0 - dx, 270.0, 240.0, 260.0, 150.0, 150.0, 40.0, 60.0, 262.0, 290.0];
+        s.triangles(f, &pts, &[0, 1, 5, 2, 3, 6], &[0x56b4_e980]).unwrap();
+        s.segments(e, &pts, &[0, 1, 2, 3], Style::EDGES).unwrap();
+        s.arrows(e, &[pts[0], pts[1], pts[10], pts[11], pts[4], pts[5], pts[6], pts[7]], Style::EDGES).unwrap();
+        s.points(p, &pts, Style::POINTS).unwrap();
+    };
+    let mut live = scene(300, 300);
+    fill(&mut live, 0.0);
+    live.render();
+    fill(&mut live, 6.0);
+    let union = live.render();
+    let regions = live.regions().to_vec();
+    assert!(regions.len() >= 2, "{regions:?}");
+    for (i, a) in regions.iter().enumerate() {
+        assert!(!a.is_empty());
+        assert!(
+            a.intersect(&Clip { x0: 100, y0: 100, x1: 200, y1: 200 }).is_empty(),
+            "the untouched middle is redrawn: {a:?}"
+        );
+        for b in &regions[i + 1..] {
+            assert!(a.intersect(b).is_empty(), "regions overlap: {a:?} {b:?}");
+        }
+    }
+    let area: i32 = regions.iter().map(|r| (r.x1 - r.x0) * (r.y1 - r.y0)).sum();
+    assert!(area < 300 * 300 / 6, "{area} pixels redrawn");
+    assert_eq!(union, regions.iter().fold(Clip::EMPTY, |d, r| d.union(r)));
+    let mut fresh = scene(300, 300);
+    fill(&mut fresh, 6.0);
+    fresh.render();
+    let (a, b) = (live.pixmap().data(), fresh.pixmap().data());
+    if let Some(k) = (0..a.len()).find(|&k| a[k] != b[k]) {
+        let k = k / 4;
+        panic!(
+            "the frame differs from a full redraw at ({}, {}): {:?} vs {:?}; regions {regions:?}",
+            k % 300,
+            k / 300,
+            &a[4 * k..4 * k + 4],
+            &b[4 * k..4 * k + 4]
+        );
+    }
 }
 
 /// The scanline rasterizer stays close to tiny-skia's analytic anti-aliasing: within 2% of its

@@ -166,6 +166,11 @@ impl RawScene {
         rect(self.scene.render())
     }
 
+    /// The disjoint rectangles the last render redrew, x, y, width, height each.
+    pub fn regions(&self) -> Vec<i32> {
+        self.scene.regions().iter().flat_map(|&c| rect(c)).collect()
+    }
+
     /// Redraws everything; returns the whole canvas rectangle.
     #[wasm_bindgen(js_name = renderFull)]
     pub fn render_full(&mut self) -> Vec<i32> {
