@@ -92,7 +92,7 @@ async function run(dpr) {
     const pts = Float64Array.from(JSON.parse(new TextDecoder().decode(Uint8Array.from(atob(b64), (c) => c.charCodeAt(0)))).l.points);
     const n = pts.length / 2;
     const truth = new Set();
-    for (let i = 0; i < n; i++) truth.add(`${Math.min(i, (i + 1) % n)},${Math.max(i, (i + 1) % n)}`);
+    for (let i = 0; i < n; i++) truth.add(Math.min(i, (i + 1) % n) * 0x100000000 + Math.max(i, (i + 1) % n));
     const pick = (() => {
       let best = 0;
       for (let i = 0; i < n; i++) if (Math.hypot(pts[2 * i] - 730, pts[2 * i + 1] - 300) < Math.hypot(pts[2 * best] - 730, pts[2 * best + 1] - 300)) best = i;
@@ -133,10 +133,10 @@ async function run(dpr) {
       const found = new Set(), right = [], extra = [], missing = [];
       for (let e = 0; e < edges.length; e += 2) {
         const [a, b] = [Math.min(edges[e], edges[e + 1]), Math.max(edges[e], edges[e + 1])];
-        found.add(`${a},${b}`);
-        (truth.has(`${a},${b}`) ? right : extra).push(a, b);
+        found.add(a * 0x100000000 + b);
+        (truth.has(a * 0x100000000 + b) ? right : extra).push(a, b);
       }
-      for (const key of truth) if (!found.has(key)) missing.push(...key.split(',').map(Number));
+      for (const key of truth) if (!found.has(key)) missing.push(Math.floor(key / 0x100000000), key % 0x100000000);
       const t1 = performance.now();
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       ctx.fillStyle = '#fff';

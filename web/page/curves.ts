@@ -146,36 +146,62 @@ export function drawCurve(host: LessonHost, state: CurveState, picker: Picker, c
   if (stroke.length >= 4) host.scene.polyline('curve', stroke, false, { color, width: 1.5, state: 'highlight' });
 }
 
-/** Each sample joined to its neighbours along its curve: the polygon a reconstruction should find,
- * as a set of "a,b" keys (a < b). */
-export function truthEdges(sampleCurve: Uint32Array): Set<string> {
-  const truth = new Set<string>();
+/** The polygon a reconstruction should find: each sample joined to its neighbours along its curve.
+ * `pairs` lists its edges (a, b per edge); `next` holds, per sample, its two neighbours and the
+ * edge to each (-1 for none), so that looking an edge up is two comparisons (a drag compares
+ * thousands of edges per move). */
+export interface TruthEdges {
+  pairs: Uint32Array;
+  /** Per sample i: neighbour, edge, neighbour, edge at 4i .. 4i + 3. */
+  next: Int32Array;
+}
+
+/** The truth of samples given by the curve each lies on (`sampleCurve`, in order along each). */
+export function truthEdges(sampleCurve: Uint32Array): TruthEdges {
   const n = sampleCurve.length;
+  const pairs: number[] = [];
+  const next = new Int32Array(4 * n).fill(-1);
+  const link = (i: number, j: number, e: number) => {
+    const slot = next[4 * i] < 0 ? 0 : 2;
+    next[4 * i + slot] = j;
+    next[4 * i + slot + 1] = e;
+  };
   let start = 0;
   while (start < n) {
     let end = start;
     while (end < n && sampleCurve[end] === sampleCurve[start]) end++;
-    for (let i = start; i < end; i++) {
+    // A component of two samples has one edge, not two.
+    const count = end - start === 2 ? 1 : end - start;
+    for (let i = start; i < start + count && end - start > 1; i++) {
       const j = i + 1 < end ? i + 1 : start;
-      if (i !== j) truth.add(`${Math.min(i, j)},${Math.max(i, j)}`);
+      const e = pairs.length / 2;
+      pairs.push(Math.min(i, j), Math.max(i, j));
+      link(i, j, e);
+      link(j, i, e);
     }
     start = end;
   }
-  return truth;
+  return { pairs: Uint32Array.from(pairs), next };
 }
 
 /** Compares an edge list (pairs) with the truth: the edges found that are wrong, and those missed. */
-export function compareEdges(edges: ArrayLike<number>, truth: Set<string>): { extra: number[]; missing: number[]; right: number[] } {
-  const found = new Set<string>();
+export function compareEdges(edges: ArrayLike<number>, truth: TruthEdges): { extra: number[]; missing: number[]; right: number[] } {
+  const found = new Uint8Array(truth.pairs.length / 2);
+  const { next } = truth;
   const extra: number[] = [];
   const right: number[] = [];
   for (let e = 0; e < edges.length; e += 2) {
     const [a, b] = [Math.min(edges[e], edges[e + 1]), Math.max(edges[e], edges[e + 1])];
-    found.add(`${a},${b}`);
-    (truth.has(`${a},${b}`) ? right : extra).push(a, b);
+    const k = 4 * a < next.length ? (next[4 * a] === b ? next[4 * a + 1] : next[4 * a + 2] === b ? next[4 * a + 3] : -1) : -1;
+    if (k >= 0) {
+      found[k] = 1;
+      right.push(a, b);
+    } else {
+      extra.push(a, b);
+    }
   }
   const missing: number[] = [];
-  for (const key of truth) if (!found.has(key)) missing.push(...key.split(',').map(Number));
+  for (let k = 0; k < found.length; k++) if (!found[k]) missing.push(truth.pairs[2 * k], truth.pairs[2 * k + 1]);
   return { extra, missing, right };
 }
 

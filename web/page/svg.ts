@@ -14,10 +14,21 @@ type Item =
   | { kind: 'polyline'; corners: number[]; closed: boolean; color: number; width: number }
   | { kind: 'arrow'; x0: number; y0: number; x1: number; y1: number; color: number; width: number };
 
+/** One call that filled a layer: its inputs, copied (callers reuse and mutate their arrays, a dragged
+ * point's among them), expanded into items only when an SVG is asked for. Recording stays a copy of
+ * typed arrays per call, not an object per item: a lesson refilling 20k items every frame of a drag
+ * would otherwise spend milliseconds per frame building objects no one reads. */
+interface Call {
+  count: number;
+  items: () => Item[];
+}
+
 interface Layer {
   visible: boolean;
-  items: Item[];
+  calls: Call[];
 }
+
+const copy = (a: ArrayLike<number>): Float64Array => Float64Array.from(a);
 
 /** A style as a highlight state changes it (crustmesh-render's `Style::with_state`). */
 function styled(style: Style, fallback: number, width: number, radius: number): { color: number; width: number; radius: number } {
@@ -46,7 +57,7 @@ export class RecordingScene extends Scene {
     let l = this.recorded.get(name);
     if (!l) {
       // First mention creates the layer, as in Scene: the same drawing order.
-      l = { visible: true, items: [] };
+      l = { visible: true, calls: [] };
       this.recorded.set(name, l);
     }
     return l;
@@ -70,7 +81,7 @@ export class RecordingScene extends Scene {
 
   override clear(name: string): this {
     super.clear(name);
-    this.layer(name).items = [];
+    this.layer(name).calls = [];
     return this;
   }
 
@@ -80,49 +91,70 @@ export class RecordingScene extends Scene {
     return this;
   }
 
+  private add(name: string, count: number, items: () => Item[]): void {
+    this.layer(name).calls.push({ count, items });
+  }
+
   override points(name: string, coords: Coords, style: Style = {}): this {
     super.points(name, coords, style);
     const s = styled(style, palette().point, 1, 3);
-    const items = this.layer(name).items;
-    for (let i = 0; i + 1 < coords.length; i += 2) items.push({ kind: 'point', x: coords[i], y: coords[i + 1], color: s.color, radius: s.radius });
+    const c = copy(coords);
+    this.add(name, c.length >> 1, () => {
+      const items: Item[] = [];
+      for (let i = 0; i + 1 < c.length; i += 2) items.push({ kind: 'point', x: c[i], y: c[i + 1], color: s.color, radius: s.radius });
+      return items;
+    });
     return this;
   }
 
   override segments(name: string, coords: Coords, ids: ArrayLike<number>, style: Style = {}): this {
     super.segments(name, coords, ids, style);
     const s = styled(style, palette().edge, 1, 3);
-    const items = this.layer(name).items;
-    for (let k = 0; k + 1 < ids.length; k += 2) {
-      const [a, b] = [ids[k], ids[k + 1]];
-      items.push({ kind: 'segment', x0: coords[2 * a], y0: coords[2 * a + 1], x1: coords[2 * b], y1: coords[2 * b + 1], color: s.color, width: s.width });
-    }
+    const [c, e] = [copy(coords), Uint32Array.from(ids)];
+    this.add(name, e.length >> 1, () => {
+      const items: Item[] = [];
+      for (let k = 0; k + 1 < e.length; k += 2) {
+        const [a, b] = [e[k], e[k + 1]];
+        items.push({ kind: 'segment', x0: c[2 * a], y0: c[2 * a + 1], x1: c[2 * b], y1: c[2 * b + 1], color: s.color, width: s.width });
+      }
+      return items;
+    });
     return this;
   }
 
   override edges(name: string, coords: Coords, t: Parameters<Scene['edges']>[2], style: Style = {}): this {
     super.edges(name, coords, t, style);
     const s = styled(style, palette().edge, 1, 3);
-    const items = this.layer(name).items;
+    // Each edge once: the hull halfedge, or the larger of the two twins.
+    const ids: number[] = [];
     const { triangles, halfedges } = t;
-    for (let e = 0; e < triangles.length; e++) {
-      // Each edge once: the hull halfedge, or the larger of the two twins.
-      if (halfedges[e] > e) continue;
-      const [a, b] = [triangles[e], triangles[e % 3 === 2 ? e - 2 : e + 1]];
-      items.push({ kind: 'segment', x0: coords[2 * a], y0: coords[2 * a + 1], x1: coords[2 * b], y1: coords[2 * b + 1], color: s.color, width: s.width });
-    }
+    for (let e = 0; e < triangles.length; e++) if (halfedges[e] <= e) ids.push(triangles[e], triangles[e % 3 === 2 ? e - 2 : e + 1]);
+    const [c, e] = [copy(coords), Uint32Array.from(ids)];
+    this.add(name, e.length >> 1, () => {
+      const items: Item[] = [];
+      for (let k = 0; k + 1 < e.length; k += 2) {
+        const [a, b] = [e[k], e[k + 1]];
+        items.push({ kind: 'segment', x0: c[2 * a], y0: c[2 * a + 1], x1: c[2 * b], y1: c[2 * b + 1], color: s.color, width: s.width });
+      }
+      return items;
+    });
     return this;
   }
 
   override triangles(name: string, coords: Coords, triangles: Uint32Array, colors: Color | ArrayLike<number>): this {
     super.triangles(name, coords, triangles, colors);
     const one = typeof colors === 'number' || typeof colors === 'string' ? rgba(colors) : null;
-    const list = one === null ? (colors as ArrayLike<number>) : null;
-    const items = this.layer(name).items;
-    for (let t = 0; t + 2 < triangles.length; t += 3) {
-      const fill = one ?? (list!.length === 1 ? list![0] : list![t / 3]) >>> 0;
-      const corners = [0, 1, 2].flatMap((k) => [coords[2 * triangles[t + k]], coords[2 * triangles[t + k] + 1]]);
-      items.push({ kind: 'polygon', corners, fill, stroke: 0, width: 0 });
-    }
+    const list = one === null ? Uint32Array.from(colors as ArrayLike<number>) : null;
+    const [c, t] = [copy(coords), Uint32Array.from(triangles)];
+    this.add(name, Math.floor(t.length / 3), () => {
+      const items: Item[] = [];
+      for (let k = 0; k + 2 < t.length; k += 3) {
+        const fill = one ?? (list!.length === 1 ? list![0] : list![k / 3]) >>> 0;
+        const corners = [0, 1, 2].flatMap((j) => [c[2 * t[k + j]], c[2 * t[k + j] + 1]]);
+        items.push({ kind: 'polygon', corners, fill, stroke: 0, width: 0 });
+      }
+      return items;
+    });
     return this;
   }
 
@@ -130,8 +162,12 @@ export class RecordingScene extends Scene {
     super.circles(name, circles, style);
     const c = palette().circle;
     const s = styled(style, ((c & 0xffffff00) | Math.round((c & 0xff) * 0.6)) >>> 0, 1, 3);
-    const items = this.layer(name).items;
-    for (let i = 0; i + 2 < circles.length; i += 3) items.push({ kind: 'circle', x: circles[i], y: circles[i + 1], r: circles[i + 2], color: s.color, width: s.width });
+    const v = copy(circles);
+    this.add(name, Math.floor(v.length / 3), () => {
+      const items: Item[] = [];
+      for (let i = 0; i + 2 < v.length; i += 3) items.push({ kind: 'circle', x: v[i], y: v[i + 1], r: v[i + 2], color: s.color, width: s.width });
+      return items;
+    });
     return this;
   }
 
@@ -139,35 +175,44 @@ export class RecordingScene extends Scene {
     super.polygons(name, coords, offsets, style);
     const fill = style.fill === undefined ? 0 : rgba(style.fill);
     const stroke = style.stroke === undefined ? 0 : rgba(style.stroke);
-    const items = this.layer(name).items;
-    for (let i = 0; i + 1 < offsets.length; i++) {
-      const corners = Array.from({ length: 2 * (offsets[i + 1] - offsets[i]) }, (_, k) => coords[2 * offsets[i] + k]);
-      items.push({ kind: 'polygon', corners, fill, stroke, width: style.width ?? 1 });
-    }
+    const [c, o] = [copy(coords), Uint32Array.from(offsets)];
+    this.add(name, Math.max(0, o.length - 1), () => {
+      const items: Item[] = [];
+      for (let i = 0; i + 1 < o.length; i++) {
+        const corners = Array.from({ length: 2 * (o[i + 1] - o[i]) }, (_, k) => c[2 * o[i] + k]);
+        items.push({ kind: 'polygon', corners, fill, stroke, width: style.width ?? 1 });
+      }
+      return items;
+    });
     return this;
   }
 
   override polyline(name: string, coords: Coords, closed: boolean, style: Style = {}): this {
     super.polyline(name, coords, closed, style);
     const s = styled(style, palette().ink, 1, 3);
-    this.layer(name).items.push({ kind: 'polyline', corners: Array.from(coords), closed, color: s.color, width: s.width });
+    const c = copy(coords);
+    this.add(name, 1, () => [{ kind: 'polyline', corners: Array.from(c), closed, color: s.color, width: s.width }]);
     return this;
   }
 
   override arrows(name: string, coords: Coords, style: Style = {}): this {
     super.arrows(name, coords, style);
     const s = styled(style, palette().ink, 1.5, 3);
-    const items = this.layer(name).items;
-    for (let i = 0; i + 3 < coords.length; i += 4) {
-      items.push({ kind: 'arrow', x0: coords[i], y0: coords[i + 1], x1: coords[i + 2], y1: coords[i + 3], color: s.color, width: s.width });
-    }
+    const c = copy(coords);
+    this.add(name, c.length >> 2, () => {
+      const items: Item[] = [];
+      for (let i = 0; i + 3 < c.length; i += 4) {
+        items.push({ kind: 'arrow', x0: c[i], y0: c[i + 1], x1: c[i + 2], y1: c[i + 3], color: s.color, width: s.width });
+      }
+      return items;
+    });
     return this;
   }
 
   /** How many items each visible layer holds now. */
   counts(): Record<string, number> {
     const out: Record<string, number> = {};
-    for (const [name, l] of this.recorded) if (l.visible) out[name] = l.items.length;
+    for (const [name, l] of this.recorded) if (l.visible) out[name] = l.calls.reduce((n, c) => n + c.count, 0);
     return out;
   }
 
@@ -177,7 +222,7 @@ export class RecordingScene extends Scene {
     const v = this.viewNow;
     const sx = (x: number) => fmt(x * v.scale + v.tx);
     const sy = (y: number) => fmt((v.yUp ? -y : y) * v.scale + v.ty);
-    const pts = (c: number[]) => {
+    const pts = (c: ArrayLike<number>) => {
       const out: string[] = [];
       for (let i = 0; i + 1 < c.length; i += 2) out.push(`${sx(c[i])},${sy(c[i + 1])}`);
       return out.join(' ');
@@ -189,7 +234,7 @@ export class RecordingScene extends Scene {
     for (const [name, layer] of this.recorded) {
       if (!layer.visible) continue;
       lines.push(`<g id="layer-${escapeXml(name)}">`);
-      for (const it of layer.items) {
+      for (const it of layer.calls.flatMap((c) => c.items())) {
         switch (it.kind) {
           case 'point':
             lines.push(`<circle cx="${sx(it.x)}" cy="${sy(it.y)}" r="${fmt(it.radius)}"${paint('fill', it.color)}/>`);

@@ -8,24 +8,8 @@ import { CurveState, curvePicker, drawCurve, truthEdges, compareEdges, dashed } 
 
 /** Pointer distance (CSS pixels) within which a press grabs a sample. */
 const GRAB_RADIUS_PX = 10;
-/** The largest coordinate of exact predicates (the package's valid range, README). */
-const MAX_COORDINATE = 2 ** 201;
 /** The size of the random sample (the page benchmark drags one of its points: bench/page-drag.mjs). */
 const RANDOM_ON_CURVE = 5000;
-
-/** The circumcentres of triangles (the Voronoi vertices of a Delaunay triangulation's points) within
- * the range of exact coordinates, as the staged crust keeps them. */
-function circumcentres(p: Float64Array, t: Uint32Array): Float64Array {
-  const out: number[] = [];
-  for (let i = 0; i < t.length; i += 3) {
-    const [ax, ay] = [p[2 * t[i]], p[2 * t[i] + 1]];
-    const [bx, by, cx, cy] = [p[2 * t[i + 1]] - ax, p[2 * t[i + 1] + 1] - ay, p[2 * t[i + 2]] - ax, p[2 * t[i + 2] + 1] - ay];
-    const [b2, c2, d] = [bx * bx + by * by, cx * cx + cy * cy, 2 * (bx * cy - by * cx)];
-    const [x, y] = [ax + (cy * b2 - by * c2) / d, ay + (bx * c2 - cx * b2) / d];
-    if (Math.abs(x) <= MAX_COORDINATE && Math.abs(y) <= MAX_COORDINATE) out.push(x, y);
-  }
-  return Float64Array.from(out);
-}
 
 /** `n` points at uniformly random arc lengths along a closed polyline, in their order along it. */
 function randomOnCurve(dense: Float64Array, n: number): Float64Array {
@@ -87,19 +71,20 @@ export const crustLesson: Lesson = {
     /** The sample being dragged, or -1. */
     let dragging = -1;
 
-    /** The Delaunay triangulation of the samples and its circumcentres, the Voronoi vertices V. */
-    let delaunay = new Delaunay(sample.points);
+    /** The Voronoi vertices V of the samples (the circumcentres of Del(S), which the crust returns),
+     * and Del(S) as a `Delaunay` for the Voronoi cells, built only when a step draws them. */
     let voronoiVertices: Float64Array = new Float64Array(0);
+    let cells: Delaunay | null = null;
 
     /**
      * The crust of `points`. Del(S u V) is computed (the staged crust, `stages`) only when step 4
      * shows it: the one-step crust gives the same edges (tested) at a fraction of the cost, which is
-     * what a drag of a sample of thousands needs; V comes from Del(S) itself.
+     * what a drag of a sample of thousands needs; V comes with it, from the crust's own Del(S).
      */
     function reconstruct(points: Float64Array): CrustResult {
-      const r = crust(points, step === 4 ? { stages: true } : undefined);
-      delaunay = new Delaunay(points);
-      voronoiVertices = r.stages?.voronoiVertices ?? circumcentres(points, delaunay.triangles);
+      const r = crust(points, { delaunay: true, stages: step === 4 });
+      voronoiVertices = r.voronoiVertices ?? new Float64Array(0);
+      cells = null;
       return r;
     }
 
@@ -148,7 +133,8 @@ export const crustLesson: Lesson = {
       for (const l of ['cells', 'combined', 'right', 'missing', 'extra', 'vertices', 'samples']) scene.clear(l);
       const stages = result.stages;
       if (step >= 2 && step <= 3) {
-        const v = delaunay.voronoi([-WORLD_WIDTH, -WORLD_HEIGHT, 2 * WORLD_WIDTH, 2 * WORLD_HEIGHT]);
+        cells ??= new Delaunay(sample.points);
+        const v = cells.voronoi([-WORLD_WIDTH, -WORLD_HEIGHT, 2 * WORLD_WIDTH, 2 * WORLD_HEIGHT]);
         scene.polygons('cells', v.cellCoords, v.offsets, { stroke: fade(colors.voronoi, 0.8), width: 1 });
       }
       if (step >= 3) scene.points('vertices', voronoiVertices, { color: step >= 5 ? fade(colors.voronoi, 0.35) : colors.voronoi, radius: 2.5 });
