@@ -3,17 +3,26 @@
 //!
 //! The page fills layers from whole arrays (all points, all edges of a triangulation) and asks for a
 //! frame; the scene compares each layer with what it drew last time (a hash and a device-space box
-//! per primitive), clears and redraws only the rectangle that covers the differences, and reports
-//! that rectangle so the page copies only those pixels to its canvas. Dragging one point of a 7k
-//! point triangulation changes a dozen edges: the frame costs a small rectangle, not the canvas.
+//! per primitive), marks the 32-pixel tiles the differences touch, redraws those tiles as a few
+//! disjoint rectangles ([`Scene::regions`]) and reports their bounding rectangle, so the page copies
+//! only those pixels to its canvas. Dragging one point of a 7k point triangulation changes a dozen
+//! edges: the frame costs a few small rectangles, not the canvas; and a Voronoi vertex that flies
+//! to the far side of the canvas adds a small region there, not the rectangle spanning both.
+//!
+//! What a frame costs besides drawing is kept in proportion to what changed: a layer untouched
+//! since the last frame keeps its list as it is; a layer cleared and refilled with mostly the same
+//! items (the page refills every layer every frame) is compared item by item with what it held,
+//! and only the replaced items are hashed, boxed and merged into the order; otherwise the whole
+//! layer is hashed, boxed and sorted (a counting sort into tiles).
 //!
 //! Within a layer, fills are drawn first (grouped by colour: adjacent triangles of one colour form a
 //! single path, so they show no seams), then lines, circles and arrows, then points; within each of
-//! these, items are drawn in an order fixed by their content (the 32-pixel tile their box starts in,
-//! then their hash), not by the order they were added, so that a partial redraw blends overlapping
-//! items exactly as a full redraw does and every frame is byte-identical to drawing the scene from
-//! scratch; the tile order also keeps consecutive items close in the pixmap (cache friendly). Layers are drawn in the order
-//! they were created.
+//! these, items are drawn in an order fixed by their content (the 16-pixel tile their box starts
+//! in, then their hash), not by the order they were added, so that a partial redraw blends
+//! overlapping items exactly as a full redraw does and every frame is byte-identical to drawing the
+//! scene from scratch (fills go through a mask in full frames too, since tiny-skia's masked pipeline
+//! rounds differently); the tile order also keeps consecutive items close in the pixmap (cache
+//! friendly). Layers are drawn in the order they were created.
 //!
 //! ```
 //! use crustmesh_render::{Scene, Style, View};
@@ -84,6 +93,11 @@ struct Layer {
     /// Whether the items may have changed since the last frame (any call through `layer_mut`):
     /// if not, and the view is the same, `drawn` is this frame's list as it stands.
     changed: bool,
+    /// The items as last drawn, moved aside by the first `clear` after a frame (valid only then:
+    /// `previous_valid`), so that a layer refilled with mostly the same items is compared item by
+    /// item instead of re-deriving every box, hash and the order. Its buffer is reused.
+    previous: Vec<Item>,
+    previous_valid: bool,
 }
 
 /// Named layers drawn into one pixmap; see the [module docs](self).
@@ -220,6 +234,8 @@ impl Scene {
             drawn: Vec::new(),
             drawn_visible: false,
             changed: true,
+            previous: Vec::new(),
+            previous_valid: false,
         });
         self.layers.len() - 1
     }
@@ -237,14 +253,31 @@ impl Scene {
 
     /// Removes every item of a layer.
     pub fn clear(&mut self, layer: usize) -> Result<()> {
-        self.layer_mut(layer)?.items.clear();
+        let n = self.layers.len();
+        let l = self.layers.get_mut(layer).ok_or_else(|| Error::InvalidArgument {
+            argument: "layer",
+            message: format!("layer {layer} does not exist (there are {n})"),
+        })?;
+        if !l.changed {
+            // The first change since the last frame: keep the drawn items to compare with.
+            l.previous.clear();
+            std::mem::swap(&mut l.items, &mut l.previous);
+            l.previous_valid = true;
+        } else {
+            l.items.clear();
+        }
+        l.changed = true;
         Ok(())
     }
 
     /// Shows or hides a layer.
     pub fn set_visible(&mut self, layer: usize, visible: bool) -> Result<()> {
-        self.layer_mut(layer)?.visible = visible;
-        Ok(())
+        let n = self.layers.len();
+        // Not a change of the items: the frame compares visibility on its own.
+        self.layers.get_mut(layer).map(|l| l.visible = visible).ok_or_else(|| Error::InvalidArgument {
+            argument: "layer",
+            message: format!("layer {layer} does not exist (there are {n})"),
+        })
     }
 
     /// Number of items in a layer.
@@ -471,8 +504,21 @@ impl Scene {
         let view = self.view;
         let mut now: Vec<Vec<Entry>> = Vec::with_capacity(self.layers.len());
         for l in &mut self.layers {
-            let list = if same_state && !l.changed {
+            let unchanged = same_state && !l.changed;
+            let positional = if !unchanged && same_state && l.previous_valid {
+                refilled(l, &view, &order, |b| {
+                    if !redraw_all && l_visible_both(l) {
+                        dirty.mark(b)
+                    }
+                })
+            } else {
+                None
+            };
+            let compared = positional.is_some();
+            let list = if unchanged {
                 std::mem::take(&mut l.drawn)
+            } else if let Some(list) = positional {
+                list
             } else {
                 let mut list: Vec<Entry> = l
                     .items
@@ -489,12 +535,11 @@ impl Scene {
             if !redraw_all {
                 let shown_before = l.drawn_visible;
                 if l.visible != shown_before {
-                    if l.visible {
-                        list.iter().for_each(|e| dirty.mark(&e.2));
-                    } else {
-                        l.drawn.iter().for_each(|e| dirty.mark(&e.2));
-                    }
-                } else if l.visible && l.changed {
+                    // Appearing: what it shows now; disappearing: what it showed (the same list
+                    // when its items are untouched, `drawn` having been taken).
+                    let shown = if l.visible || unchanged { &list } else { &l.drawn };
+                    shown.iter().for_each(|e| dirty.mark(&e.2));
+                } else if l.visible && l.changed && !compared {
                     diff_boxes(&l.drawn, &list, |b| dirty.mark(b));
                 }
             }
@@ -506,6 +551,7 @@ impl Scene {
             l.drawn = list;
             l.drawn_visible = l.visible;
             l.changed = false;
+            l.previous_valid = false;
         }
         self.drawn_state = Some(state);
         let union = regions.iter().fold(Clip::EMPTY, |d, r| d.union(r));
@@ -819,6 +865,69 @@ impl TileOrder {
         }
         *list = perm.iter().map(|&i| list[i as usize]).collect();
     }
+}
+
+/// Whether a layer is shown now and was shown in the last frame (its changes then need drawing;
+/// a layer appearing or disappearing is redrawn whole).
+fn l_visible_both(l: &Layer) -> bool {
+    l.visible && l.drawn_visible
+}
+
+/// The drawing list of a layer refilled since the last frame, from the last frame's list, when its
+/// items are the drawn ones (`previous`) with a few replaced at the same positions: the entries of
+/// the unchanged items are kept, those of the replaced ones derived afresh and merged in, and
+/// `changed` gets the boxes of the entries that differ between the replaced ones' old and new
+/// entries. None (nothing called) when the counts differ or more than one item in eight changed:
+/// then the whole list is derived again.
+fn refilled(l: &Layer, view: &View, order: &TileOrder, changed: impl FnMut(&Clip)) -> Option<Vec<Entry>> {
+    let n = l.items.len();
+    if l.previous.len() != n || l.drawn.len() != n {
+        return None;
+    }
+    let mut replaced = Vec::new();
+    for (i, (a, b)) in l.items.iter().zip(&l.previous).enumerate() {
+        if a != b {
+            replaced.push(i as u32);
+            if replaced.len() * 8 > n {
+                return None;
+            }
+        }
+    }
+    if replaced.is_empty() {
+        return Some(l.drawn.clone());
+    }
+    let mut is_replaced = vec![false; n];
+    for &i in &replaced {
+        is_replaced[i as usize] = true;
+    }
+    let mut fresh: Vec<Entry> = replaced
+        .iter()
+        .map(|&i| {
+            let item = &l.items[i as usize];
+            let b = Scene::device_box(view, item);
+            (order.tile_of(&b), hash_item(item), b, i)
+        })
+        .collect();
+    fresh.sort_unstable_by_key(|e| (e.0, e.1));
+    let mut list = Vec::with_capacity(n);
+    let mut gone = Vec::with_capacity(replaced.len());
+    let mut f = fresh.iter().peekable();
+    for e in &l.drawn {
+        if is_replaced[e.3 as usize] {
+            gone.push(*e);
+            continue;
+        }
+        while let Some(x) = f.next_if(|x| (x.0, x.1) < (e.0, e.1)) {
+            list.push(*x);
+        }
+        list.push(*e);
+    }
+    list.extend(f);
+    // Items that only moved to other positions (a list shifted by one insertion) are no change:
+    // the old and new entries of the replaced positions are compared as multisets, as a full diff
+    // would.
+    diff_boxes(&gone, &fresh, changed);
+    Some(list)
 }
 
 /// Calls `changed` with the box of every entry present in one sorted list and not the other (a
