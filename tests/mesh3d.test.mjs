@@ -7,7 +7,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import init, { mesh3d, crust3d, surfaceSamples } from 'crustmesh';
+import init, { mesh3d, crust3d, surfaceSamples, writeTetMesh } from 'crustmesh';
 import { box, icosphere, torus, reversed, checkMesh3d, surfaceVolume, dihedralAngles } from './mesh3d-helpers.mjs';
 
 await init();
@@ -268,4 +268,35 @@ test('mesh3d: an option set to undefined is an option left out (TypeScript optio
   assert.deepEqual(a.tetrahedra, b.tetrahedra);
   assert.deepEqual(a.vertices, b.vertices);
   assert.throws(() => mesh3d(s, { maxVolume: null }), /options\.maxVolume/);
+});
+
+test('writeTetMesh: Medit .mesh and TetGen .node/.ele hold the mesh exactly, 1-based; bad meshes are named', () => {
+  const m = mesh3d(box(1), { maxVolume: 0.05 });
+  const lines = (text) => text.split('\n').map((l) => l.trim()).filter((l) => l.length && !l.startsWith('#'));
+  // Medit: sections of a count and its rows, ids from 1, a reference last.
+  const medit = lines(writeTetMesh(m, 'mesh'));
+  const section = (name, per) => {
+    const at = medit.indexOf(name);
+    assert.ok(at >= 0, `${name} section`);
+    const count = Number(medit[at + 1]);
+    return medit.slice(at + 2, at + 2 + count).flatMap((row) => row.split(/\s+/).slice(0, per).map(Number));
+  };
+  assert.deepEqual(section('Vertices', 3), [...m.vertices], 'vertices to the last bit');
+  assert.deepEqual(section('Tetrahedra', 4), [...m.tetrahedra].map((v) => v + 1));
+  assert.deepEqual(section('Triangles', 3), [...m.boundary].map((v) => v + 1));
+  assert.equal(medit.at(-1), 'End');
+  // TetGen: a header, then numbered rows.
+  const node = lines(writeTetMesh(m, 'node'));
+  assert.deepEqual(node[0].split(/\s+/).map(Number), [m.vertices.length / 3, 3, 0, 0]);
+  assert.deepEqual(node.slice(1).flatMap((r) => r.split(/\s+/).slice(1).map(Number)), [...m.vertices]);
+  const ele = lines(writeTetMesh(m, 'ele'));
+  assert.deepEqual(ele[0].split(/\s+/).map(Number), [m.tetrahedra.length / 4, 4, 0]);
+  assert.deepEqual(ele.slice(1).flatMap((r) => r.split(/\s+/).slice(1).map(Number)), [...m.tetrahedra].map((v) => v + 1));
+  const before = Float64Array.from(m.vertices);
+  assert.throws(() => writeTetMesh({ vertices: [0, 0, 0, 1], tetrahedra: [] }, 'mesh'), /mesh\.vertices: length 4 is not a multiple of 3/);
+  assert.throws(() => writeTetMesh({ vertices: m.vertices, tetrahedra: [0, 1, 2, m.vertices.length] }, 'ele'), /mesh\.tetrahedra\[3\] = \d+: out of range/);
+  assert.throws(() => writeTetMesh({ vertices: m.vertices, tetrahedra: [0, 1, 2, -1] }, 'ele'), /mesh\.tetrahedra\[3\] is -1/);
+  assert.throws(() => writeTetMesh({ vertices: [0, 0, NaN], tetrahedra: [] }, 'node'), /mesh\.vertices\[2\] is NaN/);
+  assert.throws(() => writeTetMesh(m, 'vtk'), /format: "vtk": expected "mesh", "node" or "ele"/);
+  assert.deepEqual(m.vertices, before, 'the input is not modified');
 });

@@ -270,6 +270,36 @@ test('the 3D cocone reconstructs a .ply and an .off cloud; the surface saved as 
   await finish(fresh.page, 'files-cocone-restored', fresh.errors, fresh.context);
 });
 
+test('"Refinement in 3D" saves its tetrahedra as Medit .mesh and TetGen .node/.ele, with the reported counts', async () => {
+  const { page, errors, context } = await open('mesh3d-refine');
+  const tets = await num(page, 'tetrahedra');
+  const rows = (bytes) => String(bytes).split('\n').map((l) => l.trim()).filter((l) => l.length && !l.startsWith('#'));
+  const medit = await saveMesh(page, 'mesh');
+  assert.equal(medit.name, 'mesh3d-refine.mesh');
+  const m = rows(medit.bytes);
+  const at = (name) => m.indexOf(name);
+  const n = Number(m[at('Vertices') + 1]);
+  const xyz = m.slice(at('Vertices') + 2, at('Vertices') + 2 + n).map((r) => r.split(/\s+/).slice(0, 3).map(Number));
+  assert.equal(Number(m[at('Tetrahedra') + 1]), tets, 'the reported tetrahedra');
+  // Every tetrahedron of the file names its vertices and is positively oriented in its coordinates.
+  for (const r of m.slice(at('Tetrahedra') + 2, at('Tetrahedra') + 2 + tets)) {
+    const [a, b, c, d] = r.split(/\s+/).slice(0, 4).map((v) => xyz[Number(v) - 1]);
+    assert.ok(a && b && c && d, r);
+    const [u, v, w] = [b, c, d].map((p) => p.map((x, k) => x - a[k]));
+    const det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+    assert.ok(det > 0, `tetrahedron ${r}: volume ${det / 6}`);
+  }
+  assert.ok(Number(m[at('Triangles') + 1]) > 0, 'the boundary triangles');
+  const node = rows((await saveMesh(page, 'node')).bytes);
+  assert.deepEqual(node[0].split(/\s+/).map(Number), [n, 3, 0, 0]);
+  const ele = rows((await saveMesh(page, 'ele')).bytes);
+  assert.deepEqual(ele[0].split(/\s+/).map(Number), [tets, 4, 0]);
+  const off = rows((await saveMesh(page, 'off')).bytes);
+  assert.equal(off[0], 'OFF');
+  assert.equal(Number(off[1].split(/\s+/)[1]), Number(m[at('Triangles') + 1]), 'the boundary as a surface');
+  await finish(page, 'files-mesh3d', errors, context);
+});
+
 test('"The crust in 3D" takes a dropped cloud', async () => {
   const { page, errors, context } = await open('crust-3d');
   const before = await picture(page);

@@ -3,7 +3,7 @@
 // their extension, checked, and fitted into the lessons' world. Errors are `FileError`s whose
 // message names the file, the line and what was expected; the page shows them in the lesson's note.
 
-import { readSurface, readTriangle, writeSurface, writeTriangle } from 'crustmesh';
+import { readSurface, readTriangle, writeSurface, writeTetMesh, writeTriangle } from 'crustmesh';
 import { WORLD_HEIGHT, WORLD_WIDTH } from './lesson.js';
 
 /** What a lesson can take: 2D points, a PSLG, a 3D point cloud. */
@@ -26,7 +26,7 @@ export type LoadedData =
 /** A mesh (or a PSLG, or a surface) a lesson shows, for download: 2D in world coordinates, 3D as is. */
 export type ExportedMesh =
   | { dimension: 2; vertices: ArrayLike<number>; triangles: ArrayLike<number>; segments?: ArrayLike<number>; holes?: ArrayLike<number> }
-  | { dimension: 3; vertices: ArrayLike<number>; triangles: ArrayLike<number> };
+  | { dimension: 3; vertices: ArrayLike<number>; triangles: ArrayLike<number>; tetrahedra?: ArrayLike<number> };
 
 /** A file the page cannot use, with the reason (shown to the student). */
 export class FileError extends Error {}
@@ -163,9 +163,10 @@ export function parseFile(name: string, bytes: Uint8Array, kinds: readonly DataK
   return data;
 }
 
-/** Mesh formats by dimension: Triangle's for 2D (`.poly` when there are segments), and `.off`. */
+/** Mesh formats by dimension: Triangle's for 2D (`.poly` when there are segments), and `.off`; in
+ * 3D the surface formats, and Medit's `.mesh` and TetGen's `.node` / `.ele` for tetrahedra. */
 export function meshFormats(mesh: ExportedMesh): string[] {
-  if (mesh.dimension === 3) return ['off', 'ply', 'obj'];
+  if (mesh.dimension === 3) return mesh.tetrahedra?.length ? ['mesh', 'node', 'ele', 'off', 'ply', 'obj'] : ['off', 'ply', 'obj'];
   const out = ['node'];
   if (mesh.triangles.length) out.push('ele');
   if (mesh.segments?.length) out.push('poly');
@@ -184,7 +185,12 @@ function worldToFile(coords: ArrayLike<number>): Float64Array {
 /** A mesh written as `format` (one of `meshFormats`). Triangle's triangles come out counter-clockwise
  * with y up, as the lessons' (y down, Delaunator's order) become when y is flipped. */
 export function writeMesh(mesh: ExportedMesh, format: string): string {
-  if (mesh.dimension === 3) return writeSurface({ vertices: mesh.vertices, triangles: mesh.triangles }, format as 'off' | 'ply' | 'obj');
+  if (mesh.dimension === 3) {
+    if (format === 'mesh' || format === 'node' || format === 'ele') {
+      return writeTetMesh({ vertices: mesh.vertices, tetrahedra: mesh.tetrahedra ?? [], boundary: mesh.triangles }, format);
+    }
+    return writeSurface({ vertices: mesh.vertices, triangles: mesh.triangles }, format as 'off' | 'ply' | 'obj');
+  }
   const vertices = worldToFile(mesh.vertices);
   if (format === 'off') {
     const xyz = new Float64Array((vertices.length / 2) * 3);

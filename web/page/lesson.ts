@@ -55,6 +55,8 @@ export interface LessonOffers {
   load?(data: LoadedData, name: string): void;
   /** The mesh (or PSLG, or surface) shown now, or null when there is none. */
   mesh?(): ExportedMesh | null;
+  /** The mesh is tetrahedral (3D meshing): the tetrahedral formats are offered too. */
+  tetrahedral?: boolean;
   /** What the controls do not hold (points edited by hand, a loaded file): JSON-able, or undefined. */
   getState?(): unknown;
   /** Restores what `getState` gave (after the controls are restored). */

@@ -155,7 +155,7 @@ export function buildToolbar(host: LessonHost, lesson: Lesson, element: HTMLElem
     });
   }
   if (offers.mesh) {
-    const formats = is3d ? ['off', 'ply', 'obj'] : ['node', 'ele', 'poly', 'off'];
+    const formats = !is3d ? ['node', 'ele', 'poly', 'off'] : offers.tetrahedral ? ['mesh', 'node', 'ele', 'off', 'ply', 'obj'] : ['off', 'ply', 'obj'];
     const select = document.createElement('select');
     select.id = 'mesh-format';
     for (const f of formats) {
@@ -175,7 +175,8 @@ export function buildToolbar(host: LessonHost, lesson: Lesson, element: HTMLElem
         return;
       }
       if (!meshFormats(mesh).includes(format)) {
-        host.message(`.${format} needs ${format === 'poly' ? 'segments' : 'triangles'}, and this drawing has none: save it as ${meshFormats(mesh).map((f) => `.${f}`).join(' or ')}`);
+        const needs = mesh.dimension === 3 ? 'tetrahedra' : format === 'poly' ? 'segments' : 'triangles';
+        host.message(`.${format} needs ${needs}, and this drawing has none: save it as ${meshFormats(mesh).map((f) => `.${f}`).join(' or ')}`);
         return;
       }
       try {

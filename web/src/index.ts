@@ -37,8 +37,8 @@ export {
   type Crust3dOptions, type CoconeOptions, type SurfaceShape, type SurfaceReadFormat, type SurfaceWriteFormat,
 } from './space.js';
 export {
-  readTriangle, writeTriangle,
-  type TriangleFile, type TriangleReadFormat, type TriangleWriteFormat,
+  readTriangle, writeTriangle, writeTetMesh,
+  type TriangleFile, type TriangleReadFormat, type TriangleWriteFormat, type TetMeshWriteFormat,
 } from './triangle-files.js';
 export {
   mesh3d,

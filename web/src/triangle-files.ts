@@ -71,3 +71,30 @@ export function writeTriangle(
     asFloat64(mesh.holes ?? [], 'mesh.holes'),
   );
 }
+
+/** Formats `writeTetMesh` writes. */
+export type TetMeshWriteFormat = 'mesh' | 'node' | 'ele';
+
+/**
+ * Writes a tetrahedral mesh (API.md `TetMesh`, as `mesh3d` gives it), numbered from 1: `mesh` as
+ * Medit's `.mesh` (vertices, the boundary triangles when given, tetrahedra), `node` its vertices and
+ * `ele` its tetrahedra as TetGen's files (a `.node` and `.ele` pair TetGen and its viewers read).
+ * Throws an Error naming `mesh.vertices` (a length not a multiple of 3, a non-finite value),
+ * `mesh.tetrahedra` or `mesh.boundary` (an id out of range), or `format`.
+ */
+export function writeTetMesh(
+  mesh: { vertices: Coords; tetrahedra: ArrayLike<number>; boundary?: ArrayLike<number> },
+  format: TetMeshWriteFormat,
+): string {
+  assertReady();
+  if (mesh == null || typeof mesh !== 'object') throw new Error('mesh: expected { vertices, tetrahedra, boundary }');
+  const ids = (a: ArrayLike<number> | undefined, argument: string) => {
+    const list = a ?? [];
+    for (let k = 0; k < list.length; k++) {
+      const v = list[k];
+      if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) throw new Error(`${argument}[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
+    }
+    return list instanceof Uint32Array ? list : Uint32Array.from(list);
+  };
+  return raw.writeTetMesh(format, asFloat64(mesh.vertices, 'mesh.vertices'), ids(mesh.tetrahedra, 'mesh.tetrahedra'), ids(mesh.boundary, 'mesh.boundary'));
+}

@@ -1,8 +1,10 @@
 //! Bindings of Triangle's file formats (`.node`, `.ele`, `.poly`) and plain `x y` point files: the
 //! core's readers and writers (`crustmesh::formats::triangle`), converted to flat arrays. Errors keep
-//! the core's line numbers (`line 5: ...`).
+//! the core's line numbers (`line 5: ...`). And the writers of tetrahedral meshes
+//! (`crustmesh::formats::tetmesh`: Medit `.mesh`, TetGen `.node` / `.ele`).
 
 use crate::js_error;
+use crustmesh::formats::tetmesh;
 use crustmesh::formats::triangle::{self, NodeFile, PolyFile};
 use wasm_bindgen::prelude::*;
 
@@ -100,5 +102,29 @@ pub fn write_triangle(
             ..Default::default()
         })),
         other => Err(JsError::new(&format!("format: {other:?}: expected \"node\", \"ele\" or \"poly\""))),
+    }
+}
+
+/// Writes a tetrahedral mesh as `format`: "mesh" (Medit: vertices, boundary triangles,
+/// tetrahedra), "node" or "ele" (TetGen's vertices or tetrahedra), numbered from 1.
+#[wasm_bindgen(js_name = writeTetMesh)]
+pub fn write_tet_mesh(format: &str, vertices: &[f64], tetrahedra: &[u32], boundary: &[u32]) -> Result<String, JsError> {
+    if !vertices.len().is_multiple_of(3) {
+        return Err(JsError::new(&format!("mesh.vertices: length {} is not a multiple of 3", vertices.len())));
+    }
+    if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
+        return Err(JsError::new(&format!(
+            "mesh.vertices[{i}] is {}: every coordinate must be a finite number",
+            vertices[i]
+        )));
+    }
+    let n = vertices.len() / 3;
+    check_ids(tetrahedra, 4, n, "mesh.tetrahedra")?;
+    check_ids(boundary, 3, n, "mesh.boundary")?;
+    match format {
+        "mesh" => Ok(tetmesh::write_medit(vertices, tetrahedra, boundary)),
+        "node" => Ok(tetmesh::write_tetgen_node(vertices)),
+        "ele" => Ok(tetmesh::write_tetgen_ele(tetrahedra)),
+        other => Err(JsError::new(&format!("format: {other:?}: expected \"mesh\", \"node\" or \"ele\""))),
     }
 }

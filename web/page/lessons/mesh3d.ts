@@ -6,7 +6,14 @@
 
 import { fade, palette, type Mesh3dOptions, type Mesh3dResult, type Surface, type View3d } from 'crustmesh';
 import type { Lesson, LessonHost } from '../lesson.js';
+import type { ExportedMesh } from '../files.js';
 import { Stage3d, viewControls } from '../stage3d.js';
+
+/** A mesh for the toolbar's "Save mesh": its tetrahedra (Medit `.mesh`, TetGen `.node` / `.ele`)
+ * and its boundary as a surface (`.off`, `.ply`, `.obj`). */
+function exported(m: Mesh3dResult | null | undefined): ExportedMesh | null {
+  return m ? { dimension: 3, vertices: m.vertices, triangles: m.boundary, tetrahedra: m.tetrahedra } : null;
+}
 
 type V = [number, number, number];
 const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -430,6 +437,7 @@ export const boundaryRecoveryLesson: Lesson = {
       equators = on;
       stage.changed();
     });
+    host.offer({ mesh: () => exported(mesh), tetrahedral: true });
     viewControls(host, stage);
     compute();
     return { unmount: () => stage.free() };
@@ -512,6 +520,7 @@ export const refinement3dLesson: Lesson = {
       clip = v;
       stage.changed();
     });
+    host.offer({ mesh: () => exported(mesh), tetrahedral: true });
     viewControls(host, stage);
     compute();
     return { unmount: () => stage.free() };
@@ -641,6 +650,7 @@ export const sliverRemovalLesson: Lesson = {
       onlySlivers = on;
       stage.changed();
     });
+    host.offer({ mesh: () => exported(meshes.get(which)?.mesh), tetrahedral: true });
     viewControls(host, stage);
     compute();
     return { unmount: () => stage.free() };
