@@ -432,6 +432,35 @@ test('a shared link restores sliders and drop-downs ("The crust") and the steps 
   }
 });
 
+test('a shared link keeps a curve one drew: the same curve, the same numbers, in a fresh page', async () => {
+  const { page, errors, context, at } = await open('crust');
+  await page.selectOption('#shape', 'drawn');
+  await page.mouse.move(...at(300, 300));
+  await page.mouse.down();
+  for (let k = 1; k <= 60; k++) {
+    const a = (2 * Math.PI * k) / 60;
+    await page.mouse.move(...at(450 - 150 * Math.cos(a), 300 - 120 * Math.sin(a) * (1 + 0.3 * Math.cos(3 * a))));
+  }
+  await page.mouse.up();
+  await frame(page);
+  await setSlider(page, 'epsilon', 0.3);
+  const numbers = async (p) => ({ samples: await num(p, 'samples'), edges: await num(p, 'edges'), missing: await stat(p, 'missing') });
+  const drawn = await numbers(page);
+  const shown = await picture(page);
+  const link = await copyLink(page);
+  assert.ok(JSON.parse(Buffer.from(link.split('&s=')[1], 'base64url').toString('utf8')).p.curve.length >= 20, 'the stroke is in the link');
+  // Another preset leaves nothing of the drawing in a link.
+  await page.selectOption('#shape', 'ellipse');
+  await frame(page);
+  assert.equal(JSON.parse(Buffer.from((await copyLink(page)).split('&s=')[1], 'base64url').toString('utf8')).p, undefined);
+  await finish(page, 'files-drawn-curve', errors, context);
+  const fresh = await openUrl(link);
+  assert.equal(await fresh.page.inputValue('#shape'), 'drawn');
+  assert.deepEqual(await numbers(fresh.page), drawn, 'the same sample and crust of the same curve');
+  assert.equal(await picture(fresh.page), shown, 'the same picture');
+  await finish(fresh.page, 'files-drawn-curve-restored', fresh.errors, fresh.context);
+});
+
 test('a shared link carries a loaded PSLG; a broken link says so; plain hashes still navigate', async () => {
   const { page, errors, context } = await open('pslg-editor');
   await pick(page, 'frame.poly', sample('frame.poly'));

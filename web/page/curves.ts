@@ -91,6 +91,9 @@ export function curvePicker(host: LessonHost, state: CurveState, allowDrawing = 
   const onStatus = (m: string) => host.message(m);
   let drawing = false;
   let stroke: number[] = [];
+  /** The stroke the drawn curve was made from, for the share link (the curve is recomputed from it). */
+  let drawn: number[] | null = null;
+  const fromStroke = (points: number[]) => freehandCurve(points, { closed: true, passes: 30, n: DENSE });
   const options: [string, string][] = Object.entries(PRESETS).map(([k, p]) => [k, p.label]);
   if (allowDrawing) options.push(['drawn', 'your own (draw it)']);
   const select = host.select('shape', 'curve', options, state.name, (v) => {
@@ -127,7 +130,8 @@ export function curvePicker(host: LessonHost, state: CurveState, allowDrawing = 
       return;
     }
     try {
-      state.set(freehandCurve(points, { closed: true, passes: 30, n: DENSE }), 'drawn');
+      state.set(fromStroke(points), 'drawn');
+      drawn = points;
       drawing = false;
       select.value = 'drawn';
       onStatus('');
@@ -135,6 +139,20 @@ export function curvePicker(host: LessonHost, state: CurveState, allowDrawing = 
       onStatus(`that stroke crosses itself or is too tight (${err instanceof Error ? err.message : err}); draw it again`);
     }
   });
+  host.sharePart(
+    'curve',
+    () => (state.name === 'drawn' && drawn ? drawn : undefined),
+    (value) => {
+      if (!Array.isArray(value) || value.length < 20 || value.length % 2 !== 0 || !value.every((v) => typeof v === 'number' && Number.isFinite(v))) {
+        throw new Error('the drawn curve is not a list of x, y numbers');
+      }
+      state.set(fromStroke(value), 'drawn');
+      drawn = value;
+      drawing = false;
+      select.value = 'drawn';
+      onStatus('');
+    },
+  );
   return { drawing: () => drawing, stroke: () => stroke };
 }
 

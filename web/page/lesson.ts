@@ -74,6 +74,9 @@ export class LessonHost {
   readonly scene: Scene;
   /** What the lesson offers the toolbar (`offer`). */
   offers: LessonOffers = {};
+  /** Parts of the state kept by the page's own components (a drawn curve), by key, for the share
+   * link beside the controls and the lesson's own state: `sharePart`. */
+  readonly parts = new Map<string, { get(): unknown; set(value: unknown): void }>();
   /** The controls made through `toggle`, `number`, `slider` and `select`, in order, by id. */
   private readonly inputs = new Map<string, Control>();
   private readonly context: CanvasRenderingContext2D;
@@ -276,6 +279,13 @@ export class LessonHost {
       if (this.drawFrame) this.drawFrame(this.context);
       else this.scene.draw(this.context);
     });
+  }
+
+  /** A component's part of the share link: `get` gives a JSON-able value or undefined (nothing to
+   * keep), `set` restores one (after the controls, before the lesson's own state) and throws an
+   * Error saying what is wrong with a bad one. */
+  sharePart(key: string, get: () => unknown, set: (value: unknown) => void): void {
+    this.parts.set(key, { get, set });
   }
 
   /** Offers the toolbar file loading, a mesh to download or a state to share (see `LessonOffers`). */

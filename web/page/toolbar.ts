@@ -4,7 +4,8 @@
 // .off, and copy a link that holds the lesson, its controls and its points.
 //
 // The link is index.html#lesson-id&s=STATE, STATE the base64url of the JSON
-// { c: { control id: value }, l: the lesson's own state }; plain #lesson-id still works.
+// { c: { control id: value }, p: { part: value } (a drawn curve), l: the lesson's own state };
+// plain #lesson-id still works.
 
 import type { Lesson, LessonHost } from './lesson.js';
 import { FileError, acceptList, describeKinds, meshFormats, parseFile, writeMesh } from './files.js';
@@ -13,6 +14,8 @@ import { FileError, acceptList, describeKinds, meshFormats, parseFile, writeMesh
 export interface SharedState {
   /** Control values by id (LessonHost.controlValues). */
   c?: Record<string, string | boolean>;
+  /** The page components' parts (LessonHost.sharePart), by key. */
+  p?: Record<string, unknown>;
   /** The lesson's getState(). */
   l?: unknown;
 }
@@ -200,6 +203,12 @@ export function buildToolbar(host: LessonHost, lesson: Lesson, element: HTMLElem
   linkLabel.textContent = 'link to this lesson and its state';
   button(share, 'copy-link', 'Copy link', () => {
     const state: SharedState = { c: host.controlValues() };
+    const parts: Record<string, unknown> = {};
+    for (const [key, part] of host.parts) {
+      const v = part.get();
+      if (v !== undefined) parts[key] = v;
+    }
+    if (Object.keys(parts).length) state.p = parts;
     const own = offers.getState?.();
     if (own !== undefined) state.l = own;
     const address = (s: SharedState) => `${location.origin}${location.pathname}${location.search}#${lesson.id}&s=${encodeState(s)}`;
@@ -231,6 +240,11 @@ export function restoreState(host: LessonHost, encoded: string): void {
   try {
     const state = decodeState(encoded);
     const skipped = host.restoreControls(state.c ?? {});
+    for (const [key, value] of Object.entries(state.p ?? {})) {
+      const part = host.parts.get(key);
+      if (!part) throw new Error(`this lesson keeps no ${key}`);
+      part.set(value);
+    }
     if (state.l !== undefined) {
       if (!host.offers.setState) throw new Error('this lesson keeps no state beyond its controls');
       host.offers.setState(state.l);
