@@ -122,5 +122,20 @@ test('bad input throws an Error naming it, and the module keeps working', () => 
   assert.throws(() => scene.setView({ scale: 0, tx: 0, ty: 0, dpr: 1 }), /scale and dpr must be positive/);
   scene.points('p', [10, 10]);
   assert.ok(scene.render().width > 0);
+  // Shapes with a corner that is not a number, or beyond what the device can hold, draw nothing
+  // (no trap, which render() would throw as an internal error: a fill with a NaN corner once reached
+  // tiny-skia's edge list).
+  const before = scene.rgba();
+  scene.triangles('t', [NaN, 5, 15, 5, 10, 15, 1e300, 2, 3, 4, 5, 6], [0, 1, 2, 3, 4, 5], '#d55e00');
+  scene.polygons('v', [2, 2, NaN, 9, 9, 2], Uint32Array.of(0, 3), { fill: '#009e73' });
+  scene.arrows('a', [1, 1, Infinity, 4]);
+  scene.render();
+  assert.deepEqual(scene.rgba(), before, 'nothing drawn');
   scene.free();
+  // The fuzzer's case (fuzz/seeds/render/polygon-with-a-nan-corner).
+  const small = new Scene(96, 64);
+  small.setView({ scale: 1, tx: 0, ty: 0, dpr: 1 });
+  small.triangles('t', [NaN, 60.436509803921574, 60.436509803921574, 60.436509803921574, 60.57, 15.103019607843137], Uint32Array.of(0, 1, 2), 0x02000000);
+  assert.ok(small.render().width > 0);
+  small.free();
 });

@@ -648,10 +648,28 @@ impl Scene {
                     hits.extend_from_slice(&hit);
                 }
             }
-            // Fills, grouped by colour into one path each.
-            let mut fills: Vec<(Rgba, PathBuilder)> = Vec::new();
+            // Fills, grouped by colour into one path each. A colour with a polygon in a region has
+            // all its polygons in the path, not only those touching a region: tiny-skia's coverage
+            // of a pixel depends a little on the rest of the path (the fuzzer found pixels one
+            // level apart), and a region must get the full frame's pixels.
+            let mut colors: Vec<Rgba> = Vec::new();
             for (item, ..) in &visible {
+                if matches!(item.shape, Shape::Polygon(_)) && !colors.contains(&item.style.color) {
+                    colors.push(item.style.color);
+                }
+            }
+            let mut fills: Vec<(Rgba, PathBuilder)> = Vec::new();
+            let polygons = if colors.is_empty() { &list[..0] } else { &list[..] };
+            for item in polygons.iter().map(|e| &l.items[e.3 as usize]) {
+                if !colors.contains(&item.style.color) {
+                    continue;
+                }
                 if let Shape::Polygon(points) = &item.shape {
+                    // A corner off every number (NaN, or beyond f32 on the device) draws nothing, as
+                    // for the other shapes; tiny-skia would take it into its edge list.
+                    if !points.iter().all(|p| view.to_device(*p).iter().all(|v| v.is_finite())) {
+                        continue;
+                    }
                     let slot = match fills.iter().position(|(c, _)| *c == item.style.color) {
                         Some(i) => i,
                         None => {
@@ -1076,6 +1094,9 @@ fn draw_arrow(
     style: &Style,
     dpr: f32,
 ) {
+    if !a.iter().chain(&b).all(|v| v.is_finite()) {
+        return;
+    }
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let len = (dx * dx + dy * dy).sqrt();
     if len.is_nan() || len <= 0.0 {

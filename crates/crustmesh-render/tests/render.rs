@@ -4,7 +4,7 @@
 //! Golden images live in tests/golden; `UPDATE_GOLDEN=1 cargo test -p crustmesh-render` rewrites
 //! them (look at the pictures before committing).
 
-use crustmesh_render::{palette, raster, Clip, Rgba, Scene, State, Style, View};
+use crustmesh_render::{palette, raster, Clip, Item, Rgba, Scene, Shape, State, Style, View};
 use std::path::PathBuf;
 use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke, Transform};
 
@@ -335,4 +335,41 @@ fn bad_input_is_an_error() {
     s.segments(l, &[f64::NAN, 0.0, 1e300, -1e300], &[0, 1], Style::EDGES).unwrap();
     s.circles(l, &[5.0, 5.0, f64::INFINITY, 5.0, 5.0, -3.0], Style::CIRCLES).unwrap();
     s.render();
+}
+
+/// The fuzzer's first finding in the renderer (fuzz/seeds/render/polygon-with-a-nan-corner): a
+/// filled triangle with a NaN corner reached tiny-skia's edge list, which panicked. Shapes with a
+/// corner that is not a number, or beyond f32 on the device, now draw nothing, as segments and
+/// discs already did.
+#[test]
+fn shapes_with_non_finite_corners_draw_nothing() {
+    let mut s = scene(96, 64);
+    let l = s.layer("t");
+    s.push(
+        l,
+        Item {
+            shape: Shape::Polygon(
+                vec![
+                    [f64::NAN, 60.436509803921574],
+                    [60.436509803921574, 60.436509803921574],
+                    [60.57, 15.103019607843137],
+                ]
+                .into(),
+            ),
+            style: Style::new(Rgba::new(2, 0, 0, 0)),
+        },
+    )
+    .unwrap();
+    s.push(
+        l,
+        Item {
+            shape: Shape::Polygon(vec![[1e300, 2.0], [3.0, 4.0], [50.0, 60.0]].into()),
+            style: Style::new(Rgba::new(0, 0, 0, 255)),
+        },
+    )
+    .unwrap();
+    s.push(l, Item { shape: Shape::Arrow([1.0, 1.0], [f64::INFINITY, 4.0]), style: Style::EDGES }).unwrap();
+    assert!(!s.render().is_empty());
+    let white = s.pixmap().data().iter().all(|&v| v == 255);
+    assert!(white, "nothing drawn");
 }
