@@ -30,6 +30,16 @@ interface Layer {
 
 const copy = (a: ArrayLike<number>): Float64Array => Float64Array.from(a);
 
+/** The segments between the points `c` given by the id pairs `e`. */
+function segmentItems(c: Float64Array, e: Uint32Array, s: { color: number; width: number }): Item[] {
+  const items: Item[] = [];
+  for (let k = 0; k + 1 < e.length; k += 2) {
+    const [a, b] = [e[k], e[k + 1]];
+    items.push({ kind: 'segment', x0: c[2 * a], y0: c[2 * a + 1], x1: c[2 * b], y1: c[2 * b + 1], color: s.color, width: s.width });
+  }
+  return items;
+}
+
 /** A style as a highlight state changes it (crustmesh-render's `Style::with_state`). */
 function styled(style: Style, fallback: number, width: number, radius: number): { color: number; width: number; radius: number } {
   const color = rgba(style.color ?? fallback);
@@ -111,14 +121,7 @@ export class RecordingScene extends Scene {
     super.segments(name, coords, ids, style);
     const s = styled(style, palette().edge, 1, 3);
     const [c, e] = [copy(coords), Uint32Array.from(ids)];
-    this.add(name, e.length >> 1, () => {
-      const items: Item[] = [];
-      for (let k = 0; k + 1 < e.length; k += 2) {
-        const [a, b] = [e[k], e[k + 1]];
-        items.push({ kind: 'segment', x0: c[2 * a], y0: c[2 * a + 1], x1: c[2 * b], y1: c[2 * b + 1], color: s.color, width: s.width });
-      }
-      return items;
-    });
+    this.add(name, e.length >> 1, () => segmentItems(c, e, s));
     return this;
   }
 
@@ -130,14 +133,7 @@ export class RecordingScene extends Scene {
     const { triangles, halfedges } = t;
     for (let e = 0; e < triangles.length; e++) if (halfedges[e] <= e) ids.push(triangles[e], triangles[e % 3 === 2 ? e - 2 : e + 1]);
     const [c, e] = [copy(coords), Uint32Array.from(ids)];
-    this.add(name, e.length >> 1, () => {
-      const items: Item[] = [];
-      for (let k = 0; k + 1 < e.length; k += 2) {
-        const [a, b] = [e[k], e[k + 1]];
-        items.push({ kind: 'segment', x0: c[2 * a], y0: c[2 * a + 1], x1: c[2 * b], y1: c[2 * b + 1], color: s.color, width: s.width });
-      }
-      return items;
-    });
+    this.add(name, e.length >> 1, () => segmentItems(c, e, s));
     return this;
   }
 

@@ -42,6 +42,16 @@ export function readTriangle(text: string, format: TriangleReadFormat): Triangle
   }
 }
 
+/** Vertex ids as a Uint32Array; throws an Error naming the first that is not one. */
+function ids(a: ArrayLike<number> | undefined, argument: string): Uint32Array {
+  const list = a ?? [];
+  for (let k = 0; k < list.length; k++) {
+    const v = list[k];
+    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) throw new Error(`${argument}[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
+  }
+  return list instanceof Uint32Array ? list : Uint32Array.from(list);
+}
+
 /**
  * Writes a mesh or a PSLG as Triangle does, numbered from 1: `node` its vertices, `ele` its
  * triangles (three 0-based ids each in, 1-based out), `poly` its vertices, segments and holes.
@@ -55,14 +65,6 @@ export function writeTriangle(
 ): string {
   assertReady();
   if (mesh == null || typeof mesh !== 'object') throw new Error('mesh: expected { vertices, triangles, segments, holes }');
-  const ids = (a: ArrayLike<number> | undefined, argument: string) => {
-    const list = a ?? [];
-    for (let k = 0; k < list.length; k++) {
-      const v = list[k];
-      if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) throw new Error(`${argument}[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
-    }
-    return list instanceof Uint32Array ? list : Uint32Array.from(list);
-  };
   return raw.writeTriangle(
     format,
     asFloat64(mesh.vertices, 'mesh.vertices'),
@@ -88,13 +90,5 @@ export function writeTetMesh(
 ): string {
   assertReady();
   if (mesh == null || typeof mesh !== 'object') throw new Error('mesh: expected { vertices, tetrahedra, boundary }');
-  const ids = (a: ArrayLike<number> | undefined, argument: string) => {
-    const list = a ?? [];
-    for (let k = 0; k < list.length; k++) {
-      const v = list[k];
-      if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) throw new Error(`${argument}[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
-    }
-    return list instanceof Uint32Array ? list : Uint32Array.from(list);
-  };
   return raw.writeTetMesh(format, asFloat64(mesh.vertices, 'mesh.vertices'), ids(mesh.tetrahedra, 'mesh.tetrahedra'), ids(mesh.boundary, 'mesh.boundary'));
 }
