@@ -98,6 +98,8 @@ struct Layer {
     /// item instead of re-deriving every box, hash and the order. Its buffer is reused.
     previous: Vec<Item>,
     previous_valid: bool,
+    /// The box around the layer's fills as last drawn (empty: none).
+    drawn_fills: Clip,
 }
 
 /// Named layers drawn into one pixmap; see the [module docs](self).
@@ -236,6 +238,7 @@ impl Scene {
             changed: true,
             previous: Vec::new(),
             previous_valid: false,
+            drawn_fills: Clip::EMPTY,
         });
         self.layers.len() - 1
     }
@@ -505,10 +508,12 @@ impl Scene {
         let mut now: Vec<Vec<Entry>> = Vec::with_capacity(self.layers.len());
         for l in &mut self.layers {
             let unchanged = same_state && !l.changed;
+            let mut any_change = false;
             let positional = if !unchanged && same_state && l.previous_valid {
                 refilled(l, &view, &order, |b| {
                     if !redraw_all && l_visible_both(l) {
-                        dirty.mark(b)
+                        dirty.mark(b);
+                        any_change = true;
                     }
                 })
             } else {
@@ -540,9 +545,27 @@ impl Scene {
                     let shown = if l.visible || unchanged { &list } else { &l.drawn };
                     shown.iter().for_each(|e| dirty.mark(&e.2));
                 } else if l.visible && l.changed && !compared {
-                    diff_boxes(&l.drawn, &list, |b| dirty.mark(b));
+                    diff_boxes(&l.drawn, &list, |b| {
+                        dirty.mark(b);
+                        any_change = true;
+                    });
                 }
             }
+            // tiny-skia's coverage of a pixel depends slightly on the whole path it fills (one
+            // path per colour), not only on the polygons over the pixel: when a layer with fills
+            // changes, everything its fills cover, before and after, is redrawn.
+            let fills = if unchanged {
+                l.drawn_fills
+            } else {
+                list.iter()
+                    .filter(|e| matches!(l.items[e.3 as usize].shape, Shape::Polygon(_)))
+                    .fold(Clip::EMPTY, |d, e| d.union(&e.2))
+            };
+            if any_change {
+                dirty.mark(&fills);
+                dirty.mark(&l.drawn_fills);
+            }
+            l.drawn_fills = fills;
             now.push(list);
         }
         let regions = dirty.regions();

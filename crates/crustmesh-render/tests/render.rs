@@ -187,7 +187,8 @@ fn incremental_frames_equal_full_redraws() {
 }
 
 /// Two changes at opposite corners redraw two small regions, not the rectangle between them, and
-/// the frame is still the frame drawn from scratch.
+/// the frame is still the frame drawn from scratch (the fills, which do not move, drawn through the
+/// regions' mask).
 #[test]
 fn far_apart_changes_redraw_separate_regions() {
     let fill = |s: &mut Scene, dx: f64| {
@@ -195,9 +196,27 @@ fn far_apart_changes_redraw_separate_regions() {
         for l in [f, e, p] {
             s.clear(l).unwrap();
         }
-        let pts =
-            [20.0 + dx, 20.0, 60.0, 30.0, 280.0 - dx, 270.0, 240.0, 260.0, 150.0, 150.0, 40.0, 60.0, 262.0, 290.0];
-        s.triangles(f, &pts, &[0, 1, 5, 2, 3, 6], &[0x56b4_e980]).unwrap();
+        let pts = [
+            20.0 + dx,
+            20.0,
+            60.0,
+            30.0,
+            280.0 - dx,
+            270.0,
+            240.0,
+            260.0,
+            150.0,
+            150.0,
+            40.0,
+            60.0,
+            262.0,
+            290.0,
+            30.0,
+            52.0,
+            250.0,
+            282.0,
+        ];
+        s.triangles(f, &pts, &[1, 5, 7, 3, 6, 8], &[0x56b4_e980]).unwrap();
         s.segments(e, &pts, &[0, 1, 2, 3], Style::EDGES).unwrap();
         s.arrows(e, &[pts[0], pts[1], pts[10], pts[11], pts[4], pts[5], pts[6], pts[7]], Style::EDGES).unwrap();
         s.points(p, &pts, Style::POINTS).unwrap();
@@ -372,4 +391,44 @@ fn shapes_with_non_finite_corners_draw_nothing() {
     assert!(!s.render().is_empty());
     let white = s.pixmap().data().iter().all(|&v| v == 255);
     assert!(white, "nothing drawn");
+}
+
+/// A mesh filled triangle by triangle (four translucent colours, as a lesson replays a mesher):
+/// every incremental frame is the frame drawn from scratch. tiny-skia's coverage of a pixel
+/// depends slightly on the whole path of its colour, so a triangle added on one side changed
+/// pixels of that colour on the other side; a layer whose fills change now has all of them redrawn.
+#[test]
+fn fills_added_one_by_one_equal_full_redraws() {
+    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
+    let mut r = move || {
+        rng ^= rng >> 12;
+        rng ^= rng << 25;
+        rng ^= rng >> 27;
+        (rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let coords: Vec<f64> = (0..150).flat_map(|_| [20.0 + r() * 260.0, 20.0 + r() * 160.0]).collect();
+    let t = crustmesh::triangulate(&coords).unwrap();
+    let n = t.triangles.len() / 3;
+    let colors: Vec<u32> = (0..n).map(|k| [0xd55e_0080u32, 0x009e_7380, 0x56b4_e9ff, 0xf0e4_42c0][k % 4]).collect();
+    let draw = |s: &mut Scene, step: usize| {
+        let (f, e) = (s.layer("fill"), s.layer("edges"));
+        s.clear(f).unwrap();
+        s.clear(e).unwrap();
+        s.triangles(f, &coords, &t.triangles[..3 * step], &colors[..step]).unwrap();
+        let ids: Vec<u32> =
+            t.triangles[..3 * step].chunks_exact(3).flat_map(|tr| [tr[0], tr[1], tr[1], tr[2], tr[2], tr[0]]).collect();
+        s.segments(e, &coords, &ids, Style { color: Rgba::new(0, 0, 0, 140), width: 0.75, radius: 1.0 }).unwrap();
+    };
+    let mut live = scene(300, 200);
+    for step in std::iter::once(n).chain(1..=n).step_by(3) {
+        draw(&mut live, step);
+        live.render();
+        let mut fresh = scene(300, 200);
+        draw(&mut fresh, step);
+        fresh.render();
+        assert!(
+            live.pixmap().data() == fresh.pixmap().data(),
+            "step {step}: the incremental frame differs from a full redraw"
+        );
+    }
 }
