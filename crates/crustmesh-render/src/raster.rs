@@ -163,16 +163,25 @@ impl Ink {
     /// opaque.
     #[inline(always)]
     fn hairline_cells(&self, pixels: &mut [u8], base: usize, minor: usize, lo: i64, len: i64, span: i64) {
-        let c0 = ONE - (lo & (ONE - 1));
-        let rest = len - c0;
-        let c1 = rest.min(ONE);
-        let c2 = rest - c1;
+        let [k0, k1, k2] = hairline_coverage(lo, len, span);
         let i = base + (lo >> FRAC) as usize * minor;
-        self.blend_cell(cell(pixels, i), ((c0 * span) >> FRAC) as u32);
-        self.blend_cell(cell(pixels, i + minor), ((c1 * span) >> FRAC) as u32);
-        if c2 > 0 {
-            self.blend_cell(cell(pixels, i + 2 * minor), ((c2 * span) >> FRAC) as u32);
+        self.blend_cell(cell(pixels, i), k0 as u32);
+        self.blend_cell(cell(pixels, i + minor), k1 as u32);
+        if k2 > 0 {
+            self.blend_cell(cell(pixels, i + 2 * minor), k2 as u32);
         }
+    }
+
+    /// This opaque ink over the opaque pixel `d` (RGBA as a little-endian word) at coverage
+    /// `k / 256`: per channel `d + (s - d) k / 256` rounded down, written as
+    /// `(d (256 - k) + s k) / 256`, two channels per multiply (each lane stays below 2^16); alpha
+    /// stays 255.
+    #[inline(always)]
+    fn over_opaque(&self, d: u32, k: u32) -> u32 {
+        let keep = 256 - k;
+        let rb = (((d & 0x00ff_00ff) * keep + self.rb * k) >> 8) & 0x00ff_00ff;
+        let ga = (((d >> 8) & 0x00ff_00ff) * keep + self.ga * k) & 0xff00_ff00;
+        rb | ga
     }
 
     /// `blend_k` of an opaque ink onto one pixel.
@@ -180,10 +189,7 @@ impl Ink {
     fn blend_cell(&self, px: &mut [u8; 4], k: u32) {
         let d = u32::from_le_bytes(*px);
         if d >> 24 == 255 {
-            let keep = 256 - k;
-            let rb = (((d & 0x00ff_00ff) * keep + self.rb * k) >> 8) & 0x00ff_00ff;
-            let ga = (((d >> 8) & 0x00ff_00ff) * keep + self.ga * k) & 0xff00_ff00;
-            *px = (rb | ga).to_le_bytes();
+            *px = self.over_opaque(d, k).to_le_bytes();
         } else {
             self.blend_k(px, k);
         }
@@ -194,13 +200,7 @@ impl Ink {
     fn blend_k(&self, px: &mut [u8], k: u32) {
         let d = u32::from_le_bytes([px[0], px[1], px[2], px[3]]);
         if self.c[3] == 255 && d >> 24 == 255 {
-            // Opaque ink on an opaque pixel (the common case): per channel `d + (s - d) k / 256`
-            // rounded down, written as `(d (256 - k) + s k) / 256`, two channels per multiply
-            // (each lane stays below 2^16); alpha stays 255.
-            let keep = 256 - k;
-            let rb = (((d & 0x00ff_00ff) * keep + self.rb * k) >> 8) & 0x00ff_00ff;
-            let ga = (((d >> 8) & 0x00ff_00ff) * keep + self.ga * k) & 0xff00_ff00;
-            px.copy_from_slice(&(rb | ga).to_le_bytes());
+            px.copy_from_slice(&self.over_opaque(d, k).to_le_bytes());
             return;
         }
         if k == 0 {
@@ -352,11 +352,7 @@ fn hairline(pixels: &mut [u8], stride: usize, clip: Clip, steep: bool, seg: [f32
     let fade_k = fixed_span(fade as f64);
     let row = |pixels: &mut [u8], m: i32, lo: i64, span: i64| {
         let n0 = (lo >> FRAC) as i32;
-        let c0 = ONE - (lo & (ONE - 1));
-        let rest = len - c0;
-        let c1 = rest.min(ONE);
-        let c2 = rest - c1;
-        let ks = [(c0 * span) >> FRAC, (c1 * span) >> FRAC, (c2 * span) >> FRAC];
+        let ks = hairline_coverage(lo, len, span);
         let base = m as usize * step_major;
         for (j, &k) in ks.iter().enumerate() {
             let n = n0 + j as i32;
@@ -411,6 +407,19 @@ fn hairline(pixels: &mut [u8], stride: usize, clip: Clip, steep: bool, seg: [f32
             }
         }
     }
+}
+
+/// The coverages (of 256, times `span` of 256) of the two or three pixels a hairline row's interval
+/// touches: it starts at `lo` and is `len` long (fixed point, `len` between 1 and 2 pixels), so the
+/// first pixel gets `1 - frac(lo)`, the second `min(rest, 1)`, the third what remains (often 0).
+/// Both of `hairline`'s row loops use it, so a clipped row and a fast one give the same pixels.
+#[inline(always)]
+fn hairline_coverage(lo: i64, len: i64, span: i64) -> [i64; 3] {
+    let c0 = ONE - (lo & (ONE - 1));
+    let rest = len - c0;
+    let c1 = rest.min(ONE);
+    let c2 = rest - c1;
+    [(c0 * span) >> FRAC, (c1 * span) >> FRAC, (c2 * span) >> FRAC]
 }
 
 /// `x` in 16-bit fixed point, rounded.

@@ -243,24 +243,25 @@ impl Scene {
         self.layers.len() - 1
     }
 
-    fn layer_mut(&mut self, layer: usize) -> Result<&mut Layer> {
+    /// The layer, or an error naming it.
+    fn layer_at(&mut self, layer: usize) -> Result<&mut Layer> {
         let n = self.layers.len();
-        if let Some(l) = self.layers.get_mut(layer) {
-            l.changed = true;
-        }
         self.layers.get_mut(layer).ok_or_else(|| Error::InvalidArgument {
             argument: "layer",
             message: format!("layer {layer} does not exist (there are {n})"),
         })
     }
 
+    /// The layer, marked as changed (its items are about to be).
+    fn layer_mut(&mut self, layer: usize) -> Result<&mut Layer> {
+        let l = self.layer_at(layer)?;
+        l.changed = true;
+        Ok(l)
+    }
+
     /// Removes every item of a layer.
     pub fn clear(&mut self, layer: usize) -> Result<()> {
-        let n = self.layers.len();
-        let l = self.layers.get_mut(layer).ok_or_else(|| Error::InvalidArgument {
-            argument: "layer",
-            message: format!("layer {layer} does not exist (there are {n})"),
-        })?;
+        let l = self.layer_at(layer)?;
         if !l.changed {
             // The first change since the last frame: keep the drawn items to compare with.
             l.previous.clear();
@@ -275,12 +276,9 @@ impl Scene {
 
     /// Shows or hides a layer.
     pub fn set_visible(&mut self, layer: usize, visible: bool) -> Result<()> {
-        let n = self.layers.len();
         // Not a change of the items: the frame compares visibility on its own.
-        self.layers.get_mut(layer).map(|l| l.visible = visible).ok_or_else(|| Error::InvalidArgument {
-            argument: "layer",
-            message: format!("layer {layer} does not exist (there are {n})"),
-        })
+        self.layer_at(layer)?.visible = visible;
+        Ok(())
     }
 
     /// Number of items in a layer.
@@ -682,7 +680,7 @@ impl Scene {
                 }
             }
             let mut fills: Vec<(Rgba, PathBuilder)> = Vec::new();
-            let polygons = if colors.is_empty() { &list[..0] } else { &list[..] };
+            let polygons: &[Entry] = if colors.is_empty() { &[] } else { list };
             for item in polygons.iter().map(|e| &l.items[e.3 as usize]) {
                 if !colors.contains(&item.style.color) {
                     continue;
@@ -1031,13 +1029,9 @@ impl DirtyTiles {
 
     /// Marks the tiles a box touches (the part on the canvas).
     fn mark(&mut self, b: &Clip) {
-        let b = b.intersect(&self.canvas);
-        if b.is_empty() {
-            return;
-        }
-        let (c0, c1) = ((b.x0 / DIRTY_TILE) as usize, ((b.x1 - 1) / DIRTY_TILE) as usize);
-        for r in (b.y0 / DIRTY_TILE) as usize..=((b.y1 - 1) / DIRTY_TILE) as usize {
-            self.marked[r * self.cols + c0..=r * self.cols + c1].fill(true);
+        let (c0, c1, r0, r1) = self.span(b);
+        for r in r0..r1 {
+            self.marked[r * self.cols + c0..r * self.cols + c1].fill(true);
         }
     }
 

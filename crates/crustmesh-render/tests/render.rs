@@ -38,6 +38,24 @@ fn ring_of(n: usize, cx: f64, cy: f64, r: f64) -> Vec<f64> {
         .collect()
 }
 
+/// A reproducible stream of numbers in [0, 1) (xorshift64*).
+fn xorshift(mut state: u64) -> impl FnMut() -> f64 {
+    move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// The first pixel where two scenes' pictures differ, with both values, or None.
+fn first_difference(a: &Scene, b: &Scene) -> Option<String> {
+    let (p, q) = (a.pixmap().data(), b.pixmap().data());
+    let k = (0..p.len()).find(|&k| p[k] != q[k])? / 4;
+    let w = a.width() as usize;
+    Some(format!("pixel ({}, {}): {:?} vs {:?}", k % w, k / w, &p[4 * k..4 * k + 4], &q[4 * k..4 * k + 4]))
+}
+
 fn scene(w: u32, h: u32) -> Scene {
     let mut s = Scene::new(w, h).unwrap();
     s.set_view(View::default());
@@ -117,13 +135,7 @@ fn golden_triangulation_with_zoom_and_hidpi() {
 /// Whatever sequence of changes, a frame drawn incrementally is the frame drawn from scratch.
 #[test]
 fn incremental_frames_equal_full_redraws() {
-    let mut rng = 0x1234_5678_9abc_def0u64;
-    let mut rand = move || {
-        rng ^= rng >> 12;
-        rng ^= rng << 25;
-        rng ^= rng >> 27;
-        (rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rand = xorshift(0x1234_5678_9abc_def0);
     let mut coords: Vec<f64> = (0..120).map(|_| rand() * 300.0).collect();
     let mut live = scene(300, 300);
     let mut dirty_area = 0i64;
@@ -176,10 +188,8 @@ fn incremental_frames_equal_full_redraws() {
         let c = fresh.layer("circles");
         fresh.set_visible(c, show).unwrap();
         fresh.render();
-        if live.pixmap().data() != fresh.pixmap().data() {
-            let (a, b) = (live.pixmap().data(), fresh.pixmap().data());
-            let k = (0..a.len()).find(|&k| a[k] != b[k]).unwrap() / 4;
-            panic!("step {step}: the incremental frame differs from a full redraw at pixel ({}, {}): {:?} vs {:?}; dirty {d:?}", k % 300, k / 300, &a[4 * k..4 * k + 4], &b[4 * k..4 * k + 4]);
+        if let Some(at) = first_difference(&live, &fresh) {
+            panic!("step {step}: the incremental frame differs from a full redraw at {at}; dirty {d:?}");
         }
     }
     assert!(dirty_area < 40 * 300 * 300 / 2, "frames redraw less than the whole canvas on average ({dirty_area})");
@@ -244,16 +254,8 @@ fn far_apart_changes_redraw_separate_regions() {
     let mut fresh = scene(300, 300);
     fill(&mut fresh, 6.0);
     fresh.render();
-    let (a, b) = (live.pixmap().data(), fresh.pixmap().data());
-    if let Some(k) = (0..a.len()).find(|&k| a[k] != b[k]) {
-        let k = k / 4;
-        panic!(
-            "the frame differs from a full redraw at ({}, {}): {:?} vs {:?}; regions {regions:?}",
-            k % 300,
-            k / 300,
-            &a[4 * k..4 * k + 4],
-            &b[4 * k..4 * k + 4]
-        );
+    if let Some(at) = first_difference(&live, &fresh) {
+        panic!("the frame differs from a full redraw at {at}; regions {regions:?}");
     }
 }
 
@@ -399,13 +401,7 @@ fn shapes_with_non_finite_corners_draw_nothing() {
 /// pixels of that colour on the other side; a layer whose fills change now has all of them redrawn.
 #[test]
 fn fills_added_one_by_one_equal_full_redraws() {
-    let mut rng = 0x9E37_79B9_7F4A_7C15u64;
-    let mut r = move || {
-        rng ^= rng >> 12;
-        rng ^= rng << 25;
-        rng ^= rng >> 27;
-        (rng.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut r = xorshift(0x9E37_79B9_7F4A_7C15);
     let coords: Vec<f64> = (0..150).flat_map(|_| [20.0 + r() * 260.0, 20.0 + r() * 160.0]).collect();
     let t = crustmesh::triangulate(&coords).unwrap();
     let n = t.triangles.len() / 3;

@@ -269,17 +269,21 @@ mod tests {
     use super::*;
     use crate::delaunay::Orientation;
 
+    /// The samples of `tests/fixtures/crust-flat-triangle.txt` (x y per line, `#` comments).
+    fn flat_triangle() -> Vec<f64> {
+        include_str!("../tests/fixtures/crust-flat-triangle.txt")
+            .lines()
+            .filter(|l| !l.starts_with('#'))
+            .flat_map(|l| l.split_whitespace().map(|x| x.parse::<f64>().unwrap()))
+            .collect()
+    }
+
     /// The one-step crust depends on the triangulation, not on how it is laid out: the same
     /// triangles, each listed from another corner and in another order, give the same edges (and
     /// the two-step crust's).
     #[test]
     fn the_crust_does_not_depend_on_the_triangulations_layout() {
-        let text = include_str!("../tests/fixtures/crust-flat-triangle.txt");
-        let coords: Vec<f64> = text
-            .lines()
-            .filter(|l| !l.starts_with('#'))
-            .flat_map(|l| l.split_whitespace().map(|x| x.parse::<f64>().unwrap()))
-            .collect();
+        let coords = flat_triangle();
         let sorted = |edges: Vec<[u32; 2]>| {
             let mut e: Vec<[u32; 2]> = edges.into_iter().map(|[a, b]| [a.min(b), a.max(b)]).collect();
             e.sort_unstable();
@@ -308,12 +312,7 @@ mod tests {
     /// with the Voronoi vertices the two-step crust inserts.
     #[test]
     fn the_crust_with_its_delaunay_triangulation_is_the_crust() {
-        let text = include_str!("../tests/fixtures/crust-flat-triangle.txt");
-        let flat: Vec<f64> = text
-            .lines()
-            .filter(|l| !l.starts_with('#'))
-            .flat_map(|l| l.split_whitespace().map(|x| x.parse::<f64>().unwrap()))
-            .collect();
+        let flat = flat_triangle();
         let ellipse: Vec<f64> = (0..300)
             .flat_map(|i| {
                 let a = i as f64 / 300.0 * std::f64::consts::TAU;
