@@ -27,7 +27,7 @@ pub enum Error {
         value: f64,
     },
     /// A coordinate whose magnitude is outside the range where the exact predicates are exact
-    /// (see [`crate::predicates::MAX_COORDINATE`] and [`crate::predicates::MIN_COORDINATE`]).
+    /// (see [`crate::kernel::predicates::MAX_COORDINATE`] and [`crate::kernel::predicates::MIN_COORDINATE`]).
     OutOfRange {
         /// Name of the argument.
         argument: &'static str,
@@ -92,8 +92,8 @@ impl fmt::Display for Error {
                 f,
                 "{argument}[{index}] = {value:e} is outside the range of the exact predicates \
                  (a nonzero magnitude must lie in [{:e}, {:e}])",
-                crate::predicates::MIN_COORDINATE,
-                crate::predicates::MAX_COORDINATE
+                crate::kernel::predicates::MIN_COORDINATE,
+                crate::kernel::predicates::MAX_COORDINATE
             ),
             Error::TooManyPoints { count, limit } => {
                 write!(f, "{count} points given; the limit is {limit}")

@@ -22,40 +22,23 @@
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
 
-pub mod check;
-pub mod cocone;
-pub mod crust;
-pub mod crust3d;
-pub mod curve;
 pub mod delaunay;
 pub mod delaunay3d;
 pub mod error;
-pub mod fem;
 pub mod formats;
-pub mod geometry;
-pub mod kdtree;
-pub mod lfs;
-pub mod lloyd;
-pub mod manifold;
-pub mod medial_axis;
-pub mod mesh;
-pub mod mesh3d;
-pub mod nn_crust;
-pub mod odt;
-pub mod off_center;
-pub mod optimize;
-pub mod poles;
-pub mod polyhedron;
-pub mod predicates;
-pub mod pslg;
-pub mod quality;
+pub mod kernel;
+pub mod meshing;
+pub mod meshing3d;
 pub mod reconstruction;
-pub mod ruppert;
-pub mod sampling;
-pub mod sampling3d;
-pub mod smoothing;
-pub mod structured;
-pub mod voronoi;
+pub mod reconstruction3d;
+
+// The module paths of earlier releases, each the same module as its home by chapter.
+pub use delaunay::{check, voronoi};
+pub use kernel::{geometry, kdtree, predicates};
+pub use meshing::{fem, lloyd, mesh, odt, off_center, optimize, pslg, quality, ruppert, smoothing, structured};
+pub use meshing3d::{mesh3d, polyhedron};
+pub use reconstruction::{crust, curve, lfs, medial_axis, nn_crust, sampling};
+pub use reconstruction3d::{cocone, crust3d, manifold, poles, sampling3d};
 
 pub use crust::{crust, crust_stages, crust_with_delaunay};
 pub use curve::Curve;

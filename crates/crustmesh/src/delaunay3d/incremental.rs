@@ -27,8 +27,10 @@
 
 use std::collections::HashMap;
 
-use super::{brio_order, distinct_points, orient3d_sign, Builder, TetMesh, DEAD, INF};
+use super::{distinct_points, Builder, TetMesh, DEAD, INF};
 use crate::error::{Error, Result};
+use crate::kernel::order::brio_order_3d as brio_order;
+use crate::kernel::predicates::{insphere_sign, orient3d_sign, sos_insphere};
 
 /// Where a point lies in a [`Delaunay3d`] (see [`Delaunay3d::locate`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -80,11 +82,11 @@ fn key(p: [f64; 3]) -> [u64; 3] {
 
 impl Delaunay3d {
     /// The Delaunay tetrahedralization of `coords` (x, y, z per point; argument `coords`: finite,
-    /// within the exact range of [`crate::predicates`], at most [`crate::delaunay::MAX_POINTS`]
+    /// within the exact range of [`crate::kernel::predicates`], at most [`crate::delaunay::MAX_POINTS`]
     /// points), built in the BRIO order of [`delaunay3d`](super::delaunay3d). Duplicates are merged
     /// (the first index is kept; the others are ids of the same point, in no tetrahedron).
     pub fn new(coords: &[f64]) -> Result<Self> {
-        crate::predicates::check_coords("coords", coords, 3)?;
+        crate::kernel::predicates::check_coords("coords", coords, 3)?;
         let n = coords.len() / 3;
         if n > crate::delaunay::MAX_POINTS {
             return Err(Error::TooManyPoints { count: n, limit: crate::delaunay::MAX_POINTS });
@@ -117,7 +119,7 @@ impl Delaunay3d {
     /// Inserts the point `p` (argument `p`: finite, within the exact range) and returns its id: the
     /// next id for a new point, the existing id for a duplicate.
     pub fn insert(&mut self, p: [f64; 3]) -> Result<u32> {
-        crate::predicates::check_coords("p", &p, 3)?;
+        crate::kernel::predicates::check_coords("p", &p, 3)?;
         if let Some(&id) = self.by_coords.get(&key(p)) {
             return Ok(id);
         }
@@ -448,12 +450,12 @@ impl Delaunay3d {
                 return o > 0.0;
             }
             let pts = [b.p(v[0]), b.p(v[1]), b.p(v[2]), b.p(v[3]), p];
-            let s = super::insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
+            let s = insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
             if s != 0.0 {
                 return s > 0.0;
             }
             let o = |x: u32| b.orig[x as usize];
-            super::sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), rank])
+            sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), rank])
         };
         let mut seen = std::collections::HashSet::new();
         let mut stack = vec![seed];

@@ -305,8 +305,8 @@ pub struct PolyFile {
 
 impl PolyFile {
     /// The PSLG it describes.
-    pub fn pslg(&self) -> crate::pslg::Pslg {
-        crate::pslg::Pslg {
+    pub fn pslg(&self) -> crate::meshing::pslg::Pslg {
+        crate::meshing::pslg::Pslg {
             vertices: self.nodes.coords.clone(),
             segments: self.segments.clone(),
             holes: self.holes.clone(),
