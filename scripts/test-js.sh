@@ -2,6 +2,8 @@
 # The JS test layers alone (after scripts/build.sh): pack the npm package, install the tarball into
 # a temporary app, and run the node:test suites there, so `import ... from 'crustmesh'` resolves to
 # the packed package exactly as a user's app would. Arguments narrow the suites (file names).
+# CRUSTMESH_TARBALL=path.tgz installs that package instead of packing this checkout (e.g. to
+# regenerate tests/fixtures/golden-npm.json from a saved package: with CRUSTMESH_BLESS=1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
@@ -10,8 +12,12 @@ step() { echo; echo "==== $* ===="; }
 step "npm pack, install the tarball into a temporary app"
 app=$(mktemp -d)
 trap 'rm -rf "$app"' EXIT
-npm pack --silent --pack-destination "$app" >/dev/null
-tarball=$(ls "$app"/crustmesh-*.tgz)
+if [ -n "${CRUSTMESH_TARBALL:-}" ]; then
+  tarball=$(cd "$(dirname "$CRUSTMESH_TARBALL")" && pwd)/$(basename "$CRUSTMESH_TARBALL")
+else
+  npm pack --silent --pack-destination "$app" >/dev/null
+  tarball=$(ls "$app"/crustmesh-*.tgz)
+fi
 mkdir -p "$app/app/tests"
 printf '{ "name": "crustmesh-test-app", "private": true, "type": "module" }\n' > "$app/app/package.json"
 (cd "$app/app" && npm install --no-audit --no-fund --silent "$tarball")
