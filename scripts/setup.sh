@@ -26,16 +26,24 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 
+# The two tools share one target folder (their common dependencies compile once) and a lighter
+# release profile (no LTO, parallel code generation): they are test tools, and their optimisation
+# would cost more minutes on a fresh two-core machine than it ever saves.
+tool_install() {
+  CARGO_PROFILE_RELEASE_LTO=false CARGO_PROFILE_RELEASE_CODEGEN_UNITS=16 CARGO_PROFILE_RELEASE_DEBUG=false \
+    CARGO_PROFILE_RELEASE_OPT_LEVEL=2 cargo install --target-dir .cache/cargo-tools "$@"
+}
+
 if ! command -v wasm-pack >/dev/null 2>&1; then
-  say "installing wasm-pack from crates.io (about 2 minutes, once)"
-  cargo install wasm-pack --locked
+  say "installing wasm-pack from the Rust registry (once)"
+  tool_install wasm-pack --locked
 fi
 
 bindgen_version=$(awk '/^name = "wasm-bindgen"$/ { getline; gsub(/version = |"/, ""); print; exit }' Cargo.lock)
 if ! wasm-bindgen --version 2>/dev/null | grep -q " ${bindgen_version}$"; then
-  say "installing wasm-bindgen-cli ${bindgen_version} (about 2.5 minutes, once)"
+  say "installing wasm-bindgen-cli ${bindgen_version} (once)"
   # Not --locked: the registry mirror here lacks one pinned transitive version of its lock file.
-  cargo install wasm-bindgen-cli --version "${bindgen_version}" --force
+  tool_install wasm-bindgen-cli --version "${bindgen_version}" --force
 fi
 
 if [ ! -f node_modules/.package-lock.json ] || [ package-lock.json -nt node_modules/.package-lock.json ]; then

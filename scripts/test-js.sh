@@ -29,7 +29,7 @@ cp tests/*.mjs tests/*.ts "$app/app/tests/"
 
 step "node:test against the packed package"
 export CRUSTMESH_REPO="$repo"
-export CRUSTMESH_CLI="$repo/target/release/crustmesh"
+export CRUSTMESH_CLI="${CRUSTMESH_CLI:-$repo/target/interop/crustmesh}"
 export TRIANGLE_BIN="$repo/.cache/triangle/triangle"
 suites=("$@")
 [ ${#suites[@]} -gt 0 ] || suites=(tests/*.test.mjs)

@@ -10,7 +10,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 repo=$(pwd)
 export PATH="$HOME/.cargo/bin:$PATH"
-step() { echo; echo "==== $* ===="; }
+started=$SECONDS
+last=$SECONDS
+# Each step says how long the previous one took, so a CI log shows where the time goes.
+step() {
+  echo
+  [ "$last" = "$started" ] || echo "(previous step: $((SECONDS - last)) s)"
+  last=$SECONDS
+  echo "==== $* ===="
+}
 
 step "set-up"
 bash scripts/setup.sh --browser --triangle
@@ -29,9 +37,11 @@ step "wasm-pack test --node"
 step "wasm-pack test --headless --chrome"
 (cd crates/crustmesh-wasm && wasm-pack test --headless --chrome --chromedriver "$(command -v chromedriver)" -- --features browser)
 
-step "CLI (release build for the interop tests)"
-cargo build --release --quiet -p crustmesh-cli
+step "CLI (the interop profile: release code generation without whole-program optimisation)"
+cargo build --profile interop --quiet -p crustmesh-cli
 
+step "JS layers"
 bash scripts/test-js.sh
 echo
-echo "all test layers passed"
+echo "(previous step: $((SECONDS - last)) s)"
+echo "all test layers passed in $((SECONDS - started)) s"

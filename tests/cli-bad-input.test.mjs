@@ -11,7 +11,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { repoRoot } from './helpers.mjs';
 
-const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/release/crustmesh');
+const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/interop/crustmesh');
 
 const GARBAGE = Buffer.from(Array.from({ length: 256 }, (_, k) => (k * 167 + 13) & 255));
 const SQUARE_POLY = '4 2 0 0\n1 0 0\n2 1 0\n3 1 1\n4 0 1\n4 0\n1 1 2\n2 2 3\n3 3 4\n4 4 1\n0\n';

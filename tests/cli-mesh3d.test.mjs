@@ -18,7 +18,7 @@ import { box, torus, reversed, offText, areaVector, surfaceVolume } from './mesh
 
 await init();
 
-const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/release/crustmesh');
+const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/interop/crustmesh');
 const run = (args) => spawnSync(cli, args, { encoding: 'utf8', timeout: 120000 });
 const tmp = () => mkdtempSync(join(tmpdir(), 'crustmesh-mesh3d-'));
 

@@ -13,7 +13,7 @@ import { ANGLE_TOL, AREA_BOUND_REL, inRing, measure, onSegment, randomDomain } f
 
 await init();
 
-const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/release/crustmesh');
+const cli = process.env.CRUSTMESH_CLI ?? join(repoRoot, 'target/interop/crustmesh');
 const triangleBin = process.env.TRIANGLE_BIN ?? join(repoRoot, '.cache/triangle/triangle');
 
 function writeNode(path, coords, firstIndex = 1) {

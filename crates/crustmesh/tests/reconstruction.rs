@@ -5,6 +5,7 @@ mod common;
 
 use common::{random_shapes, Rng, TestShape};
 use crustmesh::curve::{Curve, Shape};
+use crustmesh::kdtree::KdTree;
 use crustmesh::lfs::FeatureSize;
 use crustmesh::sampling::{epsilon_sample, epsilon_sample_with, sampling_epsilon_with, Sample, SampleOptions};
 use crustmesh::{crust, crust_stages, nn_crust, triangulate, Reconstruction};
@@ -49,16 +50,39 @@ fn cases(count: usize, seed: u64) -> Vec<Vec<Curve>> {
     shapes(count, seed).iter().map(|s| drawn(s, DENSE)).collect()
 }
 
+/// The largest ratio, over the vertices of `curve` (with lfs `lfs` there), of the distance to the
+/// nearest of `points` over lfs: the definition of the achieved epsilon, independently of
+/// `sampling_epsilon_with` (a k-d tree over the samples instead of a Delaunay walk).
+fn achieved_epsilon(points: &[f64], curve: &Curve, lfs: &[f64]) -> f64 {
+    let tree = KdTree::new(points);
+    let mut worst: f64 = 0.0;
+    for (i, &l) in lfs.iter().enumerate() {
+        let x = curve.point(i);
+        let j = tree.nearest(x).unwrap().0;
+        let d = (points[2 * j] - x[0]).hypot(points[2 * j + 1] - x[1]);
+        worst = worst.max(d / l);
+    }
+    worst
+}
+
 #[test]
 fn sampler_achieves_what_it_is_asked_without_oversampling() {
-    // The achieved epsilon against an lfs reference computed at ten times the density.
+    // The achieved epsilon against an lfs reference computed at ten times the density: lfs at the
+    // reference vertices once per case, the nearest sample by a k-d tree, the ratio's maximum (the
+    // definition), checked once against `sampling_epsilon_with`.
     for (k, shapes) in shapes(6, 11).into_iter().enumerate() {
         let curves = drawn(&shapes, DENSE);
         let reference = drawn(&shapes, 10 * DENSE);
         let (f, f_reference) = (FeatureSize::new(&curves).unwrap(), FeatureSize::new(&reference).unwrap());
+        let lfs: Vec<Vec<f64>> = reference.iter().map(|c| f_reference.along(c)).collect();
         for eps in [0.1, 0.25, 0.4, 0.8] {
             let s = epsilon_sample_with(&curves, eps, &SampleOptions::default(), &f).unwrap();
-            let achieved = sampling_epsilon_with(&s.points, &reference, &f_reference).unwrap();
+            let achieved =
+                reference.iter().zip(&lfs).map(|(c, l)| achieved_epsilon(&s.points, c, l)).fold(0.0, f64::max);
+            if eps == 0.25 {
+                let by_library = sampling_epsilon_with(&s.points, &reference, &f_reference).unwrap();
+                assert!((by_library - achieved).abs() <= 1e-12 * achieved, "case {k}: {by_library} {achieved}");
+            }
             assert!(s.complete, "case {k} eps {eps}");
             assert!(achieved <= eps && achieved >= 0.8 * eps, "case {k}: asked {eps}, achieved {achieved}");
         }
@@ -193,6 +217,7 @@ fn a_one_sample_is_not_enough() {
     let reference = [Curve::parametric(shape, 10 * DENSE)];
     let f = FeatureSize::new(&reference).unwrap();
     let dense = FeatureSize::new(std::slice::from_ref(&curve)).unwrap();
+    let reference_lfs = f.along(&reference[0]);
     let mut found = None;
     'search: for target in [1.0, 0.99, 0.98, 0.97] {
         for start in (0..curve.len()).step_by(25) {
@@ -200,12 +225,15 @@ fn a_one_sample_is_not_enough() {
             let rotated = Curve { points: rotated, closed: true };
             let options = SampleOptions { min_spacing: 0.0, safety: 1.0 };
             let s = epsilon_sample_with(std::slice::from_ref(&rotated), target, &options, &dense).unwrap();
-            let eps = sampling_epsilon_with(&s.points, &reference, &f).unwrap();
+            // The cheap conditions first; the sample's epsilon (against the fine reference) last.
             let truth = ground_truth(&s);
-            if eps <= 1.0
-                && edge_set(&crust(&s.points).unwrap()) != truth
-                && edge_set(&nn_crust(&s.points).unwrap()) != truth
-            {
+            if edge_set(&crust(&s.points).unwrap()) == truth || edge_set(&nn_crust(&s.points).unwrap()) == truth {
+                continue;
+            }
+            let eps = achieved_epsilon(&s.points, &reference[0], &reference_lfs);
+            if eps <= 1.0 {
+                let by_library = sampling_epsilon_with(&s.points, &reference, &f).unwrap();
+                assert!((by_library - eps).abs() <= 1e-12 * eps, "{by_library} {eps}");
                 found = Some((target, start, eps));
                 break 'search;
             }

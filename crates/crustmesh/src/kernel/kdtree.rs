@@ -47,11 +47,16 @@ impl KdTree {
             return None;
         }
         let mut best = (usize::MAX, f64::INFINITY);
-        self.search(0, self.points.len(), 0, q, &mut best);
+        self.search(0, self.points.len(), 0, q, [0.0, 0.0], &mut best);
         Some((self.ids[best.0] as usize, best.1.sqrt()))
     }
 
-    fn search(&self, lo: usize, hi: usize, axis: usize, q: [f64; 2], best: &mut (usize, f64)) {
+    /// Visits the range `lo..hi` (split on `axis`) near side first. `offset` holds, per axis, the
+    /// distance from `q` to the range's box on that axis (Arya and Mount's incremental distance), so a
+    /// range is skipped when its box is no closer than the best point found: it could not hold a
+    /// strictly closer one. The visiting order, and so the choice among equally near points, is that
+    /// of the plain search that prunes by the splitting line alone.
+    fn search(&self, lo: usize, hi: usize, axis: usize, q: [f64; 2], offset: [f64; 2], best: &mut (usize, f64)) {
         if lo >= hi {
             return;
         }
@@ -63,9 +68,11 @@ impl KdTree {
         }
         let delta = q[axis] - p[axis];
         let (near, far) = if delta < 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
-        self.search(near.0, near.1, 1 - axis, q, best);
-        if delta * delta < best.1 {
-            self.search(far.0, far.1, 1 - axis, q, best);
+        self.search(near.0, near.1, 1 - axis, q, offset, best);
+        let mut far_offset = offset;
+        far_offset[axis] = delta.abs();
+        if far_offset[0] * far_offset[0] + far_offset[1] * far_offset[1] < best.1 {
+            self.search(far.0, far.1, 1 - axis, q, far_offset, best);
         }
     }
 }
@@ -105,6 +112,52 @@ mod tests {
             let (i, d) = tree.nearest(q).unwrap();
             assert_eq!(d, brute);
             assert_eq!(dist(&coords[2 * i..2 * i + 2]), brute);
+        }
+    }
+
+    /// The search pruned by the splitting line alone (the reference order of visits).
+    fn plain(tree: &KdTree, lo: usize, hi: usize, axis: usize, q: [f64; 2], best: &mut (usize, f64)) {
+        if lo >= hi {
+            return;
+        }
+        let mid = (lo + hi) / 2;
+        let p = tree.points[mid];
+        let d = (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        if d < best.1 {
+            *best = (mid, d);
+        }
+        let delta = q[axis] - p[axis];
+        let (near, far) = if delta < 0.0 { ((lo, mid), (mid + 1, hi)) } else { ((mid + 1, hi), (lo, mid)) };
+        plain(tree, near.0, near.1, 1 - axis, q, best);
+        if delta * delta < best.1 {
+            plain(tree, far.0, far.1, 1 - axis, q, best);
+        }
+    }
+
+    #[test]
+    fn pruning_by_the_box_keeps_the_choice_among_ties() {
+        // A lattice (every query at a lattice point's centre has four equally near points) and a
+        // circle of points (queries at its centre: all equally near).
+        let mut coords = Vec::new();
+        for i in 0..40 {
+            for j in 0..40 {
+                coords.extend_from_slice(&[i as f64, j as f64]);
+            }
+        }
+        for k in 0..64 {
+            let t = k as f64 * std::f64::consts::TAU / 64.0;
+            coords.extend_from_slice(&[100.0 + 3.0 * t.cos(), 3.0 * t.sin()]);
+        }
+        let tree = KdTree::new(&coords);
+        let mut queries = vec![[100.0, 0.0]];
+        for k in 0..2000 {
+            queries.push([(k % 45) as f64 * 0.5 - 2.0, (k / 45) as f64 * 0.5 - 2.0]);
+        }
+        for q in queries {
+            let mut best = (usize::MAX, f64::INFINITY);
+            plain(&tree, 0, tree.points.len(), 0, q, &mut best);
+            let (i, d) = tree.nearest(q).unwrap();
+            assert_eq!((i, d), (tree.ids[best.0] as usize, best.1.sqrt()), "{q:?}");
         }
     }
 }
