@@ -9,6 +9,13 @@ bash scripts/build.sh
 echo "## npm: crustmesh vs delaunator (node bench/triangulate.mjs)"
 node bench/triangulate.mjs
 echo
+echo "## curve reconstruction: crust and NN-crust beside triangulate, in wasm, then natively (node bench/reconstruct.mjs; cargo bench -p crustmesh --bench reconstruct)"
+node bench/reconstruct.mjs
+cargo bench -q -p crustmesh --bench reconstruct
+echo
+echo "## where the crust and NN-crust start to fail (cargo run --release -p crustmesh-render --example reconstruction_onset)"
+cargo run -q --release -p crustmesh-render --example reconstruction_onset
+echo
 echo "## rendering: crustmesh-render in wasm vs Canvas2D in Chromium (node bench/render.mjs)"
 node bench/render.mjs
 echo

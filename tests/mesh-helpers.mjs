@@ -1,6 +1,6 @@
 // Shared helpers of the meshing suites (mesh.test.mjs, cli.test.mjs): seeded random domains (polygons
 // with holes, no input angle below 60 degrees), and an independent checker of a Mesh2D in the npm
-// package's conventions (API.md: JS triangles in Delaunator's order, i.e. robust-predicates'
+// package's conventions (README.md: JS triangles in Delaunator's order, i.e. robust-predicates'
 // orient2d(a, b, c) > 0, counter-clockwise on a y-down screen).
 
 import assert from 'node:assert/strict';

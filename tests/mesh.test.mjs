@@ -552,14 +552,14 @@ test('errors are Errors naming the problem, and the next call still works', () =
   good();
 });
 
-test('wrong option types name the option (API.md: "a wrong type is an error naming it")', () => {
+test('wrong option types name the option', () => {
   const square = { vertices: [0, 0, 1, 0, 1, 1, 0, 1], segments: [0, 1, 1, 2, 2, 3, 3, 0] };
   assert.throws(() => refine(square, { minAngle: 'thirty' }), /minAngle/);
   assert.throws(() => refine(square, { maxSteiner: 'many' }), /maxSteiner/);
   assert.throws(() => refine(square, { offCenters: 1 }), /offCenters/);
 });
 
-test('empty input gives an empty result (API.md: "Empty input (no points) gives an empty result, as Delaunator does")', () => {
+test('empty input (no points) gives an empty result, as Delaunator does', () => {
   for (const f of [refine, constrained, conforming]) {
     const m = f({ vertices: [], segments: [] });
     assert.deepEqual([m.vertices.length, m.triangles.length, m.segments.length], [0, 0, 0]);

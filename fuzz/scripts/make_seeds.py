@@ -12,7 +12,7 @@ import glob, json, os, struct, sys
 
 root = os.getcwd()
 out = os.path.join(root, "fuzz", "seeds")
-shared = os.path.join(root, "..", "shared", "data", "delaunator")
+delaunator = os.path.join(root, "tests", "fixtures", "delaunator")
 MAX_SEED = 4000  # bytes per seed: the seeds stay a few KB
 
 
@@ -41,7 +41,7 @@ def raw_points(points, limit=300):
 
 
 point_sets = {}
-for path in sorted(glob.glob(os.path.join(shared, "*.json"))):
+for path in sorted(glob.glob(os.path.join(delaunator, "*.json"))):
     pts = json.load(open(path))
     point_sets[os.path.basename(path)[:-5]] = pts
 fixture = os.path.join(root, "crates/crustmesh/tests/fixtures/crust-flat-triangle.txt")
@@ -108,7 +108,7 @@ def raw_points3d(points, limit=80):
     return bytes(b)
 
 
-scans = os.path.join(root, "..", "shared", "data", "points3d")
+scans = os.path.join(root, "web", "data", "points3d")
 for name in ("bunny", "horse"):
     path = os.path.join(scans, name + ".xyz")
     if os.path.exists(path):

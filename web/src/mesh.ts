@@ -7,7 +7,7 @@ import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import { asIds, mesh, parts } from './mesh-raw.js';
 
-/** A planar straight-line graph, Triangle's .poly (API.md). */
+/** A planar straight-line graph, Triangle's .poly (README.md). */
 export interface Pslg {
   /** x, y per vertex. */
   vertices: Coords;
@@ -22,7 +22,7 @@ export interface Pslg {
 /** Why a triangle misses the angle bound. */
 export type UnfixedReason = 'smallInputAngle' | 'budget' | 'noPlace';
 
-/** What a meshing function did and the quality reached (API.md). */
+/** What a meshing function did and the quality reached (README.md). */
 export interface MeshStats {
   /** False when the Steiner budget ended the work before every bound was met. */
   complete: boolean;
@@ -44,7 +44,7 @@ export interface MeshStats {
   unfixedReasons: UnfixedReason[];
 }
 
-/** A triangle mesh of a planar domain (API.md). */
+/** A triangle mesh of a planar domain (README.md). */
 export interface Mesh2D {
   /** x, y per vertex: the input vertices with their ids, then the Steiner points. */
   vertices: Float64Array;

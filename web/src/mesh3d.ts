@@ -148,7 +148,7 @@ export interface Mesh3dReport {
   quality: TetQuality;
 }
 
-/** What `mesh3d` returns: a `TetMesh` (API.md) with its boundary and report. */
+/** What `mesh3d` returns: a `TetMesh` (README.md) with its boundary and report. */
 export interface Mesh3dResult extends TetMesh {
   /** x, y, z per vertex: the surface's vertices with their ids, then the Steiner points. */
   vertices: Float64Array;
@@ -173,7 +173,7 @@ export interface Mesh3dResult extends TetMesh {
 }
 
 /**
- * Tetrahedral mesh of the solid bounded by `surface` (API.md `Surface`: x, y, z per vertex, three
+ * Tetrahedral mesh of the solid bounded by `surface` (a `Surface`: x, y, z per vertex, three
  * vertex ids per triangle, counter-clockwise seen from outside): Delaunay refinement (boundary
  * recovery by Steiner points, circumcentres of tetrahedra over `radiusEdge` or `maxVolume`), then
  * sliver removal (ODT, perturbation, exudation, in CGAL's order). The tetrahedra are positively

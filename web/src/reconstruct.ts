@@ -7,7 +7,7 @@ import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import type { Triangulation } from './triangulate.js';
 
-/** A smooth curve, given densely as a polyline (API.md). */
+/** A smooth curve, given densely as a polyline (README.md). */
 export interface Curve {
   points: Float64Array;
   closed: boolean;
@@ -16,7 +16,7 @@ export interface Curve {
 /** One curve or several (a shape with several components). */
 export type Curves = Curve | readonly Curve[];
 
-/** A reconstruction: edges over the samples and the curves they form (API.md `CrustResult`). */
+/** A reconstruction: edges over the samples and the curves they form (`CrustResult`, README.md). */
 export interface CrustResult {
   /** Pairs of sample ids, each edge once (smaller id first), sorted. */
   edges: Uint32Array;

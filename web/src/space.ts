@@ -10,7 +10,7 @@ import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
 import { asFloat64, checkNumbers, type Coords } from './coords.js';
 
-/** A triangulated surface in 3D (API.md): outward normals by the right-hand rule. */
+/** A triangulated surface in 3D (README.md): outward normals by the right-hand rule. */
 export interface Surface {
   /** x, y, z per vertex. */
   vertices: Float64Array;
@@ -18,7 +18,7 @@ export interface Surface {
   triangles: Uint32Array;
 }
 
-/** A tetrahedralization (API.md `TetMesh`), with its hull and circumcentres. */
+/** A tetrahedralization (`TetMesh`, README.md), with its hull and circumcentres. */
 export interface TetMesh {
   /** x, y, z per point: a copy of the input (merged duplicates included, in no tetrahedron). */
   vertices: Float64Array;

@@ -78,7 +78,7 @@ export function writeTriangle(
 export type TetMeshWriteFormat = 'mesh' | 'node' | 'ele';
 
 /**
- * Writes a tetrahedral mesh (API.md `TetMesh`, as `mesh3d` gives it), numbered from 1: `mesh` as
+ * Writes a tetrahedral mesh (a `TetMesh`, as `mesh3d` gives it), numbered from 1: `mesh` as
  * Medit's `.mesh` (vertices, the boundary triangles when given, tetrahedra), `node` its vertices and
  * `ele` its tetrahedra as TetGen's files (a `.node` and `.ele` pair TetGen and its viewers read).
  * Throws an Error naming `mesh.vertices` (a length not a multiple of 3, a non-finite value),

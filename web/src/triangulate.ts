@@ -4,7 +4,7 @@ import { raw } from './raw.js';
 import { assertReady } from './init.js';
 import { asFloat64, checkNumbers, flatten, defaultX, defaultY, type Coords } from './coords.js';
 
-/** Delaunator's data model (API.md `Triangulation`). */
+/** Delaunator's data model (`Triangulation`, README.md). */
 export interface Triangulation {
   /** The input coordinates, x0, y0, x1, y1, ... */
   coords: Float64Array;

@@ -1,7 +1,7 @@
 //! The wasm-bindgen layer of the npm package `crustmesh`: typed arrays in, typed arrays out, every
 //! error a JS `Error` with a message. No algorithm lives here; each function converts its arguments,
 //! calls `crustmesh`, and converts the result (including the orientation flip to Delaunator's order
-//! that API.md asks of every JS triangle array).
+//! that the package promises of every JS triangle array, README.md).
 //!
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 

@@ -1,7 +1,7 @@
 //! Bindings of the meshing chapter: Ruppert refinement (all at once, or step by step), constrained
 //! and conforming Delaunay triangulations of a PSLG, and polygons in earcut's input style. A PSLG
 //! crosses as its four flat arrays; a mesh leaves as flat arrays with its triangles in Delaunator's
-//! order (API.md), taken once each.
+//! order (README.md), taken once each.
 
 use crate::js_error;
 use crate::reconstruct::{check_fields, options};

@@ -1,6 +1,6 @@
 //! `cargo bench -p crustmesh --bench reconstruct3d`: native timings of the 3D crust and the cocone
 //! (and their stages: the Delaunay tetrahedralization of the samples, the poles) on the two scans
-//! of `web/data/points3d` (copies of `../shared/data/points3d`: bunny, horse) and on Poisson-disk samples of a torus (10k, 100k).
+//! of `web/data/points3d` (the repository's copies: bunny, horse) and on Poisson-disk samples of a torus (10k, 100k).
 //! Median of several runs (one run at 100k).
 
 use crustmesh::cocone::{cocone, CoconeOptions};

@@ -252,7 +252,7 @@ export const coconeLesson: Lesson = {
   },
 };
 
-/** The scans of ../shared/data/points3d, copied to web/data/points3d with their acknowledgment. */
+/** The scans of web/data/points3d (bunny, horse; their acknowledgment in its README.md). */
 const SCANS: [string, string][] = [['bunny', 'the Stanford bunny (5,295 samples)'], ['horse', 'the horse (5,014 samples)']];
 
 export const bunnyLesson: Lesson = {

@@ -1,4 +1,4 @@
-// The lessons in the course's order (../shared/docs/CURRICULUM.md). A new lesson is a module in
+// The lessons in the course's order (docs/CURRICULUM.md). A new lesson is a module in
 // this folder and one entry here.
 
 import type { Chapter, Lesson } from '../lesson.js';

@@ -1069,7 +1069,7 @@ mod tests {
 
     #[test]
     fn reads_the_shared_scans() {
-        // The repository's copies of ../shared/data/points3d (web/data/points3d/README.md).
+        // The repository's copies of the scans (web/data/points3d/README.md).
         let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../../web/data/points3d/");
         for (name, count) in [("bunny.xyz", 5295), ("horse.xyz", 5014)] {
             let bytes = std::fs::read(format!("{root}{name}")).unwrap_or_else(|e| panic!("{root}{name}: {e}"));

@@ -1,4 +1,4 @@
-//! The 2D mesh every meshing function returns (API.md's `Mesh2D`), and its quality statistics
+//! The 2D mesh every meshing function returns (`Mesh2D`, README.md), and its quality statistics
 //! (`MeshStats`).
 
 use crate::{Error, Result};

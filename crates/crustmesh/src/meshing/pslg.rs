@@ -1,5 +1,5 @@
 //! Planar straight-line graphs: the input of meshing (points and segments, with holes and regions),
-//! as Triangle's `.poly` files describe them (API.md's `Pslg`).
+//! as Triangle's `.poly` files describe them (`Pslg`, README.md).
 //!
 //! ```
 //! use crustmesh::pslg::Pslg;

@@ -14,7 +14,7 @@ use crate::error::{Error, Result};
 use crate::kernel::predicates::{check_coords, orient2d};
 use std::f64::consts::TAU;
 
-/// A smooth curve, given densely as a polyline (API.md's `Curve`).
+/// A smooth curve, given densely as a polyline (`Curve`, README.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
     /// x, y per vertex.

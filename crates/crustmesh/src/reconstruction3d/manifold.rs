@@ -30,7 +30,7 @@
 //! - Every edge of the output has one or two triangles, traversing it in opposite directions (a
 //!   consistently oriented surface, possibly with boundary).
 //! - On a component sampled densely enough that the walk closes it, the normals point outward
-//!   (right-hand rule, API.md), starting from the seed at the component's largest `x`.
+//!   (right-hand rule, README.md), starting from the seed at the component's largest `x`.
 //!
 //! Two repairs follow in [`crate::reconstruction3d::crust3d`] and [`crate::reconstruction3d::cocone`]: [`remove_pinches`] (where two
 //! fans touch at a vertex, all but the largest are removed) and [`close_holes`] (loops of a few
