@@ -1,6 +1,7 @@
 // Determinism: the same input gives byte-identical output on every run (here, twice in one module
 // and once more after a restart of the module). Native == wasm: tests/cli.test.mjs compares the CLI
-// with the package for triangulate, refine and crust; a wasm-pack test does lloyd and odt.
+// with the package for triangulate, refine and crust; tests/optimize.test.mjs compares lloyd and odt
+// with the native results (tests/fixtures/smoothing-native.json, written by the Rust tests).
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';

@@ -6,6 +6,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import init, { refine, lloyd, odt, optimize, quality, cvtCells } from 'crustmesh';
 import { checkMesh, domain, measure, randomDomain, triangleAngles } from './mesh-helpers.mjs';
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { repoRoot } from './helpers.mjs';
 
 await init();
 
@@ -143,4 +146,42 @@ test('bad meshes and options are Errors that name the problem; the module works 
   }
   const out = lloyd(mesh, { iterations: 3 });
   assert.equal(out.vertices.length, mesh.vertices.length);
+});
+
+// FNV-1a (64 bits) of an array's little-endian bytes: the fingerprint the native test writes.
+function fnv1a(array) {
+  const bytes = new Uint8Array(array.buffer, array.byteOffset, array.byteLength);
+  let h = 0xcbf29ce484222325n;
+  for (const b of bytes) h = BigInt.asUintN(64, (h ^ BigInt(b)) * 0x100000001b3n);
+  return h.toString(16).padStart(16, '0');
+}
+
+test('lloyd and odt in the package give the native results bit for bit (tests/fixtures/smoothing-native.json)', (t) => {
+  // Written by crates/crustmesh/tests/optimize.rs from the native crate; the input is the same mesh.
+  const fixture = JSON.parse(readFileSync(join(repoRoot, 'tests/fixtures/smoothing-native.json'), 'utf8'));
+  const { input } = fixture;
+  // The package takes triangles in Delaunator's order: each native (counter-clockwise, y up) one reversed.
+  const flip = (tri) => Uint32Array.from(tri, (_, k) => tri[k - (k % 3) + [0, 2, 1][k % 3]]);
+  const mesh = {
+    vertices: Float64Array.from(input.vertices),
+    triangles: flip(input.triangles),
+    segments: Uint32Array.from(input.segments),
+    segmentSources: Uint32Array.from(input.segmentSources),
+  };
+  assert.ok(fixture.runs.length >= 4, 'runs of both smoothers');
+  for (const run of fixture.runs) {
+    const name = `${run.smoother} ${JSON.stringify(run.options)}`;
+    const m = (run.smoother === 'lloyd' ? lloyd : odt)(mesh, run.options);
+    assert.equal(m.vertices.length / 2, run.vertexCount, `${name}: vertices`);
+    assert.equal(m.triangles.length / 3, run.triangleCount, `${name}: triangles`);
+    assert.equal(fnv1a(m.vertices), run.vertices, `${name}: the same positions, bit for bit`);
+    assert.equal(fnv1a(flip(m.triangles)), run.triangles, `${name}: the same triangles`);
+    assert.deepEqual(Array.from(m.history.energy), run.energy, `${name}: the same energies`);
+    assert.equal(m.stats.minAngle, run.minAngle, `${name}: smallest angle`);
+    assert.equal(m.stats.maxAngle, run.maxAngle, `${name}: largest angle`);
+    t.diagnostic(`${name}: ${run.vertices} ${run.triangles}, angles [${run.minAngle}, ${run.maxAngle}]`);
+  }
+  // The comparison can fail: a different input moves the vertices elsewhere.
+  const moved = { ...mesh, vertices: mesh.vertices.map((x, k) => (k === mesh.vertices.length - 2 ? x + 1e-9 : x)) };
+  assert.notEqual(fnv1a(lloyd(moved, fixture.runs[0].options).vertices), fixture.runs[0].vertices);
 });

@@ -428,3 +428,139 @@ fn fills_added_one_by_one_equal_full_redraws() {
         );
     }
 }
+
+/// The render fuzz target's decoding of its bytes (fuzz/fuzz_targets/render.rs), to replay a
+/// finding's input on stable: reads past the end give zeros.
+struct FuzzBytes<'a>(&'a [u8], usize);
+
+impl FuzzBytes<'_> {
+    fn u8(&mut self) -> u8 {
+        let v = self.0.get(self.1).copied().unwrap_or(0);
+        self.1 += 1;
+        v
+    }
+    fn left(&self) -> usize {
+        self.0.len().saturating_sub(self.1)
+    }
+    fn bool(&mut self) -> bool {
+        self.u8() & 1 == 1
+    }
+    fn unit(&mut self) -> f64 {
+        self.u8() as f64 / 255.0
+    }
+    fn coordinate(&mut self) -> f64 {
+        match self.u8() % 16 {
+            0 => f64::NAN,
+            1 => 1e300 * if self.bool() { 1.0 } else { -1.0 },
+            2 => (self.u8() as f64 - 128.0) * 40.0,
+            _ => (self.u8() as f64) * 0.4 - 5.0 + self.unit() * 0.37,
+        }
+    }
+    fn point(&mut self) -> [f64; 2] {
+        [self.coordinate(), self.coordinate()]
+    }
+    fn item(&mut self) -> Item {
+        let shape = match self.u8() % 6 {
+            0 | 1 => Shape::segment(self.point(), self.point()),
+            2 => Shape::Disc(self.point()),
+            3 => Shape::Circle(self.point(), self.unit() * 30.0),
+            4 => Shape::Polygon(vec![self.point(), self.point(), self.point()].into_boxed_slice()),
+            _ => Shape::Arrow(self.point(), self.point()),
+        };
+        let widths: [f32; 6] = [1.0, 1.0, 0.5, 1.5, 2.5, 4.0];
+        let color = Rgba::new(self.u8(), self.u8(), self.u8(), if self.bool() { 255 } else { self.u8() });
+        let style =
+            Style { color, width: widths[self.u8() as usize % widths.len()], radius: 1.0 + self.unit() as f32 * 4.0 };
+        Item { shape, style }
+    }
+}
+
+/// Replays a render fuzz input (the target's edits on a 96 x 64 scene of three layers) and checks
+/// after every edit that the incremental frame is byte for byte a full redraw of the same content.
+fn replay_render_fuzz_input(data: &[u8]) -> usize {
+    const W: u32 = 96;
+    const H: u32 = 64;
+    let mut b = FuzzBytes(data, 0);
+    let mut live = scene(W, H);
+    let layers: Vec<usize> = ["a", "b", "c"].iter().map(|n| live.layer(n)).collect();
+    let mut content: Vec<Vec<Item>> = vec![Vec::new(); 3];
+    let mut visible = [true; 3];
+    let mut view = View::default();
+    let mut frames = 0;
+    for _ in 0..12 {
+        if b.left() == 0 {
+            break;
+        }
+        let l = b.u8() as usize % 3;
+        match b.u8() % 6 {
+            0 | 1 => {
+                content[l] = (0..1 + b.u8() % 12).map(|_| b.item()).collect();
+                live.clear(layers[l]).unwrap();
+                for it in &content[l] {
+                    live.push(layers[l], it.clone()).unwrap();
+                }
+            }
+            2 => {
+                if !content[l].is_empty() {
+                    let k = b.u8() as usize % content[l].len();
+                    content[l][k] = b.item();
+                }
+                live.clear(layers[l]).unwrap();
+                for it in &content[l] {
+                    live.push(layers[l], it.clone()).unwrap();
+                }
+            }
+            3 => {
+                let it = b.item();
+                content[l].push(it.clone());
+                live.push(layers[l], it).unwrap();
+            }
+            4 => {
+                visible[l] = !visible[l];
+                live.set_visible(layers[l], visible[l]).unwrap();
+            }
+            _ => {
+                view = View {
+                    scale: 0.5 + b.unit() * 2.0,
+                    tx: b.coordinate().clamp(-50.0, 50.0),
+                    ty: b.unit() * 10.0,
+                    y_up: b.bool(),
+                    dpr: 1.0,
+                };
+                if !view.tx.is_finite() {
+                    view.tx = 0.0;
+                }
+                live.set_view(view);
+            }
+        }
+        live.render();
+        let mut fresh = Scene::new(W, H).unwrap();
+        fresh.set_view(view);
+        for (k, items) in content.iter().enumerate() {
+            let id = fresh.layer(["a", "b", "c"][k]);
+            for it in items {
+                fresh.push(id, it.clone()).unwrap();
+            }
+            fresh.set_visible(id, visible[k]).unwrap();
+        }
+        fresh.render();
+        frames += 1;
+        if let Some(d) = first_difference(&live, &fresh) {
+            panic!("frame {frames}: the incremental frame differs from a full redraw at {d}; {content:?}");
+        }
+    }
+    frames
+}
+
+/// ROBUSTNESS.md F18 (the render fuzz target; its seed
+/// `fuzz/seeds/render/fill-of-a-colour-partly-in-a-region`): translucent fills of one colour, a
+/// layer hidden, and a redrawn region whose fill path held only the polygons of that colour touching
+/// the region, where the full frame's path held all of them; tiny-skia's coverage of a pixel depends
+/// slightly on the rest of the path, so one pixel came out a level lighter (226 against 227). A
+/// colour with a polygon in a region now has all its polygons in the region's path.
+#[test]
+fn a_regions_fill_path_holds_every_polygon_of_its_colour() {
+    let seed = include_bytes!("../../../fuzz/seeds/render/fill-of-a-colour-partly-in-a-region");
+    let frames = replay_render_fuzz_input(seed);
+    assert!(frames >= 2, "the input's edits were replayed ({frames} frames)");
+}

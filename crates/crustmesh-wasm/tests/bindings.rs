@@ -166,6 +166,8 @@ fn meshing_errors_are_js_errors_and_the_refiner_steps() {
     assert!(r.mesh().min_angle() >= 20.0);
 }
 
+/// The bindings against the crate, both compiled to wasm; the package against native code is
+/// tests/optimize.test.mjs (a fixture written natively).
 #[wasm_bindgen_test]
 fn smoothing_in_wasm_is_the_native_smoothing() {
     let (v, s, h) = square_with_hole();

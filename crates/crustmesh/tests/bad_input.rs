@@ -10,11 +10,10 @@ use crustmesh::lloyd::lloyd;
 use crustmesh::medial_axis::medial_axis;
 use crustmesh::mesh::Unfixed;
 use crustmesh::odt::odt;
-use crustmesh::ruppert::{conforming, constrained, refine, RefineOptions};
+use crustmesh::ruppert::{conforming, constrained, refine, Event, RefineOptions, Refiner};
 use crustmesh::smoothing::SmoothOptions;
 use crustmesh::structured::{structured_mesh, StructuredKind, StructuredOptions};
 use crustmesh::{crust, nn_crust, voronoi, Curve, Error, Mesh2D, Pslg};
-use std::time::{Duration, Instant};
 
 const SQ: [f64; 8] = [0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0, 1.0];
 const SQS: [u32; 8] = [0, 1, 1, 2, 2, 3, 3, 0];
@@ -84,12 +83,10 @@ fn point_sets_every_row() {
 #[test]
 fn more_points_than_the_limit_is_an_error_naming_the_count_and_the_limit() {
     // One point more than MAX_POINTS, all zero: vec! of zeros is calloc'd (pages are only touched
-    // if read), and the count is checked before any coordinate.
+    // if read). The coordinates are checked, then the count, before any point is inserted.
     let coords = vec![0.0; 2 * (MAX_POINTS + 1)];
-    let started = Instant::now();
     let m = message(triangulate(&coords));
     assert!(m.contains(&format!("{}", MAX_POINTS + 1)) && m.contains(&format!("{MAX_POINTS}")), "{m}");
-    assert!(started.elapsed() < Duration::from_secs(10), "the check comes first");
 }
 
 fn pslg(vertices: &[f64], segments: &[u32]) -> Pslg {
@@ -203,11 +200,19 @@ fn curves_every_row() {
     assert_error("collinear", medial_axis(&[line]), "every curve vertex lies on one line");
 }
 
-// ---- termination: small budgets, bounded time, `complete` reported ----
+// ---- termination: small budgets, bounded steps, `complete` reported ----
 
-/// Generous bounds (release runs take milliseconds to 2.5 s; unoptimised builds are ~30x slower):
-/// what is tested is that the work ends, not its speed.
-const TIME: Duration = Duration::from_secs(if cfg!(debug_assertions) { 300 } else { 60 });
+/// What is tested is that the work ends, in steps, not its speed (times are BENCHMARKS.md's): a
+/// refinement of `budget` Steiner points takes at most this many events of the step API.
+fn step_budget(p: &Pslg, budget: usize) -> usize {
+    STEPS_PER_POINT * (budget + p.vertices.len() / 2)
+}
+
+/// Events per Steiner point of the budget (insertions, rejected candidates, skipped triangles):
+/// generous, what is tested is that the event count is bounded by the budget. The most here is the
+/// 16-segment fan, whose apex triangles are skipped again as their neighbours change: about 270
+/// events per point inserted, 32 per point of its budget.
+const STEPS_PER_POINT: usize = 1000;
 
 /// A box around everything, then `extra` segments between `points` (ids after the box's four).
 fn boxed(points: &[[f64; 2]], extra: &[[u32; 2]], half: f64) -> Pslg {
@@ -219,11 +224,22 @@ fn boxed(points: &[[f64; 2]], extra: &[[u32; 2]], half: f64) -> Pslg {
 }
 
 fn refine_within(name: &str, p: &Pslg, budget: usize) -> Mesh2D {
-    let started = Instant::now();
-    let m = refine(p, &RefineOptions { min_angle: 30.0, max_steiner: budget, ..Default::default() })
-        .unwrap_or_else(|e| panic!("{name}: {e}"));
-    let took = started.elapsed();
-    assert!(took < TIME, "{name}: {took:?}");
+    let options = RefineOptions { min_angle: 30.0, max_steiner: budget, ..Default::default() };
+    let mut r = Refiner::new(p, options).unwrap_or_else(|e| panic!("{name}: {e}"));
+    let (limit, mut steps, mut inserted) = (step_budget(p, budget), 0, 0);
+    loop {
+        match r.step() {
+            Event::Done { .. } => break,
+            Event::SplitSegment { .. } | Event::InsertCircumcenter { .. } | Event::InsertOffCenter { .. } => {
+                inserted += 1
+            }
+            Event::RejectCandidate { .. } | Event::SkipTriangle { .. } => {}
+        }
+        steps += 1;
+        assert!(steps <= limit, "{name}: more than {limit} steps for a budget of {budget} Steiner points");
+    }
+    let m = r.mesh();
+    assert_eq!(inserted, m.stats.steiner_points, "{name}: one insertion event per Steiner point");
     assert!(
         m.stats.steiner_points <= budget,
         "{name}: {} Steiner points over the budget {budget}",
@@ -240,7 +256,7 @@ fn refine_within(name: &str, p: &Pslg, budget: usize) -> Mesh2D {
         }
     }
     eprintln!(
-        "{name}: {} Steiner points, complete {}, min angle {:.3}, {took:?}",
+        "{name}: {} Steiner points ({inserted} insertion events), {steps} steps, complete {}, min angle {:.3}",
         m.stats.steiner_points, m.stats.complete, m.stats.min_angle
     );
     m

@@ -296,13 +296,24 @@ fn meshes_of_the_cube_sphere_and_torus_have_no_slivers() {
     }
 }
 
-/// A sharp dihedral edge (30 degrees): complete, bounds met away from it; the smallest angle
-/// reached is printed (`--nocapture`), not asserted beyond being positive.
+/// A sharp dihedral edge (30 degrees): complete, bounds met away from it. Perturbation leaves the
+/// smallest dihedral angle at 12.94 degrees, and exudation, the last stage, takes it to 15.73
+/// (BENCHMARKS.md, the sliver stages); the stages are deterministic, the tolerance is the figures'
+/// rounding.
 #[test]
 fn a_sharp_wedge_is_meshed() {
     let m = pipeline(&wedge(30.0), "wedge(30)", &Mesh3dOptions { max_volume: 0.002, ..Default::default() });
-    assert!(m.report.quality.min_dihedral > 0.0);
+    let stage = |name: &str| {
+        m.report.stages.iter().find(|s| s.stage == name).unwrap_or_else(|| panic!("no stage {name}")).quality.min_dihedral
+    };
+    let (perturbed, exuded) = (stage("perturbation"), stage("exudation"));
+    assert!((perturbed - 12.94).abs() <= WEDGE_ANGLE_TOLERANCE, "after perturbation: {perturbed}");
+    assert!((exuded - 15.73).abs() <= WEDGE_ANGLE_TOLERANCE, "after exudation: {exuded}");
+    assert_eq!(m.report.quality.min_dihedral, exuded, "exudation is the last stage");
 }
+
+/// The wedge's angles are quoted to two decimals.
+const WEDGE_ANGLE_TOLERANCE: f64 = 0.005;
 
 /// A tighter radius-edge bound makes more, rounder tetrahedra.
 #[test]

@@ -346,3 +346,83 @@ fn the_angle_guard_does_not_freeze_a_coarse_mesh() {
         smooth.stats.max_angle
     );
 }
+
+/// FNV-1a (64 bits) of a byte stream: the fixture's fingerprint of an array (tests/optimize.test.mjs
+/// computes the same over the package's arrays).
+fn fnv1a(bytes: impl IntoIterator<Item = u8>) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h = (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    format!("{h:016x}")
+}
+
+fn json_f64s(a: &[f64]) -> String {
+    // `{:?}` is the shortest decimal that reads back to the same double (JSON.parse included).
+    format!("[{}]", a.iter().map(|x| format!("{x:?}")).collect::<Vec<_>>().join(","))
+}
+
+fn json_u32s(a: &[u32]) -> String {
+    format!("[{}]", a.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(","))
+}
+
+const SMOOTHING_FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../tests/fixtures/smoothing-native.json");
+
+/// Native Lloyd and ODT, the reference the npm package is held to: the fixture holds an input mesh
+/// (the notch with its hole, refined at 28 degrees) and, for each run, the fingerprints of the
+/// native output's vertices (f64 bits) and triangles (counter-clockwise, y up) and its energies and
+/// angles; `tests/optimize.test.mjs` runs the package's `lloyd` and `odt` (wasm) on the same input
+/// and compares. This test fails when the native results no longer match the fixture;
+/// `CRUSTMESH_WRITE_FIXTURES=1` writes it again (then the package must match the new one).
+#[test]
+fn native_smoothing_matches_the_fixture_the_package_is_compared_with() {
+    let (_, pslg) = suite().into_iter().find(|(name, _)| *name == "notch").unwrap();
+    let o = RefineOptions { min_angle: 28.0, max_area: 0.01, encroachment: Encroachment::Circle, ..Default::default() };
+    let mesh = refine(&pslg, &o).unwrap();
+    let mut runs = Vec::new();
+    for (smoother, f) in [("lloyd", lloyd as fn(&Mesh2D, &SmoothOptions) -> _), ("odt", odt)] {
+        for (boundary, js_boundary) in [(Boundary::Fixed, "fixed"), (Boundary::Slide, "slide")] {
+            for (density, js_density) in [(Density::MeshSize, "meshSize"), (Density::Uniform, "uniform")] {
+                if smoother == "odt" && density == Density::Uniform {
+                    continue; // ODT has no density
+                }
+                let options = SmoothOptions { iterations: 15, tolerance: 0.0, boundary, density, ..Default::default() };
+                let (m, h) = f(&mesh, &options).unwrap();
+                assert_valid(&format!("{smoother} {js_boundary} {js_density}"), &pslg, &mesh, &m);
+                assert_ne!(m.vertices, mesh.vertices, "{smoother}: something moved");
+                runs.push(format!(
+                    "    {{\"smoother\": \"{smoother}\", \"options\": {{\"iterations\": 15, \"tolerance\": 0, \
+                     \"boundary\": \"{js_boundary}\", \"density\": \"{js_density}\"}},\n     \"vertexCount\": {}, \
+                     \"triangleCount\": {}, \"vertices\": \"{}\", \"triangles\": \"{}\",\n     \"energy\": {},\n     \
+                     \"minAngle\": {:?}, \"maxAngle\": {:?}}}",
+                    m.vertices.len() / 2,
+                    m.triangles.len() / 3,
+                    fnv1a(m.vertices.iter().flat_map(|x| x.to_le_bytes())),
+                    fnv1a(m.triangles.iter().flat_map(|x| x.to_le_bytes())),
+                    json_f64s(&h.energy),
+                    m.stats.min_angle,
+                    m.stats.max_angle,
+                ));
+            }
+        }
+    }
+    let fixture = format!(
+        "{{\n  \"about\": \"native Lloyd and ODT (crates/crustmesh/tests/optimize.rs), compared with the package's in \
+         tests/optimize.test.mjs; vertices and triangles are FNV-1a 64 of the little-endian bytes (f64 bits; u32 ids, \
+         triangles counter-clockwise with y up)\",\n  \"input\": {{\n    \"vertices\": {},\n    \"triangles\": {},\n    \
+         \"segments\": {},\n    \"segmentSources\": {}\n  }},\n  \"runs\": [\n{}\n  ]\n}}\n",
+        json_f64s(&mesh.vertices),
+        json_u32s(&mesh.triangles),
+        json_u32s(&mesh.segments),
+        json_u32s(&mesh.segment_sources),
+        runs.join(",\n")
+    );
+    if std::env::var_os("CRUSTMESH_WRITE_FIXTURES").is_some() {
+        std::fs::write(SMOOTHING_FIXTURE, &fixture).unwrap();
+    }
+    let stored = std::fs::read_to_string(SMOOTHING_FIXTURE).unwrap_or_default();
+    assert!(
+        stored == fixture,
+        "{SMOOTHING_FIXTURE} does not hold the native results (CRUSTMESH_WRITE_FIXTURES=1 writes them)"
+    );
+}

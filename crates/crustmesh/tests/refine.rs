@@ -10,6 +10,7 @@ use crustmesh::mesh::min_angle;
 use crustmesh::predicates::dot_sign;
 use crustmesh::ruppert::{conforming, constrained, refine, Encroachment, Event, Order, RefineOptions, Refiner};
 use crustmesh::{Mesh2D, Pslg};
+use std::collections::HashMap;
 use std::f64::consts::TAU;
 
 fn assert_good(name: &str, d: &Domain, mesh: &Mesh2D, alpha: f64) {
@@ -35,6 +36,19 @@ fn random_polygons_with_holes_meet_the_angle_bound() {
             assert_good(&format!("domain {k} alpha {alpha}"), &d, &mesh, alpha);
             assert!(mesh.stats.unfixed.is_empty());
         }
+    }
+}
+
+/// README.md: "bounds up to 33 degrees are met" on the test inputs, the 25 random polygons with
+/// holes of the test above (no input angle below 60 degrees), within the default Steiner budget.
+#[test]
+fn random_polygons_with_holes_meet_a_33_degree_bound() {
+    let mut rng = Rng(101);
+    for k in 0..25 {
+        let d = random_domain(&mut rng);
+        let mesh = refine(&d.pslg, &RefineOptions { min_angle: 33.0, ..Default::default() }).unwrap();
+        assert_good(&format!("domain {k} alpha 33"), &d, &mesh, 33.0);
+        assert!(mesh.stats.unfixed.is_empty(), "domain {k}: {} unfixed", mesh.stats.unfixed.len());
     }
 }
 
@@ -210,7 +224,7 @@ fn off_centers_need_fewer_points_than_circumcenters() {
 #[test]
 fn constrained_and_conforming_triangulations() {
     let mut rng = Rng(3);
-    for _ in 0..10 {
+    for k in 0..10 {
         let d = random_domain(&mut rng);
         let cdt = constrained(&d.pslg).unwrap();
         check_mesh(&d.pslg.validated().unwrap(), &cdt).unwrap();
@@ -220,31 +234,33 @@ fn constrained_and_conforming_triangulations() {
         let cd = conforming(&d.pslg, 100_000).unwrap();
         check_mesh(&d.pslg.validated().unwrap(), &cd).unwrap();
         assert!((cd.area() - d.area()).abs() <= 1e-9 * d.area());
-        // Conforming Delaunay: Delaunay across every edge, segments included.
-        let tri = crustmesh::Triangulation::from_triangles(
-            cd.vertices.len() / 2,
-            cd.triangles.clone(),
-            crustmesh::Orientation::CounterClockwise,
-        );
-        if let Ok(t) = tri {
-            for e in 0..t.halfedges.len() {
-                let o = t.halfedges[e];
-                if o < 0 {
-                    continue;
-                }
-                let tr = &t.triangles[3 * (e / 3)..3 * (e / 3) + 3];
-                let far =
-                    t.triangles[crustmesh::delaunay::next_halfedge(crustmesh::delaunay::next_halfedge(o as usize))];
+        // Conforming Delaunay: Delaunay across every interior edge, segments included. (Edges
+        // paired by their ends here: `Triangulation::from_triangles` wants one boundary loop, and
+        // these domains have holes.)
+        let mut apexes: HashMap<(u32, u32), Vec<(usize, u32)>> = HashMap::new();
+        for (t, tr) in cd.triangles.chunks_exact(3).enumerate() {
+            for j in 0..3 {
+                let (a, b, apex) = (tr[j], tr[(j + 1) % 3], tr[(j + 2) % 3]);
+                apexes.entry((a.min(b), a.max(b))).or_default().push((t, apex));
+            }
+        }
+        let mut interior = 0;
+        for (edge, sides) in &apexes {
+            assert!(sides.len() <= 2, "domain {k}: edge {edge:?} in {} triangles", sides.len());
+            if sides.len() < 2 {
+                continue;
+            }
+            interior += 1;
+            for (&(t, _), &(_, far)) in [(&sides[0], &sides[1]), (&sides[1], &sides[0])] {
+                let tr = &cd.triangles[3 * t..3 * t + 3];
                 assert!(
-                    crustmesh::predicates::incircle(
-                        cd.vertex(tr[0]),
-                        cd.vertex(tr[1]),
-                        cd.vertex(tr[2]),
-                        cd.vertex(far)
-                    ) <= 0.0
+                    crustmesh::predicates::incircle(cd.vertex(tr[0]), cd.vertex(tr[1]), cd.vertex(tr[2]), cd.vertex(far))
+                        <= 0.0,
+                    "domain {k}: edge {edge:?} is not Delaunay"
                 );
             }
         }
+        assert!(interior > 0, "domain {k}: no interior edge checked");
     }
 }
 

@@ -656,11 +656,10 @@ fn voronoi_cells_in_a_box_one_ulp_wide_stay_inside_and_add_up_to_rounding() {
 /// fuzz target `parsers3d` (F12): a `.ply` header listing 69,684,511,646,614 elements of a kind
 /// with no properties made both readers loop over them (hours, a hang), though such elements take
 /// no bytes and no tokens. They are now skipped at once, and the file reads as what the rest of it
-/// holds.
+/// holds (a reader that looped over them again would not return from this test).
 #[test]
 fn ply_elements_without_properties_are_skipped_whatever_their_count() {
     use crustmesh::formats::points3d::read_ply;
-    let started = std::time::Instant::now();
     for format in ["ascii", "binary_little_endian", "binary_big_endian"] {
         let mut file = format!(
             "ply\nformat {format} 1.0\nelement nothing 69684511646614\nelement vertex 1\nproperty float x\n\
@@ -675,5 +674,61 @@ fn ply_elements_without_properties_are_skipped_whatever_their_count() {
         let surface = read_ply(&file).unwrap_or_else(|e| panic!("{format}: {e}"));
         assert_eq!(surface.vertices, [1.0, 2.0, 3.0], "{format}");
     }
-    assert!(started.elapsed() < std::time::Duration::from_secs(5), "no loop over the empty elements");
+}
+
+/// fuzz target `mesh3d` (F16; its seed `fuzz/seeds/mesh3d/nearly-flat-box-volume`): an octahedron
+/// whose vertex (-1, 0, 0) moved to the grid point (1, 0, 0) and then 3 ulps back is nearly flat
+/// (volume 2.6e-16 for coordinates of order 1). The mesh's volume, a sum of tetrahedron volumes each
+/// off by a few ulps of L^3, came out 2.2e-16: outside the target's tolerance of 1e-9 of the volume,
+/// inside the rounding of the sum, which the target now adds (16 eps (tetrahedra + 1) (2 L)^3).
+/// Every other check of the target passes on it: positive tetrahedra, regular (here Delaunay) for
+/// the weights, input vertices kept.
+#[test]
+fn a_nearly_flat_polyhedron_keeps_its_volume_up_to_the_rounding_of_the_sum() {
+    use crustmesh::delaunay3d::orient3d;
+    use crustmesh::mesh3d::exudation::check_regular;
+    use crustmesh::mesh3d::{mesh3d, Mesh3dOptions, SliverOptions};
+    use crustmesh::polyhedron::octahedron;
+    let mut poly = octahedron(1.0);
+    poly.vertices[3] = 1.0 - 3.0 * f64::EPSILON / 2.0; // three ulps below 1
+    let want = poly.volume();
+    assert_eq!(want, 2.590520390792032e-16, "the finding's polyhedron");
+    // The seed's options: radius-edge 1.5, no Steiner budget, one pass, no sliver stages, no
+    // subface splitting, no merging of coplanar triangles.
+    let mut o = Mesh3dOptions {
+        radius_edge: 1.5,
+        max_volume: f64::INFINITY,
+        max_steiner: 0,
+        max_passes: 1,
+        sliver_angle: 15.0,
+        boundary_sliver_angle: 10.0,
+        slivers: SliverOptions {
+            odt_iterations: 0,
+            perturbation_rounds: 0,
+            exudation_rounds: 0,
+            target_angle: 15.0,
+            ..SliverOptions::default()
+        },
+        ..Mesh3dOptions::default()
+    };
+    o.conform.split_encroached_subfaces = false;
+    o.conform.merge_coplanar = false;
+    o.conform.protect_below_degrees = 90.0;
+    o.conform.encroachment_margin = 1e-10;
+    let m = mesh3d(&poly, &o).unwrap();
+    assert!(m.report.conform.complete, "the boundary conformed");
+    assert_eq!(m.vertices, poly.vertices, "no Steiner point, input vertices kept bit for bit");
+    let p = |i: u32| {
+        let i = 3 * i as usize;
+        [m.vertices[i], m.vertices[i + 1], m.vertices[i + 2]]
+    };
+    for t in m.tetrahedra.chunks_exact(4) {
+        assert!(orient3d(p(t[0]), p(t[1]), p(t[2]), p(t[3])) > 0.0, "tetrahedron {t:?} not positive");
+    }
+    check_regular(&m.vertices, &m.tetrahedra, &m.weights).unwrap();
+    let vol = m.report.quality.total_volume;
+    let extent = poly.vertices.iter().fold(0.0f64, |a, &x| a.max(x.abs()));
+    let rounding = 16.0 * f64::EPSILON * (m.tetrahedra.len() / 4 + 1) as f64 * (2.0 * extent).powi(3);
+    eprintln!("volume {vol:e} against {want:e}, rounding bound {rounding:e}, {} tetrahedra", m.tetrahedra.len() / 4);
+    assert!((vol - want).abs() <= 1e-9 * want + rounding, "volume {vol} against {want}");
 }
