@@ -57,7 +57,7 @@ for (const dom of [square, annulus, randomDomain(5)]) {
   }
 }
 
-test('on the square refined at 28 degrees (diametral circles), lloyd and odt lower the largest angle by 5 degrees and raise the smallest', () => {
+test('on the square refined at 28 degrees (diametral circles), lloyd and odt lower the largest angle by 5 degrees and never lower the smallest', () => {
   const mesh = refine(square.pslg, { minAngle: 28, maxArea: 0.001, encroachment: 'circle' });
   const [lo, hi] = angleRange(mesh);
   for (const smooth of [lloyd, odt]) {
@@ -148,6 +148,9 @@ test('bad meshes and options are Errors that name the problem; the module works 
   assert.equal(out.vertices.length, mesh.vertices.length);
 });
 
+// Relative difference allowed between the native and the wasm statistics' angles (a few ulps).
+const ANGLE_TOLERANCE = 1e-14;
+
 // FNV-1a (64 bits) of an array's little-endian bytes: the fingerprint the native test writes.
 function fnv1a(array) {
   const bytes = new Uint8Array(array.buffer, array.byteOffset, array.byteLength);
@@ -156,7 +159,7 @@ function fnv1a(array) {
   return h.toString(16).padStart(16, '0');
 }
 
-test('lloyd and odt in the package give the native results bit for bit (tests/fixtures/smoothing-native.json)', (t) => {
+test('lloyd and odt in the package give the native positions, triangles and energies bit for bit (tests/fixtures/smoothing-native.json)', (t) => {
   // Written by crates/crustmesh/tests/optimize.rs from the native crate; the input is the same mesh.
   const fixture = JSON.parse(readFileSync(join(repoRoot, 'tests/fixtures/smoothing-native.json'), 'utf8'));
   const { input } = fixture;
@@ -177,8 +180,10 @@ test('lloyd and odt in the package give the native results bit for bit (tests/fi
     assert.equal(fnv1a(m.vertices), run.vertices, `${name}: the same positions, bit for bit`);
     assert.equal(fnv1a(flip(m.triangles)), run.triangles, `${name}: the same triangles`);
     assert.deepEqual(Array.from(m.history.energy), run.energy, `${name}: the same energies`);
-    assert.equal(m.stats.minAngle, run.minAngle, `${name}: smallest angle`);
-    assert.equal(m.stats.maxAngle, run.maxAngle, `${name}: largest angle`);
+    // The statistics' angles come from the platform's atan2 (native libm, or the wasm build's), which
+    // may round differently: the same mesh, the angles to a few ulps.
+    assert.ok(Math.abs(m.stats.minAngle - run.minAngle) <= ANGLE_TOLERANCE * run.minAngle, `${name}: smallest angle ${m.stats.minAngle}`);
+    assert.ok(Math.abs(m.stats.maxAngle - run.maxAngle) <= ANGLE_TOLERANCE * run.maxAngle, `${name}: largest angle ${m.stats.maxAngle}`);
     t.diagnostic(`${name}: ${run.vertices} ${run.triangles}, angles [${run.minAngle}, ${run.maxAngle}]`);
   }
   // The comparison can fail: a different input moves the vertices elsewhere.

@@ -557,7 +557,8 @@ fn replay_render_fuzz_input(data: &[u8]) -> usize {
 /// layer hidden, and a redrawn region whose fill path held only the polygons of that colour touching
 /// the region, where the full frame's path held all of them; tiny-skia's coverage of a pixel depends
 /// slightly on the rest of the path, so one pixel came out a level lighter (226 against 227). A
-/// colour with a polygon in a region now has all its polygons in the region's path.
+/// colour with a polygon in a region now has all its polygons in the region's path; with only the
+/// region's visible polygons in it, this test fails at that pixel.
 #[test]
 fn a_regions_fill_path_holds_every_polygon_of_its_colour() {
     let seed = include_bytes!("../../../fuzz/seeds/render/fill-of-a-colour-partly-in-a-region");
