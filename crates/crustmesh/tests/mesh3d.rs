@@ -304,7 +304,13 @@ fn meshes_of_the_cube_sphere_and_torus_have_no_slivers() {
 fn a_sharp_wedge_is_meshed() {
     let m = pipeline(&wedge(30.0), "wedge(30)", &Mesh3dOptions { max_volume: 0.002, ..Default::default() });
     let stage = |name: &str| {
-        m.report.stages.iter().find(|s| s.stage == name).unwrap_or_else(|| panic!("no stage {name}")).quality.min_dihedral
+        m.report
+            .stages
+            .iter()
+            .find(|s| s.stage == name)
+            .unwrap_or_else(|| panic!("no stage {name}"))
+            .quality
+            .min_dihedral
     };
     let (perturbed, exuded) = (stage("perturbation"), stage("exudation"));
     assert!((perturbed - 12.94).abs() <= WEDGE_ANGLE_TOLERANCE, "after perturbation: {perturbed}");

@@ -254,8 +254,12 @@ fn constrained_and_conforming_triangulations() {
             for (&(t, _), &(_, far)) in [(&sides[0], &sides[1]), (&sides[1], &sides[0])] {
                 let tr = &cd.triangles[3 * t..3 * t + 3];
                 assert!(
-                    crustmesh::predicates::incircle(cd.vertex(tr[0]), cd.vertex(tr[1]), cd.vertex(tr[2]), cd.vertex(far))
-                        <= 0.0,
+                    crustmesh::predicates::incircle(
+                        cd.vertex(tr[0]),
+                        cd.vertex(tr[1]),
+                        cd.vertex(tr[2]),
+                        cd.vertex(far)
+                    ) <= 0.0,
                     "domain {k}: edge {edge:?} is not Delaunay"
                 );
             }
