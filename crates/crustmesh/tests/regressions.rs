@@ -732,3 +732,19 @@ fn a_nearly_flat_polyhedron_keeps_its_volume_up_to_the_rounding_of_the_sum() {
     eprintln!("volume {vol:e} against {want:e}, rounding bound {rounding:e}, {} tetrahedra", m.tetrahedra.len() / 4);
     assert!((vol - want).abs() <= 1e-9 * want + rounding, "volume {vol} against {want}");
 }
+
+/// `check_regular` on arrays that do not fit together (weights short of the vertices, an id past
+/// them, a coordinate list not in triples): a message naming the array, never an index panic.
+#[test]
+fn check_regular_names_arrays_that_do_not_fit() {
+    use crustmesh::mesh3d::exudation::check_regular;
+    let vertices = [0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0];
+    let tet = [0u32, 1, 2, 3];
+    check_regular(&vertices, &tet, &[0.0; 4]).unwrap();
+    let short = check_regular(&vertices, &tet, &[0.0; 3]).unwrap_err();
+    assert!(short.starts_with("weights:"), "{short}");
+    let past = check_regular(&vertices, &[0, 1, 2, 4], &[0.0; 4]).unwrap_err();
+    assert!(past.contains("tetrahedra[3]"), "{past}");
+    let odd = check_regular(&vertices[..11], &tet, &[0.0; 3]).unwrap_err();
+    assert!(odd.starts_with("vertices:"), "{odd}");
+}

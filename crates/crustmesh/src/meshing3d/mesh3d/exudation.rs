@@ -442,8 +442,19 @@ pub(super) fn exude(
 /// Checks that the tetrahedra are a regular tetrahedralization of the weighted vertices, locally:
 /// every face shared by two tetrahedra is locally regular (the apex of either is not in conflict
 /// with the other, exact [`power_test`]; orthogonal allowed). Faces of one tetrahedron are the
-/// domain's boundary and are not tested. The error names the first face that is not.
+/// domain's boundary and are not tested. The error names the first face that is not, or the array
+/// that does not fit the others (weights one per vertex, ids of vertices).
 pub fn check_regular(vertices: &[f64], tetrahedra: &[u32], weights: &[f64]) -> core::result::Result<(), String> {
+    let n = vertices.len() / 3;
+    if vertices.len() % 3 != 0 {
+        return Err(format!("vertices: {} values, not x, y, z per vertex", vertices.len()));
+    }
+    if weights.len() != n {
+        return Err(format!("weights: {} values for {n} vertices", weights.len()));
+    }
+    if let Some(k) = tetrahedra.iter().position(|&v| v as usize >= n) {
+        return Err(format!("tetrahedra[{k}] = {} is not a vertex (there are {n})", tetrahedra[k]));
+    }
     let neighbors = super::tetrahedron_neighbors(tetrahedra).map_err(|e| e.to_string())?;
     let tet = |t: usize| [tetrahedra[4 * t], tetrahedra[4 * t + 1], tetrahedra[4 * t + 2], tetrahedra[4 * t + 3]];
     for t in 0..tetrahedra.len() / 4 {
