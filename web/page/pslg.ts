@@ -1,9 +1,9 @@
 // What the Meshing lessons share: example PSLGs drawn in the lessons' world (900 x 600, y down),
-// triangle angles, a colour map for "how good is this triangle", drawing a mesh into the scene, and
+// triangle angles and a colour map for "how good is this triangle" (the package's), drawing a mesh into the scene, and
 // the local feature size of a PSLG by brute force over its features, and what meshing lessons offer
 // the toolbar (their mesh for download, PSLGs from files and links).
 
-import { fade, palette, type Mesh2D, type Pslg, type Scene } from 'crustmesh';
+import { colormap, fade, minAngles, palette, triangleAngles, type Mesh2D, type Pslg, type Scene } from 'crustmesh';
 import type { LessonHost } from './lesson.js';
 
 /** Every refine call of the lessons stops after this many Steiner points, so nothing can hang. */
@@ -129,44 +129,23 @@ export function bracket(): Pslg {
     .build();
 }
 
-/** Angles of triangle abc at a, b and c, degrees. */
+/** Angles of triangle abc at a, b and c, degrees (the package's `triangleAngles`). */
 export function angles(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): [number, number, number] {
-  const at = (px: number, py: number, qx: number, qy: number, rx: number, ry: number) => {
-    const [ux, uy, vx, vy] = [qx - px, qy - py, rx - px, ry - py];
-    return (Math.atan2(Math.abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180) / Math.PI;
-  };
-  return [at(ax, ay, bx, by, cx, cy), at(bx, by, cx, cy, ax, ay), at(cx, cy, ax, ay, bx, by)];
+  const a = triangleAngles([ax, ay, bx, by, cx, cy], [0, 1, 2]);
+  return [a[0], a[1], a[2]];
 }
 
 /** The smallest angle of each triangle of a mesh, degrees. */
-export function minAngles(vertices: ArrayLike<number>, triangles: ArrayLike<number>): Float64Array {
-  const out = new Float64Array(triangles.length / 3);
-  const v = vertices;
-  for (let t = 0; t < out.length; t++) {
-    const [a, b, c] = [triangles[3 * t], triangles[3 * t + 1], triangles[3 * t + 2]];
-    out[t] = Math.min(...angles(v[2 * a], v[2 * a + 1], v[2 * b], v[2 * b + 1], v[2 * c], v[2 * c + 1]));
-  }
-  return out;
-}
+export { minAngles };
 
-const VIRIDIS: [number, number, number][] = [
-  [68, 1, 84], [71, 44, 122], [59, 81, 139], [44, 113, 142], [33, 144, 141], [39, 173, 129], [92, 200, 99], [170, 220, 50], [253, 231, 37],
-];
-
-/** The viridis colour map (as crustmesh-render samples it) at t in [0, 1], as 0xRRGGBBAA. */
+/** The viridis colour map (crustmesh-render's) at t in [0, 1], as 0xRRGGBBAA. */
 export function viridis(t: number, alpha = 1): number {
-  const u = Number.isFinite(t) ? Math.min(1, Math.max(0, t)) : 0;
-  const x = u * (VIRIDIS.length - 1);
-  const i = Math.min(Math.floor(x), VIRIDIS.length - 2);
-  const f = x - i;
-  const [a, b] = [VIRIDIS[i], VIRIDIS[i + 1]];
-  const [r, g, bl] = [0, 1, 2].map((k) => Math.round(a[k] + (b[k] - a[k]) * f));
-  return ((r << 24) | (g << 16) | (bl << 8) | Math.round(255 * alpha)) >>> 0;
+  return colormap('viridis', t, alpha);
 }
 
 /** Colours by smallest angle: dark for slivers, bright for angles near 60 degrees. */
 export function angleColors(mins: Float64Array, alpha = 0.85): number[] {
-  return Array.from(mins, (a) => viridis(a / 60, alpha));
+  return Array.from(colormap('viridis', mins.map((a) => a / 60), alpha));
 }
 
 /** Every edge of a triangle list once, as pairs of vertex ids. */

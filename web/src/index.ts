@@ -9,7 +9,7 @@ export { Voronoi, type Bounds, type CellPolygon } from './voronoi.js';
 export { orient2d, incircle, circumcircle } from './predicates.js';
 export { Path, Polygon, type PathContext } from './path.js';
 export { type Coords } from './coords.js';
-export { Scene, palette, rgba, fade, type Color, type Style, type HighlightState, type Rect, type ViewTransform, type Palette } from './render.js';
+export { Scene, palette, rgba, fade, colormap, type ColormapName, type Color, type Style, type HighlightState, type Rect, type ViewTransform, type Palette } from './render.js';
 export { View3d, type Camera3d, type SurfaceStyle, type TetStyle } from './view3d.js';
 export {
   crust, nnCrust, medialAxis, lfs, epsilonSample, samplingEpsilon, parametricCurve, freehandCurve, FeatureSize,
@@ -41,6 +41,11 @@ export {
   type TriangleFile, type TriangleReadFormat, type TriangleWriteFormat, type TetMeshWriteFormat,
 } from './triangle-files.js';
 export {
-  mesh3d,
-  type Mesh3dOptions, type Mesh3dProgress, type Mesh3dResult, type Mesh3dReport, type Mesh3dStage, type TetQuality,
+  mesh3d, FEATURE_KINDS,
+  type FeatureKind, type Mesh3dOptions, type Mesh3dProgress, type Mesh3dResult, type Mesh3dReport, type Mesh3dStage, type TetQuality,
 } from './mesh3d.js';
+export {
+  polyhedron, sharpEdges, dihedralAngles, minDihedrals, radiusEdgeRatios, tetQuality, circumcenters3d,
+  type Polyhedron, type PolyhedronKind, type PolyhedronParams,
+} from './polyhedra.js';
+export { triangleAngles, minAngles } from './measures.js';

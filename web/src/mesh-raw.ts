@@ -17,7 +17,7 @@ export function asIds(ids: ArrayLike<number>, argument: string): Uint32Array {
   for (let i = 0; i < ids.length; i++) {
     const v = ids[i];
     if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff) {
-      throw new Error(`${argument}[${i}] is ${JSON.stringify(v)}: expected a vertex id (a non-negative integer)`);
+      throw new Error(`${argument}[${i}] is ${typeof v === 'number' ? String(v) : (JSON.stringify(v) ?? String(v))}: expected a vertex id (a non-negative integer)`);
     }
     out[i] = v;
   }

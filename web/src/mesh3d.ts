@@ -148,6 +148,13 @@ export interface Mesh3dReport {
   quality: TetQuality;
 }
 
+/** The kinds of input feature a vertex of a `mesh3d` result lies on, by their code in
+ * `featureKinds`: an input vertex, the interior of an input edge, of a facet, of the domain. */
+export const FEATURE_KINDS = ['corner', 'edge', 'facet', 'interior'] as const;
+
+/** A name of `FEATURE_KINDS`. */
+export type FeatureKind = (typeof FEATURE_KINDS)[number];
+
 /** What `mesh3d` returns: a `TetMesh` (API.md) with its boundary and report. */
 export interface Mesh3dResult extends TetMesh {
   /** x, y, z per vertex: the surface's vertices with their ids, then the Steiner points. */
@@ -169,6 +176,21 @@ export interface Mesh3dResult extends TetMesh {
   /** Per input triangle, its facet: exactly coplanar neighbouring triangles form one facet (as
    * TetGen merges them), each triangle its own with `mergeCoplanar: false`. */
   triangleFacets: Uint32Array;
+  /** The input edges: the edges between two facets (a flat edge, such as the diagonal of a cube's
+   * face, is inside a facet and not one), two vertex ids each (ids of the surface), smaller first. */
+  edges: Uint32Array;
+  /** The subsegments: the boundary edges lying on an input edge, two vertex ids each, grouped by
+   * input edge in the order of `edges`, each group chained from the edge's first vertex to its
+   * second (in a complete mesh). */
+  subsegments: Uint32Array;
+  /** Per vertex, the input feature it lies on, by its index in `FEATURE_KINDS`: 0 an input vertex
+   * (the surface's vertices), 1 the interior of an input edge, 2 the interior of a facet, 3 the
+   * interior of the domain. Decided by the mesher where it puts the point, not measured. */
+  featureKinds: Uint8Array;
+  /** Per vertex, which feature: the surface's vertex id (a corner), the index of the edge in
+   * `edges` (edge: pair `edges[2 i], edges[2 i + 1]`), the facet (see `triangleFacets`), or
+   * 2^32 - 1 (interior). */
+  featureIndices: Uint32Array;
   report: Mesh3dReport;
 }
 
@@ -211,6 +233,10 @@ export function mesh3d(surface: Surface, options?: Mesh3dOptions): Mesh3dResult 
       boundary: m.takeBoundary(),
       boundaryFaces: m.takeBoundaryFaces(),
       triangleFacets: m.takeTriangleFacets(),
+      edges: m.takeEdges(),
+      subsegments: m.takeSubsegments(),
+      featureKinds: m.takeFeatureKinds(),
+      featureIndices: m.takeFeatureIndices(),
       report: m.report() as Mesh3dReport,
     };
   } finally {

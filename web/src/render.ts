@@ -5,6 +5,7 @@ import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
+import { asIds } from './mesh-raw.js';
 import type { Triangulation } from './triangulate.js';
 
 /** A colour: 0xRRGGBBAA, or a CSS hex string '#rgb', '#rrggbb', '#rrggbbaa'. */
@@ -58,6 +59,24 @@ export function palette(): Palette {
     paletteCache = Object.fromEntries(PALETTE_NAMES.map((name, i) => [name, values[i]])) as Palette;
   }
   return paletteCache;
+}
+
+/** The colour maps of crustmesh-render (sequential, for values in [0, 1]). */
+export type ColormapName = 'viridis';
+
+/**
+ * The colour map `name` at `t` (clamped to [0, 1]; NaN as 0), as 0xRRGGBBAA with the alpha
+ * `round(255 alpha)` (`alpha` in [0, 1], default 1): the colours the Rust renderer uses. `t` may be
+ * an array of values: one colour each, as a Uint32Array. 'viridis' is colour-blind safe, dark
+ * purple at 0 to yellow at 1.
+ */
+export function colormap(name: ColormapName, t: number, alpha?: number): number;
+export function colormap(name: ColormapName, t: ArrayLike<number>, alpha?: number): Uint32Array;
+export function colormap(name: ColormapName, t: number | ArrayLike<number>, alpha = 1): number | Uint32Array {
+  assertReady();
+  if (typeof alpha !== 'number') throw new Error(`alpha: ${JSON.stringify(alpha)}: expected a number in [0, 1]`);
+  if (typeof t === 'number') return raw.colormap(name, Float64Array.of(t), alpha)[0];
+  return raw.colormap(name, asFloat64(t, 't'), alpha);
 }
 
 /** 0xRRGGBBAA from a colour. */
@@ -174,7 +193,7 @@ export class Scene {
 
   /** Segments between points, `ids` holding pairs of point indices. */
   segments(name: string, coords: Coords, ids: ArrayLike<number>, style: Style = {}): this {
-    this.#live().segments(this.id(name), asFloat64(coords, 'coords'), Uint32Array.from(ids), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    this.#live().segments(this.id(name), asFloat64(coords, 'coords'), asIds(ids, 'ids'), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
     return this;
   }
 

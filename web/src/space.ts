@@ -8,7 +8,8 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, checkNumbers, type Coords } from './coords.js';
+import { asFloat64, type Coords } from './coords.js';
+import { asIds } from './mesh-raw.js';
 
 /** A triangulated surface in 3D (API.md): outward normals by the right-hand rule. */
 export interface Surface {
@@ -311,18 +312,6 @@ export function writeSurface(surface: { vertices: Coords; triangles?: ArrayLike<
     throw new Error(`format: ${JSON.stringify(format)}: expected "off", "ply" or "obj"`);
   }
   const vertices = asFloat64(surface.vertices, 'surface.vertices');
-  const t = surface.triangles ?? new Uint32Array();
-  let triangles: Uint32Array;
-  if (t instanceof Uint32Array) triangles = t;
-  else {
-    checkNumbers(t, 'surface.triangles');
-    for (let k = 0; k < t.length; k++) {
-      const v = t[k];
-      if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) {
-        throw new Error(`surface.triangles[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
-      }
-    }
-    triangles = Uint32Array.from(t);
-  }
+  const triangles = asIds(surface.triangles ?? new Uint32Array(), 'surface.triangles');
   return raw.writeSurface(vertices, triangles, format);
 }

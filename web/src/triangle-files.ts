@@ -6,6 +6,7 @@
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
+import { asIds } from './mesh-raw.js';
 
 /** Formats `readTriangle` reads. */
 export type TriangleReadFormat = 'node' | 'poly' | 'xy';
@@ -42,14 +43,9 @@ export function readTriangle(text: string, format: TriangleReadFormat): Triangle
   }
 }
 
-/** Vertex ids as a Uint32Array; throws an Error naming the first that is not one. */
+/** Vertex ids as a Uint32Array (none when absent); throws an Error naming the first that is not one. */
 function ids(a: ArrayLike<number> | undefined, argument: string): Uint32Array {
-  const list = a ?? [];
-  for (let k = 0; k < list.length; k++) {
-    const v = list[k];
-    if (!Number.isInteger(v) || v < 0 || v > 0xffffffff) throw new Error(`${argument}[${k}] is ${v}: expected a vertex id (a non-negative integer)`);
-  }
-  return list instanceof Uint32Array ? list : Uint32Array.from(list);
+  return asIds(a ?? [], argument);
 }
 
 /**

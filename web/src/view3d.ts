@@ -7,6 +7,7 @@ import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
+import { asIds } from './mesh-raw.js';
 import { palette, rgba, type Color } from './render.js';
 
 /** The orbit camera: the point looked at, the eye's direction (radians, z up) and distance, the
@@ -105,7 +106,7 @@ export class View3d {
 
   /** Segments between points, pairs of ids. */
   segments(coords: Coords, ids: ArrayLike<number>, style: { color?: Color; width?: number } = {}): number {
-    return this.#live().segments(asFloat64(coords, 'coords'), Uint32Array.from(ids), rgba(style.color ?? palette().edge), (style.width ?? 1) * this.pixelRatio);
+    return this.#live().segments(asFloat64(coords, 'coords'), asIds(ids, 'ids'), rgba(style.color ?? palette().edge), (style.width ?? 1) * this.pixelRatio);
   }
 
   /** Segments from each origin along its direction times `scale` (pole vectors, normals). */
@@ -119,14 +120,14 @@ export class View3d {
     const mode = style.back === null ? 0 : style.back === 'hidden' ? 2 : 1;
     const back = mode === 1 ? rgba((style.back as Color | undefined) ?? pal.circle) : 0;
     const wire = style.wireframe === undefined ? 0 : rgba(style.wireframe);
-    return this.#live().surface(asFloat64(vertices, 'vertices'), Uint32Array.from(triangles), colorList(style.colors), rgba(style.color ?? pal.accent), mode, back, wire, (style.width ?? 1) * this.pixelRatio);
+    return this.#live().surface(asFloat64(vertices, 'vertices'), asIds(triangles, 'triangles'), colorList(style.colors), rgba(style.color ?? pal.accent), mode, back, wire, (style.width ?? 1) * this.pixelRatio);
   }
 
   /** Tetrahedra, exploded. */
   tetrahedra(vertices: Coords, tetrahedra: ArrayLike<number>, style: TetStyle = {}): number {
     const pal = palette();
     const wire = style.wireframe === null ? 0 : rgba(style.wireframe ?? pal.ink);
-    return this.#live().tetrahedra(asFloat64(vertices, 'vertices'), Uint32Array.from(tetrahedra), colorList(style.colors), rgba(style.color ?? 0xc8c8c8ff), style.explode ?? 0.2, wire, (style.width ?? 1) * this.pixelRatio);
+    return this.#live().tetrahedra(asFloat64(vertices, 'vertices'), asIds(tetrahedra, 'tetrahedra'), colorList(style.colors), rgba(style.color ?? 0xc8c8c8ff), style.explode ?? 0.2, wire, (style.width ?? 1) * this.pixelRatio);
   }
 
   /** Frames the visible items; false when there is nothing to frame. */

@@ -6,9 +6,11 @@
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
 mod fem;
+mod measures;
 mod mesh3d;
 mod meshing;
 mod optimize;
+mod polyhedra;
 mod reconstruct;
 mod render;
 mod space;
@@ -17,9 +19,14 @@ mod triangle_files;
 mod view3d;
 
 pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
+pub use measures::{colormap, min_angles, triangle_angles};
 pub use mesh3d::{mesh3d, RawMesh3d};
 pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
 pub use optimize::{cvt_cells_js, lloyd, odt, optimize, quality, RawCells, RawOptimized, RawSmoothed};
+pub use polyhedra::{
+    circumcenters_3d, dihedral_angles, min_dihedrals, polyhedron, radius_edge_ratios, sharp_edges, tet_quality,
+    RawPolyhedron,
+};
 
 pub use reconstruct::{
     crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,

@@ -6,7 +6,7 @@
 
 use crate::js_error;
 use crate::reconstruct::options;
-use crustmesh::mesh3d::{Mesh3d, Mesh3dOptions, Mesh3dReport, TetQuality};
+use crustmesh::mesh3d::{Feature, Mesh3d, Mesh3dOptions, Mesh3dReport, TetQuality};
 use crustmesh::polyhedron::Polyhedron;
 use crustmesh::Error;
 use serde::{Deserialize, Serialize};
@@ -147,7 +147,7 @@ fn mesh3d_error(e: Error) -> JsError {
 
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
-struct JsTetQuality {
+pub(crate) struct JsTetQuality {
     /// The stage's name, in `stages` (a field of its own rather than `serde(flatten)`, which
     /// would serialize a JS `Map`).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -164,7 +164,7 @@ struct JsTetQuality {
 }
 
 impl JsTetQuality {
-    fn new(q: &TetQuality, stage: Option<&'static str>) -> Self {
+    pub(crate) fn new(q: &TetQuality, stage: Option<&'static str>) -> Self {
         JsTetQuality {
             stage,
             tetrahedra: q.tetrahedra,
@@ -266,6 +266,10 @@ pub struct RawMesh3d {
     boundary: Vec<u32>,
     boundary_faces: Vec<u32>,
     triangle_facets: Vec<u32>,
+    edges: Vec<u32>,
+    subsegments: Vec<u32>,
+    feature_kinds: Vec<u8>,
+    feature_indices: Vec<u32>,
     report: JsMesh3dReport,
 }
 
@@ -306,6 +310,27 @@ impl RawMesh3d {
     #[wasm_bindgen(js_name = takeTriangleFacets)]
     pub fn take_triangle_facets(&mut self) -> Vec<u32> {
         std::mem::take(&mut self.triangle_facets)
+    }
+    /// The input edges (the edges between facets), two vertex ids each, smaller first.
+    #[wasm_bindgen(js_name = takeEdges)]
+    pub fn take_edges(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.edges)
+    }
+    /// The boundary edges on input edges, two vertex ids each, chained along each input edge.
+    #[wasm_bindgen(js_name = takeSubsegments)]
+    pub fn take_subsegments(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.subsegments)
+    }
+    /// Per vertex, the kind of input feature it lies on: 0 corner, 1 edge, 2 facet, 3 interior.
+    #[wasm_bindgen(js_name = takeFeatureKinds)]
+    pub fn take_feature_kinds(&mut self) -> Vec<u8> {
+        std::mem::take(&mut self.feature_kinds)
+    }
+    /// Per vertex, the feature's index: the input vertex, the edge (into the edges), the facet, or
+    /// 0xffffffff inside.
+    #[wasm_bindgen(js_name = takeFeatureIndices)]
+    pub fn take_feature_indices(&mut self) -> Vec<u32> {
+        std::mem::take(&mut self.feature_indices)
     }
     /// The report as a plain object (camelCase fields; each stage's quality beside its name).
     pub fn report(&self) -> Result<JsValue, JsError> {
@@ -354,8 +379,33 @@ pub fn mesh3d(
             triangle_facets[t as usize] = f as u32;
         }
     }
-    let Mesh3d { vertices, tetrahedra, weights, boundary, boundary_faces, .. } = m;
-    Ok(RawMesh3d { vertices, tetrahedra, weights, neighbors, boundary, boundary_faces, triangle_facets, report })
+    let subsegments = m.subsegments().into_iter().flatten().collect();
+    let (feature_kinds, feature_indices) = m
+        .features
+        .iter()
+        .map(|f| match *f {
+            Feature::Corner(v) => (0, v),
+            Feature::Edge(e) => (1, e),
+            Feature::Face(f) => (2, f),
+            Feature::Volume => (3, u32::MAX),
+        })
+        .unzip();
+    let Mesh3d { vertices, tetrahedra, weights, boundary, boundary_faces, edges, .. } = m;
+    let edges = edges.into_iter().flatten().collect();
+    Ok(RawMesh3d {
+        vertices,
+        tetrahedra,
+        weights,
+        neighbors,
+        boundary,
+        boundary_faces,
+        triangle_facets,
+        edges,
+        subsegments,
+        feature_kinds,
+        feature_indices,
+        report,
+    })
 }
 
 #[cfg(test)]

@@ -324,3 +324,33 @@ fn bad_options_are_named() {
         assert!(e.contains(name), "{e}");
     }
 }
+
+/// The subsegments, from the features: each input edge a chain from its first vertex to its
+/// second through exactly the Steiner points on it, every piece a boundary edge.
+#[test]
+fn subsegments_chain_each_input_edge() {
+    for (name, poly) in [("cube", cube(1.0)), ("wedge", wedge(30.0)), ("icosphere", icosphere(1.0, 1))] {
+        let m = mesh3d(&poly, &Mesh3dOptions { max_volume: 0.01, ..Default::default() }).unwrap();
+        assert!(m.report.complete, "{name}");
+        let subs = m.subsegments();
+        let mut boundary_edges = std::collections::HashSet::new();
+        for f in m.boundary.chunks_exact(3) {
+            for k in 0..3 {
+                let (a, b) = (f[k], f[(k + 1) % 3]);
+                boundary_edges.insert([a.min(b), a.max(b)]);
+            }
+        }
+        assert!(subs.iter().all(|&[a, b]| boundary_edges.contains(&[a.min(b), a.max(b)])), "{name}");
+        let on_edges = m.features.iter().filter(|f| matches!(f, Feature::Edge(_))).count();
+        assert_eq!(subs.len(), m.edges.len() + on_edges, "{name}");
+        let mut k = 0;
+        for (e, &[a, b]) in m.edges.iter().enumerate() {
+            let inner = m.features.iter().filter(|&&f| f == Feature::Edge(e as u32)).count();
+            let chain = &subs[k..k + inner + 1];
+            assert_eq!(chain[0][0], a, "{name}: edge {e} starts at its first vertex");
+            assert_eq!(chain[inner][1], b, "{name}: edge {e} ends at its second vertex");
+            assert!(chain.windows(2).all(|w| w[0][1] == w[1][0]), "{name}: edge {e} is a chain");
+            k += inner + 1;
+        }
+    }
+}

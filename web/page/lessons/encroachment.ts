@@ -3,7 +3,7 @@
 // "split" does Ruppert's first rule alone: split encroached segments at their midpoints until none
 // is left.
 
-import { palette, fade } from 'crustmesh';
+import { palette, fade, triangleAngles } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 
 /** The input segments (x0, y0, x1, y1): apart, or meeting at a right angle. */
@@ -83,13 +83,12 @@ export const encroachmentLesson: Lesson = {
       host.setStat('subsegments', 'segments', subsegments.length / 2);
       host.setStat('splits', 'splits', splits);
       // The widest angle at which the selected point sees a segment: above 90 exactly when it encroaches.
+      // The package's triangle angles at the point, one triangle (point, a, b) per segment a b.
+      const seen = [points[2 * selected], points[2 * selected + 1], ...vertices];
+      const fans = Array.from(subsegments, (v, k) => (k % 2 === 0 ? [0, v + 1] : [v + 1])).flat();
+      const at = triangleAngles(seen, fans);
       let widest = 0;
-      const [px, py] = [points[2 * selected], points[2 * selected + 1]];
-      for (let s = 0; s < subsegments.length; s += 2) {
-        const [a, b] = [subsegments[s], subsegments[s + 1]];
-        const [ux, uy, vx, vy] = [vertices[2 * a] - px, vertices[2 * a + 1] - py, vertices[2 * b] - px, vertices[2 * b + 1] - py];
-        widest = Math.max(widest, (Math.atan2(Math.abs(ux * vy - uy * vx), ux * vx + uy * vy) * 180) / Math.PI);
-      }
+      for (let k = 0; k < at.length; k += 3) widest = Math.max(widest, at[k]);
       host.setStat('angle', 'widest angle at the selected point', widest.toFixed(1));
       host.redraw();
     }

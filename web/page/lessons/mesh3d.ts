@@ -1,10 +1,13 @@
 // Lessons "3D constraints and encroachment", "Refinement in 3D" and "Slivers after refinement"
 // (curriculum idea 30): tetrahedral meshing of polyhedral domains by `mesh3d` (boundary recovery,
 // Delaunay refinement, sliver removal by ODT, perturbation and exudation), seen through its report,
-// a clipping plane and the dihedral angles of the tetrahedra (computed here, for colouring). The
+// a clipping plane and the dihedral angles of the tetrahedra (the package's, for colouring). The
 // meshing runs in the page's worker (host.compute, web/page/jobs.ts); drawing stays here.
 
-import { fade, palette, type Mesh3dOptions, type Mesh3dResult, type Surface, type View3d } from 'crustmesh';
+import {
+  FEATURE_KINDS, circumcenters3d, fade, minDihedrals, palette, polyhedron,
+  type FeatureKind, type Mesh3dOptions, type Mesh3dResult, type Polyhedron, type Surface, type View3d,
+} from 'crustmesh';
 import type { Lesson, LessonHost } from '../lesson.js';
 import type { ExportedMesh } from '../files.js';
 import { Stage3d, viewControls } from '../stage3d.js';
@@ -16,111 +19,9 @@ function exported(m: Mesh3dResult | null | undefined): ExportedMesh | null {
 }
 
 type V = [number, number, number];
-const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-const dot = (a: V, b: V) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const norm = (a: V) => Math.sqrt(dot(a, a));
 const at = (c: ArrayLike<number>, i: number): V => [c[3 * i], c[3 * i + 1], c[3 * i + 2]];
 
-// ---- The test domains, as crates/crustmesh/src/polyhedron.rs builds them --------------------------
-
-function quads(qs: number[][]): number[] {
-  return qs.flatMap((q) => [q[0], q[1], q[2], q[0], q[2], q[3]]);
-}
-
-function surface(vertices: number[], triangles: number[]): Surface {
-  return { vertices: Float64Array.from(vertices), triangles: Uint32Array.from(triangles) };
-}
-
-/** The enclosed volume of an oriented surface (divergence theorem). */
-function surfaceVolume(s: Surface): number {
-  let v = 0;
-  for (let k = 0; k < s.triangles.length; k += 3) {
-    v += dot(at(s.vertices, s.triangles[k]), cross(at(s.vertices, s.triangles[k + 1]), at(s.vertices, s.triangles[k + 2])));
-  }
-  return v / 6;
-}
-
-function flipped(s: Surface): Surface {
-  const t = Uint32Array.from(s.triangles);
-  for (let k = 0; k < t.length; k += 3) [t[k + 1], t[k + 2]] = [t[k + 2], t[k + 1]];
-  return { vertices: s.vertices, triangles: t };
-}
-
-/** The cube [0, 1]^3: 8 vertices, 12 triangles. */
-function cube(): Surface {
-  const v: number[] = [];
-  for (let i = 0; i < 8; i++) v.push(i & 1, (i >> 1) & 1, (i >> 2) & 1);
-  return surface(v, quads([[0, 2, 3, 1], [4, 5, 7, 6], [0, 1, 5, 4], [2, 6, 7, 3], [0, 4, 6, 2], [1, 3, 7, 5]]));
-}
-
-/** The icosahedron in the unit sphere, each triangle split in four `levels` times onto the sphere. */
-function icosphere(levels = 1): Surface {
-  const t = (1 + Math.sqrt(5)) / 2;
-  const onSphere = (p: V): V => {
-    const s = 1 / norm(p);
-    return [p[0] * s, p[1] * s, p[2] * s];
-  };
-  const P: V[] = ([[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t], [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]] as V[]).map(onSphere);
-  let F = [0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8, 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1];
-  // Outward: each normal away from the origin.
-  for (let k = 0; k < F.length; k += 3) {
-    const [a, b, c] = [P[F[k]], P[F[k + 1]], P[F[k + 2]]];
-    if (dot(cross(sub(b, a), sub(c, a)), [a[0] + b[0] + c[0], a[1] + b[1] + c[1], a[2] + b[2] + c[2]]) < 0) [F[k + 1], F[k + 2]] = [F[k + 2], F[k + 1]];
-  }
-  for (let s = 0; s < levels; s++) {
-    const mid = new Map<string, number>();
-    const m = (a: number, b: number) => {
-      const key = a < b ? `${a},${b}` : `${b},${a}`;
-      let id = mid.get(key);
-      if (id === undefined) {
-        P.push(onSphere([P[a][0] + P[b][0], P[a][1] + P[b][1], P[a][2] + P[b][2]]));
-        id = P.length - 1;
-        mid.set(key, id);
-      }
-      return id;
-    };
-    const G: number[] = [];
-    for (let k = 0; k < F.length; k += 3) {
-      const [a, b, c] = [F[k], F[k + 1], F[k + 2]];
-      const [ab, bc, ca] = [m(a, b), m(b, c), m(c, a)];
-      G.push(a, ab, ca, b, bc, ab, c, ca, bc, ab, bc, ca);
-    }
-    F = G;
-  }
-  return surface(P.flat(), F);
-}
-
-/** The torus about the z axis, major radius R, minor r, nu x nv quads. */
-function torus(R = 1, r = 0.4, nu = 12, nv = 6): Surface {
-  const v: number[] = [];
-  for (let i = 0; i < nu; i++) {
-    for (let j = 0; j < nv; j++) {
-      const [u, w] = [(2 * Math.PI * i) / nu, (2 * Math.PI * j) / nv];
-      const d = R + r * Math.cos(w);
-      v.push(d * Math.cos(u), d * Math.sin(u), r * Math.sin(w));
-    }
-  }
-  const id = (i: number, j: number) => (i % nu) * nv + (j % nv);
-  const qs: number[][] = [];
-  for (let i = 0; i < nu; i++) for (let j = 0; j < nv; j++) qs.push([id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)]);
-  return surface(v, quads(qs));
-}
-
-/** A triangular prism whose edge along the y axis has the interior dihedral angle `deg`. */
-function wedge(deg = 30): Surface {
-  const a = (deg * Math.PI) / 180;
-  const section = [[0, 0], [1, 0], [Math.cos(a), Math.sin(a)]];
-  const v: number[] = [];
-  for (const y of [0, 1]) for (const s of section) v.push(s[0], y, s[1]);
-  const t = [0, 1, 2, 3, 5, 4];
-  for (let k = 0; k < 3; k++) {
-    const [p, q] = [k, (k + 1) % 3];
-    t.push(q, p, p + 3, q, p + 3, q + 3);
-  }
-  const s = surface(v, t);
-  return surfaceVolume(s) < 0 ? flipped(s) : s;
-}
+// ---- The test domains: the package's polyhedra -------------------------------------------------------
 
 export interface Domain {
   text: string;
@@ -128,18 +29,18 @@ export interface Domain {
   volume: number;
 }
 
-function domain(text: string, s: Surface): Domain {
-  return { text, surface: s, volume: surfaceVolume(s) };
+function domain(text: string, p: Polyhedron): Domain {
+  return { text, surface: { vertices: p.vertices, triangles: p.triangles }, volume: p.volume };
 }
 
 let domainCache: Record<string, Domain> | null = null;
 /** The solids of the 3D lessons (also the gallery's), built once. */
 export function domains(): Record<string, Domain> {
   domainCache ??= {
-    cube: domain('cube', cube()),
-    wedge: domain('wedge (a 30\u00b0 edge)', wedge(30)),
-    icosphere: domain('icosphere (80 triangles)', icosphere(1)),
-    torus: domain('torus (144 triangles)', torus()),
+    cube: domain('cube', polyhedron('cube')),
+    wedge: domain('wedge (a 30\u00b0 edge)', polyhedron('wedge', { angle: 30 })),
+    icosphere: domain('icosphere (80 triangles)', polyhedron('icosphere', { subdivisions: 1 })),
+    torus: domain('torus (144 triangles)', polyhedron('torus', { majorRadius: 1, minorRadius: 0.4, majorSegments: 12, minorSegments: 6 })),
   };
   return domainCache;
 }
@@ -154,103 +55,30 @@ function volumeBound(d: Domain, e: number): Mesh3dOptions {
 /** A starting volume bound per domain (slider exponent): a few hundred to two thousand tetrahedra. */
 const START_BOUND: Record<string, number> = { cube: 2.5, wedge: 3, icosphere: 2.5, torus: 0 };
 
-// ---- Exact coplanarity (which input edges are flat) ------------------------------------------------
-
-const scratch = new DataView(new ArrayBuffer(8));
-/** x * 2^1100 as an exact BigInt (every finite double times 2^1100 is an integer). */
-function scaled(x: number): bigint {
-  if (x === 0) return 0n;
-  scratch.setFloat64(0, x);
-  const hi = scratch.getUint32(0);
-  const lo = scratch.getUint32(4);
-  const exp = (hi >>> 20) & 0x7ff;
-  let mant = (BigInt(hi & 0xfffff) << 32n) | BigInt(lo);
-  let e: number;
-  if (exp === 0) e = -1074;
-  else {
-    mant |= 1n << 52n;
-    e = exp - 1075;
-  }
-  const v = mant << BigInt(e + 1100);
-  return x < 0 ? -v : v;
-}
-
-/** Whether four points are exactly coplanar. */
-function coplanar(a: V, b: V, c: V, d: V): boolean {
-  const A = a.map(scaled), B = b.map(scaled), C = c.map(scaled), D = d.map(scaled);
-  const u = [B[0] - A[0], B[1] - A[1], B[2] - A[2]], v = [C[0] - A[0], C[1] - A[1], C[2] - A[2]], w = [D[0] - A[0], D[1] - A[1], D[2] - A[2]];
-  const det = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-  return det === 0n;
-}
-
-/** The creases of a surface: the input edges whose two triangles are not coplanar (a flat edge, such
- * as a cube face's diagonal, is part of a face, not a constraint segment). Pairs of ids. */
-function creases(s: Surface): [number, number][] {
-  const apex = new Map<string, number[]>();
-  const t = s.triangles;
-  for (let k = 0; k < t.length; k += 3) {
-    for (let j = 0; j < 3; j++) {
-      const [a, b, c] = [t[k + j], t[k + ((j + 1) % 3)], t[k + ((j + 2) % 3)]];
-      const key = a < b ? `${a},${b}` : `${b},${a}`;
-      (apex.get(key) ?? apex.set(key, []).get(key)!).push(c);
-    }
-  }
-  const out: [number, number][] = [];
-  for (const [key, [c, d]] of apex) {
-    const [a, b] = key.split(',').map(Number);
-    if (d === undefined || !coplanar(at(s.vertices, a), at(s.vertices, b), at(s.vertices, c), at(s.vertices, d))) out.push([a, b]);
-  }
-  return out;
-}
-
-// ---- Boundary recovery, from the mesh ---------------------------------------------------------------
+// ---- Boundary recovery, from the mesh's own account of its vertices --------------------------------
 
 interface Recovery {
-  /** Steiner points on creases, inside input triangles, inside the domain (flat x, y, z). */
+  /** Steiner points on input edges, inside facets, inside the domain (flat x, y, z). */
   edgePoints: number[];
   facePoints: number[];
   interiorPoints: number[];
-  /** The pieces of the creases: pairs of vertex ids of the mesh. */
-  subsegments: number[];
 }
 
-function recovery(s: Surface, m: Mesh3dResult): Recovery {
-  const n0 = s.vertices.length / 3;
-  const V = m.vertices;
-  const segs = creases(s);
-  const onBoundary = new Set(m.boundary);
-  // Per crease, the vertices on it with their parameter.
-  const along: { t: number; v: number }[][] = segs.map(([a, b]) => [{ t: 0, v: a }, { t: 1, v: b }]);
-  const out: Recovery = { edgePoints: [], facePoints: [], interiorPoints: [], subsegments: [] };
-  for (let v = n0; v < V.length / 3; v++) {
-    const p = at(V, v);
-    let on = -1;
-    let param = 0;
-    if (onBoundary.has(v)) {
-      for (let k = 0; k < segs.length && on < 0; k++) {
-        const A = at(s.vertices, segs[k][0]);
-        const d = sub(at(s.vertices, segs[k][1]), A);
-        const l2 = dot(d, d);
-        const t = dot(sub(p, A), d) / l2;
-        if (t <= 0 || t >= 1) continue;
-        const q = sub(p, [A[0] + t * d[0], A[1] + t * d[1], A[2] + t * d[2]]);
-        if (norm(q) < 1e-9 * Math.sqrt(l2)) {
-          on = k;
-          param = t;
-        }
-      }
-    }
-    if (on >= 0) {
-      out.edgePoints.push(...p);
-      along[on].push({ t: param, v });
-    } else (onBoundary.has(v) ? out.facePoints : out.interiorPoints).push(...p);
-  }
-  for (const list of along) {
-    list.sort((x, y) => x.t - y.t);
-    for (let i = 0; i + 1 < list.length; i++) out.subsegments.push(list[i].v, list[i + 1].v);
-  }
+/** The Steiner points by the input feature `mesh3d` put each on (`featureKinds`). */
+function recovery(m: Mesh3dResult): Recovery {
+  const out: Recovery = { edgePoints: [], facePoints: [], interiorPoints: [] };
+  const lists: Record<FeatureKind, number[] | null> = { corner: null, edge: out.edgePoints, facet: out.facePoints, interior: out.interiorPoints };
+  for (let v = 0; v < m.featureKinds.length; v++) lists[FEATURE_KINDS[m.featureKinds[v]]]?.push(...at(m.vertices, v));
   return out;
 }
+
+// ---- Spheres drawn as dots: constructions for the picture only (every decision is the mesher's) ----
+
+const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+const dot = (a: V, b: V) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const norm = (a: V) => Math.sqrt(dot(a, a));
+/** The vector product, to span the plane of a drawn circle. */
+const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 
 /** Dots on a circle of centre c, radius r, in the plane spanned by the unit vectors e1, e2. */
 function circleDots(out: number[], c: V, r: number, e1: V, e2: V, n = 28): void {
@@ -271,7 +99,7 @@ function frame(u: V): [V, V] {
 }
 
 /** Three great circles of the diametral sphere of each subsegment. */
-function diametralDots(V: ArrayLike<number>, subsegments: number[]): number[] {
+function diametralDots(V: ArrayLike<number>, subsegments: ArrayLike<number>): number[] {
   const out: number[] = [];
   for (let i = 0; i < subsegments.length; i += 2) {
     const a = at(V, subsegments[i]), b = at(V, subsegments[i + 1]);
@@ -287,44 +115,19 @@ function diametralDots(V: ArrayLike<number>, subsegments: number[]): number[] {
   return out;
 }
 
-/** The equator (circumcircle) of the equatorial sphere of each boundary face. */
+/** The equator (circumcircle) of the equatorial sphere of each boundary face: around the face's
+ * circumcentre (the package's), in the face's plane. */
 function equatorDots(V: ArrayLike<number>, faces: ArrayLike<number>): number[] {
   const out: number[] = [];
+  const centres = circumcenters3d(V, faces, 3);
   for (let k = 0; k < faces.length; k += 3) {
+    const o = at(centres, k / 3);
+    if (!o.every(Number.isFinite)) continue;
     const a = at(V, faces[k]), b = at(V, faces[k + 1]), c = at(V, faces[k + 2]);
-    const u = sub(b, a), v = sub(c, a);
-    const n = cross(u, v);
-    const n2 = dot(n, n);
-    if (n2 === 0) continue;
-    // Circumcentre of a triangle in 3D.
-    const w = cross(n, u), z = cross(v, n);
-    const f = 1 / (2 * n2);
-    const o: V = [0, 1, 2].map((i) => a[i] + f * (dot(v, v) * w[i] + dot(u, u) * z[i])) as V;
-    const r = norm(sub(a, o));
-    const ln = Math.sqrt(n2);
+    const n = cross(sub(b, a), sub(c, a));
+    const ln = norm(n);
     const [e1, e2] = frame([n[0] / ln, n[1] / ln, n[2] / ln]);
-    circleDots(out, o, r, e1, e2, 20);
-  }
-  return out;
-}
-
-// ---- Tetrahedron shape, for colouring ---------------------------------------------------------------
-
-/** The smallest dihedral angle (degrees) of each tetrahedron. */
-export function minDihedrals(V: ArrayLike<number>, tets: ArrayLike<number>): Float64Array {
-  const out = new Float64Array(tets.length / 4);
-  const pairs = [[0, 1, 2, 3], [0, 2, 1, 3], [0, 3, 1, 2], [1, 2, 0, 3], [1, 3, 0, 2], [2, 3, 0, 1]];
-  for (let t = 0; t < out.length; t++) {
-    const p = [0, 1, 2, 3].map((k) => at(V, tets[4 * t + k]));
-    let least = 180;
-    for (const [i, j, k, l] of pairs) {
-      const e = sub(p[j], p[i]);
-      const n1 = cross(e, sub(p[k], p[i]));
-      const n2 = cross(e, sub(p[l], p[i]));
-      const cos = dot(n1, n2) / (norm(n1) * norm(n2) || 1);
-      least = Math.min(least, (Math.acos(Math.max(-1, Math.min(1, cos))) * 180) / Math.PI);
-    }
-    out[t] = least;
+    circleDots(out, o, norm(sub(a, o)), e1, e2, 20);
   }
   return out;
 }
@@ -391,8 +194,8 @@ export const boundaryRecoveryLesson: Lesson = {
     function show(d: Domain, m: Mesh3dResult, ms: number) {
       mesh = m;
       meshDomain = d;
-      rec = recovery(d.surface, m);
-      dia = diametralDots(m.vertices, rec.subsegments);
+      rec = recovery(m);
+      dia = diametralDots(m.vertices, m.subsegments);
       eq = equatorDots(m.vertices, m.boundary);
       const r = m.report;
       host.setStat('input', 'input vertices / triangles', `${d.surface.vertices.length / 3} / ${d.surface.triangles.length / 3}`);
@@ -400,7 +203,7 @@ export const boundaryRecoveryLesson: Lesson = {
       host.setStat('face-points', 'points on faces', r.conform.facePoints);
       host.setStat('interior-points', 'points inside', r.refine.interiorPoints);
       host.setStat('yielded', 'circumcentres that yielded', r.refine.yielded);
-      host.setStat('subsegments', 'subsegments', rec.subsegments.length / 2);
+      host.setStat('subsegments', 'subsegments', m.subsegments.length / 2);
       host.setStat('subfaces', 'subfaces', m.boundary.length / 3);
       host.setStat('tetrahedra', 'tetrahedra', m.tetrahedra.length / 4);
       host.setStat('complete', 'recovered', r.conform.complete ? 'yes' : 'no');
@@ -413,7 +216,7 @@ export const boundaryRecoveryLesson: Lesson = {
       if (!mesh || !rec || !meshDomain) return;
       const d = meshDomain;
       view.surface(mesh.vertices, mesh.boundary, { color: NEUTRAL, back: 'hidden', wireframe: fade(colors.ink, 0.3) });
-      view.segments(d.surface.vertices, creases(d.surface).flat(), { color: colors.ink, width: 2.5 });
+      view.segments(mesh.vertices, mesh.edges, { color: colors.ink, width: 2.5 });
       if (spheres) view.points(dia, { color: fade(colors.point, 0.55), radius: 1 });
       if (equators) view.points(eq, { color: fade(colors.edge, 0.5), radius: 1 });
       view.points(d.surface.vertices, { color: colors.ink, radius: 4 });

@@ -3,7 +3,7 @@
 // (Delaunay refinement) or a bad one (strips of flat triangles, angles near 180 degrees), at a chosen
 // fineness. Left: u_h; right: the error, both as heat maps; the errors and the condition are reported.
 
-import { palette, fade, quality, refine, solvePoisson, type Mesh2D, type PoissonSolution } from 'crustmesh';
+import { orient2d, palette, fade, quality, refine, solvePoisson, type Mesh2D, type PoissonSolution } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { STEINER_BUDGET, deg, offerMesh, meshEdges, viridis } from '../pslg.js';
 
@@ -38,9 +38,9 @@ export function squashedStrips(cols: number, rows: number): { vertices: Float64A
     }));
   }
   const t: number[] = [];
-  const orient = (a: number, b: number, c: number) => (v[2 * b] - v[2 * a]) * (v[2 * c + 1] - v[2 * a + 1]) - (v[2 * b + 1] - v[2 * a + 1]) * (v[2 * c] - v[2 * a]);
-  // Delaunator's order is clockwise with y up: negative orientation.
-  const add = (a: number, b: number, c: number) => (orient(a, b, c) > 0 ? t.push(a, c, b) : t.push(a, b, c));
+  // Delaunator's order, which the package's exact orient2d calls positive (clockwise with y up).
+  const orient = (a: number, b: number, c: number) => orient2d(v[2 * a], v[2 * a + 1], v[2 * b], v[2 * b + 1], v[2 * c], v[2 * c + 1]);
+  const add = (a: number, b: number, c: number) => (orient(a, b, c) < 0 ? t.push(a, c, b) : t.push(a, b, c));
   for (let j = 0; j < rows; j++) {
     const [lo, hi] = [lines[j], lines[j + 1]];
     let [i, k] = [0, 0];

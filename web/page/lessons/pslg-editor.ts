@@ -2,7 +2,7 @@
 // hole seeds; the constrained Delaunay triangulation of the domain is recomputed at every change,
 // and the library's own message is shown when the graph is not a valid PSLG.
 
-import { constrained, palette, fade, type Mesh2D } from 'crustmesh';
+import { constrained, orient2d, palette, fade, type Mesh2D } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 import { drawMesh, lake } from '../pslg.js';
 
@@ -19,10 +19,10 @@ function count(n: number, one: string, many = `${one}s`): string {
   return `${n} ${n === 1 ? one : many}`;
 }
 
-/** Whether segments ab and cd cross at a point inside both (the conflict the library rejects). */
+/** Whether segments ab and cd cross at a point inside both (the conflict the library rejects),
+ * by the package's exact orientation test. */
 function properlyCross(v: number[], a: number, b: number, c: number, d: number): boolean {
-  const orient = (p: number, q: number, r: number) =>
-    Math.sign((v[2 * q] - v[2 * p]) * (v[2 * r + 1] - v[2 * p + 1]) - (v[2 * q + 1] - v[2 * p + 1]) * (v[2 * r] - v[2 * p]));
+  const orient = (p: number, q: number, r: number) => Math.sign(orient2d(v[2 * p], v[2 * p + 1], v[2 * q], v[2 * q + 1], v[2 * r], v[2 * r + 1]));
   if (a === c || a === d || b === c || b === d) return false;
   return orient(a, b, c) * orient(a, b, d) < 0 && orient(c, d, a) * orient(c, d, b) < 0;
 }

@@ -3,38 +3,16 @@
 // goes flat (volume and smallest dihedral angle to zero). Then the slivers of a real Delaunay
 // tetrahedralization of surface samples, in red.
 
-import { delaunay3d, palette, surfaceSamples, type View3d } from 'crustmesh';
+import { delaunay3d, minDihedrals, palette, surfaceSamples, tetQuality, type View3d } from 'crustmesh';
 import type { Lesson, LessonHost } from '../lesson.js';
 import { Stage3d, viewControls } from '../stage3d.js';
 
 type V = [number, number, number];
-const sub = (a: V, b: V): V => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
-const dot = (a: V, b: V) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-const cross = (a: V, b: V): V => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
-const norm = (a: V) => Math.sqrt(dot(a, a));
 
-/** Shape measures of a tetrahedron (floating point, for display). */
+/** Shape measures of a tetrahedron (the package's, floating point, for display). */
 export function tetShape(p: V[]): { volume: number; minDihedral: number; radiusEdge: number } {
-  const [a, b, c, d] = p;
-  const volume = Math.abs(dot(sub(b, a), cross(sub(c, a), sub(d, a)))) / 6;
-  // Dihedral angle at edge (i, j): between the faces (i, j, k) and (i, j, l).
-  let minDihedral = 180;
-  const pairs: [number, number, number, number][] = [[0, 1, 2, 3], [0, 2, 1, 3], [0, 3, 1, 2], [1, 2, 0, 3], [1, 3, 0, 2], [2, 3, 0, 1]];
-  for (const [i, j, k, l] of pairs) {
-    const e = sub(p[j], p[i]);
-    const n1 = cross(e, sub(p[k], p[i]));
-    const n2 = cross(e, sub(p[l], p[i]));
-    const cos = dot(n1, n2) / (norm(n1) * norm(n2) || 1);
-    minDihedral = Math.min(minDihedral, (Math.acos(Math.max(-1, Math.min(1, cos))) * 180) / Math.PI);
-  }
-  // Circumradius from the circumcentre (solving the 3x3 system by Cramer's rule).
-  const u = sub(b, a), v = sub(c, a), w = sub(d, a);
-  const den = 2 * dot(u, cross(v, w));
-  const o = [0, 1, 2].map((k) => (dot(u, u) * cross(v, w)[k] + dot(v, v) * cross(w, u)[k] + dot(w, w) * cross(u, v)[k]) / den) as V;
-  const r = norm(o);
-  let shortest = Infinity;
-  for (let i = 0; i < 4; i++) for (let j = i + 1; j < 4; j++) shortest = Math.min(shortest, norm(sub(p[i], p[j])));
-  return { volume, minDihedral, radiusEdge: Number.isFinite(r) ? r / shortest : Infinity };
+  const q = tetQuality(p.flat(), [0, 1, 2, 3]);
+  return { volume: Math.abs(q.totalVolume), minDihedral: q.minDihedral, radiusEdge: q.maxRadiusEdge };
 }
 
 /** The four points: three on the equator of the unit sphere, the fourth at latitude `lat` (degrees)
@@ -90,10 +68,9 @@ export const sliversLesson: Lesson = {
         const list: number[] = [];
         let slivers = 0;
         const cols: number[] = [];
+        const mins = minDihedrals(samples, tets);
         for (let t = 0; t < tets.length / 4; t++) {
-          const p = [0, 1, 2, 3].map((k) => [samples[3 * tets[4 * t + k]], samples[3 * tets[4 * t + k] + 1], samples[3 * tets[4 * t + k] + 2]] as V);
-          const s = tetShape(p);
-          const sliver = s.minDihedral < threshold;
+          const sliver = mins[t] < threshold;
           if (sliver) slivers++;
           list.push(tets[4 * t], tets[4 * t + 1], tets[4 * t + 2], tets[4 * t + 3]);
           cols.push(sliver ? colors.point : 0);

@@ -137,6 +137,24 @@ pub fn circumcenter_3d(a: [f64; 3], b: [f64; 3], c: [f64; 3], d: [f64; 3]) -> [f
     o
 }
 
+/// The centre of the circle through the triangle `a, b, c` in 3D (in its plane: the centre of the
+/// smallest sphere through the three points), floating point; not finite for a degenerate
+/// (collinear) triangle.
+///
+/// ```
+/// use crustmesh::geometry::triangle_circumcenter_3d;
+/// let o = triangle_circumcenter_3d([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]);
+/// assert!(o.iter().all(|x| (x - 1.0 / 3.0).abs() < 1e-15));
+/// ```
+pub fn triangle_circumcenter_3d(a: [f64; 3], b: [f64; 3], c: [f64; 3]) -> [f64; 3] {
+    let (u, v) = (sub3(b, a), sub3(c, a));
+    let n = cross3(u, v);
+    let (w, z) = (cross3(n, u), cross3(v, n));
+    let f = 1.0 / (2.0 * dot3(n, n));
+    let (lu, lv) = (dot3(u, u), dot3(v, v));
+    [0, 1, 2].map(|k| a[k] + f * (lv * w[k] + lu * z[k]))
+}
+
 /// `atan2(y, x)` in radians, computed with `+ - * /` only (argument reduction to
 /// `|t| <= tan(pi/12)` and the Taylor series to `t^25`, error about 1e-16): the same bits on every
 /// platform (native libm and wasm may round `f64::atan2` differently), so that decisions taken on

@@ -191,6 +191,68 @@ pub struct Mesh3d {
     pub report: Mesh3dReport,
 }
 
+impl Mesh3d {
+    /// The subsegments: the boundary edges lying on an input edge ([`Mesh3d::edges`]), each
+    /// `[from, to]`, grouped by input edge in its order and each group walked from the edge's
+    /// first vertex to its second (a group whose chain is broken, in an incomplete mesh, lists its
+    /// remaining pieces after the walk). Decided by the vertices' [`Mesh3d::features`], not by
+    /// coordinates: a vertex lies on input edge `e` when it is one of its corners or has the
+    /// feature `Edge(e)`.
+    ///
+    /// ```
+    /// use crustmesh::mesh3d::{mesh3d, Mesh3dOptions};
+    /// let m = mesh3d(&crustmesh::polyhedron::cube(1.0), &Mesh3dOptions::default())?;
+    /// assert_eq!(m.edges.len(), 12); // the face diagonals are inside facets, not input edges
+    /// assert!(m.subsegments().len() >= 12);
+    /// # Ok::<(), crustmesh::Error>(())
+    /// ```
+    pub fn subsegments(&self) -> Vec<[u32; 2]> {
+        let on = |v: u32, e: usize| match self.features.get(v as usize) {
+            Some(Feature::Corner(c)) => self.edges[e].contains(c),
+            Some(Feature::Edge(f)) => *f as usize == e,
+            _ => false,
+        };
+        // Per input edge, its boundary edges (each once, smaller id first).
+        let mut pieces: Vec<Vec<[u32; 2]>> = vec![Vec::new(); self.edges.len()];
+        let index: std::collections::HashMap<[u32; 2], usize> =
+            self.edges.iter().enumerate().map(|(e, &key)| (key, e)).collect();
+        let mut seen = std::collections::HashSet::new();
+        for f in self.boundary.chunks_exact(3) {
+            for k in 0..3 {
+                let (a, b) = (f[k], f[(k + 1) % 3]);
+                let key = [a.min(b), a.max(b)];
+                if !seen.insert(key) {
+                    continue;
+                }
+                let edge = match (self.features.get(a as usize), self.features.get(b as usize)) {
+                    (Some(Feature::Edge(e)), _) | (_, Some(Feature::Edge(e))) => Some(*e as usize),
+                    (Some(Feature::Corner(_)), Some(Feature::Corner(_))) => {
+                        // Both corners: the unsplit input edge itself, if it is one.
+                        index.get(&key).copied()
+                    }
+                    _ => None,
+                };
+                if let Some(e) = edge.filter(|&e| e < self.edges.len() && on(a, e) && on(b, e)) {
+                    pieces[e].push(key);
+                }
+            }
+        }
+        let mut out = Vec::new();
+        for (e, mut list) in pieces.into_iter().enumerate() {
+            let mut at = self.edges[e][0];
+            while let Some(i) = list.iter().position(|p| p.contains(&at)) {
+                let [a, b] = list.swap_remove(i);
+                let next = if a == at { b } else { a };
+                out.push([at, next]);
+                at = next;
+            }
+            list.sort_unstable();
+            out.extend(list);
+        }
+        out
+    }
+}
+
 /// Drops the Steiner points no tetrahedron uses (points that fell outside the domain) and
 /// renumbers the other Steiner points in order; the polyhedron's `nv` vertices keep their ids.
 fn compact(m: &mut ConformingMesh, nv: usize) {

@@ -28,8 +28,8 @@ use crate::kernel::geometry::{cross3, dot3, sub3};
 /// The six edges of a tetrahedron `0 1 2 3`, as vertex positions.
 pub const EDGES: [[usize; 2]; 6] = [[0, 1], [0, 2], [0, 3], [1, 2], [1, 3], [2, 3]];
 
-/// The dihedral angles (degrees) of the tetrahedron `t` along its edges in [`EDGES`] order; all
-/// zero for a degenerate (flat) one.
+/// The dihedral angles (degrees) of the tetrahedron `t` along its edges in [`EDGES`] order: 0 or
+/// 180 for a flat one, 0 along an edge of a face without area.
 pub fn dihedral_angles(t: [[f64; 3]; 4]) -> [f64; 6] {
     let mut out = [0.0; 6];
     for (k, &[i, j]) in EDGES.iter().enumerate() {
