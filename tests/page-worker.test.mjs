@@ -6,39 +6,10 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import init, { mesh3d } from 'crustmesh';
+import init, { mesh3d, polyhedron } from 'crustmesh';
 import { open, frame, num, stat, finish } from './lesson-harness.mjs';
 
 await init();
-
-/** The lessons' torus (web/page/lessons/mesh3d.ts, as crates/crustmesh/src/polyhedron.rs builds it).
- * Built in the page: Chromium's Math.cos and Math.sin differ from Node's in the last bit for some
- * angles, and the meshes of the two tori differ. */
-function torus(R = 1, r = 0.4, nu = 12, nv = 6) {
-  const v = [];
-  for (let i = 0; i < nu; i++) {
-    for (let j = 0; j < nv; j++) {
-      const [u, w] = [(2 * Math.PI * i) / nu, (2 * Math.PI * j) / nv];
-      const d = R + r * Math.cos(w);
-      v.push(d * Math.cos(u), d * Math.sin(u), r * Math.sin(w));
-    }
-  }
-  const id = (i, j) => (i % nu) * nv + (j % nv);
-  const t = [];
-  for (let i = 0; i < nu; i++) {
-    for (let j = 0; j < nv; j++) {
-      const q = [id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)];
-      t.push(q[0], q[1], q[2], q[0], q[2], q[3]);
-    }
-  }
-  return { vertices: v, triangles: t };
-}
-
-/** The torus as the page computes it. */
-async function pageTorus(page) {
-  const { vertices, triangles } = await page.evaluate(`(${torus.toString()})()`);
-  return { vertices: Float64Array.from(vertices), triangles: Uint32Array.from(triangles) };
-}
 
 const NO_SLIVER_REMOVAL = { odtIterations: 0, perturbationRounds: 0, exudationRounds: 0 };
 
@@ -60,7 +31,8 @@ const recordProgress = (page) => page.evaluate(() => {
 test('"Refinement in 3D" and "Slivers after refinement": the numbers computed in the worker are the package\'s in Node', async (t) => {
   const { page, errors, context } = await open('mesh3d-refine');
   assert.equal(pageWorkers(page).length, 1, 'the lesson computed in the page\'s worker');
-  const surface = await pageTorus(page);
+  // The lessons' torus is the package's (built in wasm: the same bits in Node and in every browser).
+  const surface = polyhedron('torus', { majorRadius: 1, minorRadius: 0.4, majorSegments: 12, minorSegments: 6 });
   for (const ratio of [2, 1.6]) {
     if (ratio !== 2) {
       await page.fill('#radius-edge', String(ratio));

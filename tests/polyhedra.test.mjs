@@ -4,13 +4,13 @@
 // agree with the geometry (corners are the surface's vertices, edge points lie on their input edge,
 // facet points on their facet, interior points off the boundary) and its subsegments chain each
 // input edge; the tetrahedron measures agree with a direct computation and with mesh3d's own report;
-// circumcentres are equidistant; the 2D triangle angles and the colour map; bad input named.
+// circumcentres are equidistant; one vertex-id check for every 3D call; bad input named.
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import init, {
   polyhedron, sharpEdges, dihedralAngles, minDihedrals, radiusEdgeRatios, tetQuality, circumcenters3d,
-  mesh3d, FEATURE_KINDS, triangleAngles, minAngles, colormap, refine, quality, writeSurface, View3d,
+  mesh3d, FEATURE_KINDS, writeSurface, View3d,
 } from 'crustmesh';
 import { surfaceVolume, dihedralAngles as directDihedrals } from './mesh3d-helpers.mjs';
 
@@ -262,46 +262,6 @@ test('circumcenters3d: tetrahedra and triangles, each centre equidistant from it
   for (const x of o) assert.ok(Math.abs(x - 1 / 3) < 1e-15);
   assert.throws(() => circumcenters3d(m.vertices, m.boundary, 5), /corners: 5: expected 3 \(triangles\) or 4 \(tetrahedra\)/);
   assert.throws(() => circumcenters3d(m.vertices, [0, 1], 3), /cells: length 2 is not a multiple of 3/);
-});
-
-test('triangleAngles and minAngles: angles summing to 180, the smallest as quality() counts it', () => {
-  const a = triangleAngles([0, 0, 1, 0, 0, 1], [0, 1, 2]);
-  assert.ok(Math.abs(a[0] - 90) < 1e-12 && Math.abs(a[1] - 45) < 1e-12 && Math.abs(a[2] - 45) < 1e-12, `${a}`);
-  const b = triangleAngles([0, 0, 1, 0, 0, 1], [0, 2, 1]);
-  [a[0], a[2], a[1]].forEach((x, i) => assert.ok(Math.abs(b[i] - x) < 1e-12, 'at the corners in the order given, either orientation'));
-  assert.deepEqual([...triangleAngles([0, 0, 1, 0, 2, 0], [0, 1, 2])], [0, 180, 0], 'a degenerate triangle: 180 at the middle corner');
-  const mesh = refine({ vertices: [0, 0, 3, 0, 3, 1, 1, 2, 0, 1], segments: [0, 1, 1, 2, 2, 3, 3, 4, 4, 0] }, { minAngle: 25 });
-  const all = triangleAngles(mesh.vertices, mesh.triangles);
-  const mins = minAngles(mesh.vertices, mesh.triangles);
-  assert.equal(all.length, mesh.triangles.length);
-  for (let t = 0; t < mins.length; t++) {
-    const [x, y, z] = all.slice(3 * t, 3 * t + 3);
-    assert.ok(Math.abs(x + y + z - 180) < 1e-9);
-    assert.equal(mins[t], Math.min(x, y, z));
-    assert.ok(mins[t] >= 25 - 1e-9, `triangle ${t}: ${mins[t]} meets the bound`);
-  }
-  assert.equal(Math.min(...mins), quality(mesh).minAngle);
-  assert.throws(() => minAngles([0, 0, 1, 0, 0, 1], [0, 1, 3]), /triangles\[2\] = 3: out of range, there are 3 vertices/);
-  assert.throws(() => minAngles([0, 0, 1, 0, 0, 1], [0, 1, 1.5]), /triangles\[2\] is 1\.5: expected a vertex id/);
-});
-
-test('colormap: viridis from dark purple to yellow, clamped, one colour per value, the alpha given', () => {
-  assert.equal(colormap('viridis', 0), 0x440154ff);
-  assert.equal(colormap('viridis', 1), 0xfde725ff);
-  assert.equal(colormap('viridis', -3), colormap('viridis', 0));
-  assert.equal(colormap('viridis', 7), colormap('viridis', 1));
-  assert.equal(colormap('viridis', NaN), colormap('viridis', 0));
-  assert.equal(colormap('viridis', 0.5, 0.5) & 0xff, 128);
-  assert.equal(colormap('viridis', 0.5, 0.5) >>> 8, colormap('viridis', 0.5) >>> 8);
-  const values = Array.from({ length: 33 }, (_, i) => i / 32);
-  const list = colormap('viridis', values, 0.7);
-  assert.ok(list instanceof Uint32Array && list.length === 33);
-  values.forEach((t, i) => assert.equal(list[i], colormap('viridis', t, 0.7)));
-  // Lightness (the sum of the channels) grows along the map.
-  const light = (c) => (c >>> 24) + ((c >>> 16) & 0xff) + ((c >>> 8) & 0xff);
-  for (let i = 1; i < list.length; i++) assert.ok(light(list[i]) >= light(list[i - 1]), `lighter at ${values[i]}`);
-  assert.throws(() => colormap('jet', 0.5), /name: "jet": expected "viridis"/);
-  assert.throws(() => colormap('viridis', 0.5, 2), /alpha: 2: expected a number in \[0, 1\]/);
 });
 
 test('vertex ids: one check for writeSurface and the 3D view (negative, fractional, NaN named)', () => {

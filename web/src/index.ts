@@ -6,7 +6,7 @@ export { init as default } from './init.js';
 export { triangulate, Delaunator, type Triangulation } from './triangulate.js';
 export { Delaunay } from './delaunay.js';
 export { Voronoi, type Bounds, type CellPolygon } from './voronoi.js';
-export { orient2d, incircle, circumcircle } from './predicates.js';
+export { orient2d, incircle, dotSign, circumcircle } from './predicates.js';
 export { Path, Polygon, type PathContext } from './path.js';
 export { type Coords } from './coords.js';
 export { Scene, palette, rgba, fade, colormap, type ColormapName, type Color, type Style, type HighlightState, type Rect, type ViewTransform, type Palette } from './render.js';

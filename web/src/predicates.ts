@@ -20,6 +20,14 @@ export function incircle(
   return raw.incircle(ax, ay, bx, by, cx, cy, dx, dy);
 }
 
+/** Exact sign of `(a - p) . (b - p)`: -1 when p lies strictly inside the circle of diameter ab (p
+ * encroaches the segment ab: it sees ab at an angle above 90 degrees), 0 on that circle, 1 outside;
+ * NaN when a coordinate is not finite. */
+export function dotSign(ax: number, ay: number, bx: number, by: number, px: number, py: number): number {
+  assertReady();
+  return raw.dotSign(ax, ay, bx, by, px, py);
+}
+
 /** The circumcircle of a triangle. */
 export function circumcircle(
   ax: number, ay: number, bx: number, by: number, cx: number, cy: number,

@@ -203,6 +203,16 @@ pub fn incircle(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64, dx: f64, d
     crustmesh::predicates::incircle([ax, ay], [bx, by], [cx, cy], [dx, dy])
 }
 
+/// Exact sign of `(a - p) . (b - p)`: -1 when p is strictly inside the circle of diameter ab (p
+/// encroaches the segment ab), 0 on it, 1 outside; NaN when a coordinate is not finite.
+#[wasm_bindgen(js_name = dotSign)]
+pub fn dot_sign(ax: f64, ay: f64, bx: f64, by: f64, px: f64, py: f64) -> f64 {
+    if ![ax, ay, bx, by, px, py].iter().all(|v| v.is_finite()) {
+        return f64::NAN;
+    }
+    crustmesh::predicates::dot_sign([ax, ay], [bx, by], [px, py]) as f64
+}
+
 /// Circumcircle of a triangle: [cx, cy, r].
 #[wasm_bindgen]
 pub fn circumcircle(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64) -> Vec<f64> {

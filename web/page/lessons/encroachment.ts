@@ -3,7 +3,7 @@
 // "split" does Ruppert's first rule alone: split encroached segments at their midpoints until none
 // is left.
 
-import { palette, fade, triangleAngles } from 'crustmesh';
+import { dotSign, palette, fade, triangleAngles } from 'crustmesh';
 import { type Lesson, type LessonHost } from '../lesson.js';
 
 /** The input segments (x0, y0, x1, y1): apart, or meeting at a right angle. */
@@ -19,9 +19,9 @@ const POINTS = [280, 280, 690, 330, 470, 300];
 /** Splitting stops here (a point on a segment would encroach it for ever). */
 const MAX_SPLITS = 200;
 
-/** The encroachment test without square roots: p sees ab at more than 90 degrees. */
+/** The encroachment test (the package's exact one): p sees ab at more than 90 degrees. */
 export function encroaches(px: number, py: number, ax: number, ay: number, bx: number, by: number): boolean {
-  return (ax - px) * (bx - px) + (ay - py) * (by - py) < 0;
+  return dotSign(ax, ay, bx, by, px, py) < 0;
 }
 
 export const encroachmentLesson: Lesson = {
