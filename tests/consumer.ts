@@ -1,6 +1,9 @@
 // Type-checked against the packed package's declarations (tests/types.test.mjs): the public API as a
 // TypeScript user writes it.
-import init, { Delaunator, Delaunay, triangulate, orient2d, type Triangulation, type Bounds } from 'crustmesh';
+import init, {
+  Delaunator, Delaunay, triangulate, orient2d, polyhedron, mesh3d, minDihedrals, colormap, FEATURE_KINDS,
+  type Triangulation, type Bounds, type Polyhedron, type FeatureKind,
+} from 'crustmesh';
 
 export async function main(): Promise<number> {
   await init();
@@ -13,5 +16,11 @@ export async function main(): Promise<number> {
   const bounds: Bounds = [0, 0, 1, 1];
   const cell: [number, number][] | null = delaunay.voronoi(bounds).cellPolygon(0);
   const nearest: number = delaunay.find(0.2, 0.2);
-  return triangles.length + halfedges.length + t.hull.length + (cell?.length ?? 0) + nearest + orient2d(0, 0, 1, 0, 0, 1);
+  const cube: Polyhedron = polyhedron('cube', { size: 2 });
+  const m = mesh3d(cube);
+  const kind: FeatureKind = FEATURE_KINDS[m.featureKinds[0]];
+  const one: number = colormap('viridis', 0.5);
+  const many: Uint32Array = colormap('viridis', minDihedrals(m.vertices, m.tetrahedra), 0.8);
+  return triangles.length + halfedges.length + t.hull.length + (cell?.length ?? 0) + nearest + orient2d(0, 0, 1, 0, 0, 1)
+    + cube.volume + kind.length + one + many.length;
 }
