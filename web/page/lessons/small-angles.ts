@@ -8,6 +8,9 @@ import { type Lesson, type LessonHost } from '../lesson.js';
 import { PslgBuilder, STEINER_BUDGET, offerMesh, angleColors, circlePoints, deg, meshEdges, minAngles } from '../pslg.js';
 
 const APEX: [number, number] = [60, 300];
+/** A split point on a side lies on a shell when log2 of its distance from the apex is this close to
+ * an integer (the library places it at a power of two; the distance measured back rounds). */
+const SHELL_LOG2_TOLERANCE = 1e-9;
 
 /** The wedge: two sides from the apex at +-angle/2, closed by an arc centred at the apex. */
 function wedge(angle: number): { pslg: Pslg; length: number } {
@@ -40,7 +43,7 @@ export const smallAnglesLesson: Lesson = {
     const scene = host.scene.order('fill', 'edges', 'shells', 'segments', 'splits');
 
     function update() {
-      const { pslg, length } = wedge(angle);
+      const { pslg } = wedge(angle);
       mesh = refine(pslg, { minAngle, maxSteiner: STEINER_BUDGET });
       inputs = pslg.vertices.length / 2;
       const mins = minAngles(mesh.vertices, mesh.triangles);
@@ -52,14 +55,19 @@ export const smallAnglesLesson: Lesson = {
         else rest = Math.min(rest, m);
       });
       // Shells: distances from the apex of split points on the two sides that are powers of two.
+      // The split points on the sides: the ends of the mesh segments on input segment 0 (apex to
+      // arc) and on the last one (arc to apex), as the library reports them.
       const radii = new Set<number>();
       const v = mesh.vertices;
-      const half = (angle * Math.PI) / 360;
+      const last = pslg.segments.length / 2 - 1;
+      const onSides = new Set<number>();
+      mesh.segmentSources?.forEach((source, s) => {
+        if (source === 0 || source === last) onSides.add(mesh.segments[2 * s]).add(mesh.segments[2 * s + 1]);
+      });
       for (let i = inputs; i < v.length / 2; i++) {
-        const [dx, dy] = [v[2 * i] - APEX[0], v[2 * i + 1] - APEX[1]];
-        const d = Math.hypot(dx, dy);
-        const onSide = Math.abs(Math.abs(Math.atan2(dy, dx)) - half) < 1e-9 && d < length * (1 - 1e-9);
-        if (onSide && Math.abs(Math.log2(d) - Math.round(Math.log2(d))) < 1e-9) radii.add(d);
+        if (!onSides.has(i)) continue;
+        const d = Math.hypot(v[2 * i] - APEX[0], v[2 * i + 1] - APEX[1]);
+        if (Math.abs(Math.log2(d) - Math.round(Math.log2(d))) < SHELL_LOG2_TOLERANCE) radii.add(d);
       }
       shells = [...radii].sort((a, b) => a - b);
       host.setStat('apex', 'apex angle', `${angle}°`);
