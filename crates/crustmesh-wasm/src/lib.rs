@@ -6,9 +6,11 @@
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
 
 mod fem;
+mod measures;
 mod mesh3d;
 mod meshing;
 mod optimize;
+mod polyhedra;
 mod reconstruct;
 mod render;
 mod space;
@@ -17,9 +19,14 @@ mod triangle_files;
 mod view3d;
 
 pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
+pub use measures::{colormap, min_angles, triangle_angles};
 pub use mesh3d::{mesh3d, RawMesh3d};
 pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
 pub use optimize::{cvt_cells_js, lloyd, odt, optimize, quality, RawCells, RawOptimized, RawSmoothed};
+pub use polyhedra::{
+    circumcenters_3d, dihedral_angles, min_dihedrals, polyhedron, radius_edge_ratios, sharp_edges, tet_quality,
+    RawPolyhedron,
+};
 
 pub use reconstruct::{
     crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,
@@ -194,6 +201,16 @@ pub fn orient2d(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64) -> f64 {
 #[allow(clippy::too_many_arguments)] // the flat signature robust-predicates users know
 pub fn incircle(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64, dx: f64, dy: f64) -> f64 {
     crustmesh::predicates::incircle([ax, ay], [bx, by], [cx, cy], [dx, dy])
+}
+
+/// Exact sign of `(a - p) . (b - p)`: -1 when p is strictly inside the circle of diameter ab (p
+/// encroaches the segment ab), 0 on it, 1 outside; NaN when a coordinate is not finite.
+#[wasm_bindgen(js_name = dotSign)]
+pub fn dot_sign(ax: f64, ay: f64, bx: f64, by: f64, px: f64, py: f64) -> f64 {
+    if ![ax, ay, bx, by, px, py].iter().all(|v| v.is_finite()) {
+        return f64::NAN;
+    }
+    crustmesh::predicates::dot_sign([ax, ay], [bx, by], [px, py]) as f64
 }
 
 /// Circumcircle of a triangle: [cx, cy, r].
