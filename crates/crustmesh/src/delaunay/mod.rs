@@ -43,6 +43,7 @@
 //! adaptive predicates, in the order of a Hilbert curve (Amenta, Choi and Rote's observation that
 //! spatially sorted insertion makes incremental Delaunay fast in practice).
 
+pub(crate) mod cdt;
 pub mod check;
 pub mod voronoi;
 

@@ -49,23 +49,17 @@
 //! inserted, and the triangles left are reported in `stats.unfixed`. Crossing input segments are
 //! rejected, not split ([`crate::meshing::pslg::Pslg::validated`]).
 
+use crate::delaunay::cdt::{self, Cdt, OUTSIDE};
 use crate::error::{Error, Result};
 use crate::kernel::predicates::{dot_sign, incircle, orient2d};
 use crate::meshing::mesh::{sin2_min_angle, Mesh2D, MeshStats, Unfixed};
 use crate::meshing::off_center::steiner_point;
 use crate::meshing::pslg::Pslg;
 use spade::handles::{FixedFaceHandle, FixedVertexHandle, InnerTag};
-use spade::{ConstrainedDelaunayTriangulation, Point2, PositionInTriangulation, Triangulation as _};
+use spade::{Point2, PositionInTriangulation, Triangulation as _};
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap, HashSet, VecDeque};
 use std::rc::Rc;
-
-type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>, (), (), u32>;
-
-/// Face label: not part of the domain (outside or in a hole).
-const OUTSIDE: u32 = 0;
-/// Face label: in the domain, reached by no region seed (region k is label k + 2).
-const DOMAIN: u32 = 1;
 
 /// Input angles below this (degrees) are "small": segments meeting there are protected by shells
 /// and the triangles their splits make are not refined.
@@ -426,39 +420,20 @@ impl Refiner {
                 }
             }
         }
-        let spade_error =
-            |e: spade::InsertionError| Error::InvalidArgument { argument: "vertices", message: format!("{e:?}") };
-        let mut cdt = Cdt::new();
-        let mut last: Option<FixedVertexHandle> = None;
-        for &o in &hilbert {
-            let p = unique[o as usize];
-            last = Some(
-                match last {
-                    None => cdt.insert(p),
-                    Some(h) => cdt.insert_with_hint(p, h),
-                }
-                .map_err(spade_error)?,
-            );
-        }
-        let mut conflicts = 0usize;
-        for e in &edges {
-            let (a, b) = (FixedVertexHandle::from_index(e[0]), FixedVertexHandle::from_index(e[1]));
-            if cdt.try_add_constraint(a, b).is_empty()
-                && !cdt.get_edge_from_neighbors(a, b).is_some_and(|x| x.as_undirected().is_constraint_edge())
-            {
-                conflicts += 1;
-            }
-        }
-        if conflicts > 0 {
-            return Err(Error::InvalidArgument {
-                argument: "segments",
-                message: format!("{conflicts} segments conflict with others"),
-            });
-        }
-        if cdt.num_vertices() != info.len() {
+        let built = crate::delaunay::cdt::build(
+            hilbert.iter().map(|&o| [unique[o as usize].x, unique[o as usize].y]),
+            edges.iter().copied(),
+        )?;
+        let Some((cdt, constraints)) = built else {
             return Err(Error::InvalidArgument {
                 argument: "vertices",
                 message: "the triangulation lost a vertex (coordinates out of range?)".into(),
+            });
+        };
+        if constraints.crossing > 0 {
+            return Err(Error::InvalidArgument {
+                argument: "segments",
+                message: format!("{} segments conflict with others", constraints.crossing),
             });
         }
         // Small input angles: for each mesh vertex, the angles between consecutive incident segments.
@@ -529,7 +504,7 @@ impl Refiner {
             done: false,
             hint: FixedVertexHandle::from_index(0),
         };
-        refiner.carve(&pslg, parity)?;
+        cdt::carve(&mut refiner.cdt, &pslg, parity, refiner.hint)?;
         refiner.seeds =
             Pslg::new(Vec::new(), Vec::new()).with_holes(pslg.holes.clone()).with_regions(pslg.regions.clone());
         refiner.parity = parity;
@@ -545,157 +520,6 @@ impl Refiner {
             refiner.consider(f);
         }
         Ok(refiner)
-    }
-
-    /// Labels the faces: outside and holes OUTSIDE, regions by their seed, the rest DOMAIN.
-    fn carve(&mut self, pslg: &Pslg, parity: bool) -> Result<()> {
-        let faces: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
-        if self.cdt.num_vertices() == 0 {
-            // Empty input, an empty mesh (as Delaunator).
-            return Ok(());
-        }
-        if faces.is_empty() {
-            return Err(Error::InvalidArgument {
-                argument: "pslg",
-                message: "the vertices are collinear: the domain has no area".into(),
-            });
-        }
-        const UNSET: u32 = u32::MAX;
-        for &f in &faces {
-            *self.cdt.face_data_mut(f) = UNSET;
-        }
-        // From the outside: every face across a non-segment hull edge.
-        let mut seeds = Vec::new();
-        for e in self.cdt.convex_hull() {
-            if !e.as_undirected().is_constraint_edge() {
-                if let Some(f) = e.face().as_inner().or_else(|| e.rev().face().as_inner()) {
-                    seeds.push(f.fix());
-                }
-            }
-        }
-        let layer = self.flood(seeds, OUTSIDE, UNSET);
-        if parity {
-            // Layer by layer across the segments: odd layers are the domain, even ones holes.
-            // The first layer: across a segment from the outside, or at a segment on the hull.
-            let across = |r: &Refiner, from: &[FixedFaceHandle<InnerTag>]| -> Vec<FixedFaceHandle<InnerTag>> {
-                let mut out = Vec::new();
-                for &f in from {
-                    for e in r.cdt.face(f).adjacent_edges() {
-                        if e.as_undirected().is_constraint_edge() {
-                            if let Some(g) = e.rev().face().as_inner() {
-                                if *g.data() == UNSET {
-                                    out.push(g.fix());
-                                }
-                            }
-                        }
-                    }
-                }
-                out
-            };
-            let mut frontier = across(self, &layer);
-            for e in self.cdt.convex_hull() {
-                if e.as_undirected().is_constraint_edge() {
-                    if let Some(f) = e.face().as_inner().or_else(|| e.rev().face().as_inner()) {
-                        frontier.push(f.fix());
-                    }
-                }
-            }
-            let mut depth = 1;
-            while !frontier.is_empty() {
-                let label = if depth % 2 == 1 { DOMAIN } else { OUTSIDE };
-                let mut reached = Vec::new();
-                for g in frontier {
-                    reached.extend(self.flood(vec![g], label, UNSET));
-                }
-                frontier = across(self, &reached);
-                depth += 1;
-            }
-        }
-        // Holes.
-        for (k, h) in pslg.holes.chunks_exact(2).enumerate() {
-            let f = self.face_at([h[0], h[1]]).filter(|&f| *self.cdt.face(f).data() != OUTSIDE).ok_or_else(|| {
-                Error::InvalidArgument {
-                    argument: "holes",
-                    message: format!("hole {k} at ({}, {}) is outside the domain", h[0], h[1]),
-                }
-            })?;
-            if *self.cdt.face(f).data() == UNSET {
-                self.flood(vec![f], OUTSIDE, UNSET);
-            }
-        }
-        // Regions, the last seed first: where two seeds share a region the last one wins (as in
-        // Triangle).
-        for (k, r) in pslg.regions.chunks_exact(4).enumerate().rev() {
-            let f = self.face_at([r[0], r[1]]).filter(|&f| *self.cdt.face(f).data() != OUTSIDE).ok_or_else(|| {
-                Error::InvalidArgument {
-                    argument: "regions",
-                    message: format!("region {k} at ({}, {}) is outside the domain", r[0], r[1]),
-                }
-            })?;
-            if *self.cdt.face(f).data() == UNSET {
-                self.flood(vec![f], k as u32 + 2, UNSET);
-            }
-        }
-        let mut any = false;
-        for &f in &faces {
-            let d = self.cdt.face_data_mut(f);
-            if *d == UNSET {
-                *d = DOMAIN;
-            }
-            any |= *d != OUTSIDE;
-        }
-        if !any {
-            return Err(Error::InvalidArgument {
-                argument: "pslg",
-                message: "the segments enclose no area (every triangle is outside or in a hole)".into(),
-            });
-        }
-        Ok(())
-    }
-
-    /// Sets `label` on faces reachable from `seeds` without crossing a constraint, over faces still
-    /// `unset`; returns them.
-    fn flood(
-        &mut self,
-        seeds: Vec<FixedFaceHandle<InnerTag>>,
-        label: u32,
-        unset: u32,
-    ) -> Vec<FixedFaceHandle<InnerTag>> {
-        let mut stack = seeds;
-        let mut reached = Vec::new();
-        while let Some(f) = stack.pop() {
-            if *self.cdt.face(f).data() != unset {
-                continue;
-            }
-            *self.cdt.face_data_mut(f) = label;
-            reached.push(f);
-            for e in self.cdt.face(f).adjacent_edges() {
-                if e.as_undirected().is_constraint_edge() {
-                    continue;
-                }
-                if let Some(g) = e.rev().face().as_inner() {
-                    if *g.data() == unset {
-                        stack.push(g.fix());
-                    }
-                }
-            }
-        }
-        reached
-    }
-
-    /// The inner face containing a point (None outside the convex hull).
-    fn face_at(&self, p: [f64; 2]) -> Option<FixedFaceHandle<InnerTag>> {
-        match self.cdt.locate_with_hint(Point2::new(p[0], p[1]), self.hint) {
-            PositionInTriangulation::OnFace(f) => Some(f),
-            PositionInTriangulation::OnEdge(e) => {
-                let e = self.cdt.directed_edge(e);
-                e.face().as_inner().or_else(|| e.rev().face().as_inner()).map(|f| f.fix())
-            }
-            PositionInTriangulation::OnVertex(v) => {
-                self.cdt.vertex(v).out_edges().find_map(|e| e.face().as_inner()).map(|f| f.fix())
-            }
-            _ => None,
-        }
     }
 
     fn position(&self, v: u32) -> [f64; 2] {
@@ -1167,7 +991,7 @@ impl Refiner {
     fn relabel(&mut self) {
         let seeds = self.seeds.clone();
         let parity = self.parity;
-        let _ = self.carve(&seeds, parity);
+        let _ = cdt::carve(&mut self.cdt, &seeds, parity, self.hint);
         let all: Vec<FixedFaceHandle<InnerTag>> = self.cdt.fixed_inner_faces().collect();
         for f in all {
             self.consider(f);

@@ -18,15 +18,13 @@
 //! - Every run stops: after `iterations`, when the relative energy change falls below `tolerance`,
 //!   or when `time_limit_ms` has passed (then [`History::complete`] is false).
 
+use crate::delaunay::cdt;
 use crate::error::{Error, Result};
 use crate::kernel::predicates::{incircle, orient2d};
 use crate::meshing::mesh::Mesh2D;
-use spade::handles::FixedVertexHandle;
-use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation as _};
+use spade::Triangulation as _;
 use std::collections::HashMap;
 use std::rc::Rc;
-
-type Cdt = ConstrainedDelaunayTriangulation<Point2<f64>, (), (), ()>;
 
 /// A smoother's rule: the targets of the current state, and its energy.
 pub(crate) type Rule = dyn Fn(&Smoother) -> (Vec<[f64; 2]>, f64);
@@ -497,31 +495,19 @@ impl Smoother {
     /// The constrained Delaunay triangulation of `pos` with the segment edges, carved; None when
     /// the positions are not valid (vertices merged, segments crossing).
     pub(crate) fn triangulate(&self, pos: &[[f64; 2]]) -> Result<Option<Tris>> {
-        let mut cdt = Cdt::new();
-        let mut last: Option<FixedVertexHandle> = None;
         let n = pos.len();
         let mut spade_of = vec![NONE; n];
         for (k, &x) in self.order.iter().enumerate() {
-            let p = Point2::new(pos[x as usize][0], pos[x as usize][1]);
-            let h = match last {
-                None => cdt.insert(p),
-                Some(h) => cdt.insert_with_hint(p, h),
-            }
-            .map_err(|e| Error::InvalidArgument { argument: "vertices", message: format!("{e:?}") })?;
-            // A point equal to one inserted before merges with it (spade returns that vertex, also
-            // when it is the last one): the positions are not valid.
-            if cdt.num_vertices() != k + 1 || h.index() != k {
-                return Ok(None);
-            }
-            spade_of[x as usize] = h.index() as u32;
-            last = Some(h);
+            spade_of[x as usize] = k as u32;
         }
-        for e in &self.constraints {
-            let (a, b) = (spade_of[e[0] as usize], spade_of[e[1] as usize]);
-            let (a, b) = (FixedVertexHandle::from_index(a as usize), FixedVertexHandle::from_index(b as usize));
-            if cdt.try_add_constraint(a, b).len() != 1 {
-                return Ok(None);
-            }
+        let points = self.order.iter().map(|&x| pos[x as usize]);
+        let edges =
+            self.constraints.iter().map(|e| [spade_of[e[0] as usize] as usize, spade_of[e[1] as usize] as usize]);
+        let Some((mut cdt, constraints)) = cdt::build(points, edges)? else {
+            return Ok(None);
+        };
+        if !constraints.all_single() {
+            return Ok(None);
         }
         let faces = cdt.num_inner_faces();
         let mut t = Tris {
@@ -548,37 +534,27 @@ impl Smoother {
         }
         // Carving: components between segment edges, inside when a segment edge with the domain
         // on its left bounds them.
-        let mut label = vec![NONE; faces];
-        let mut stack = Vec::new();
-        for start in 0..faces {
-            if label[start] != NONE {
+        let all: Vec<cdt::Face> = cdt.fixed_inner_faces().collect();
+        for start in all {
+            if *cdt.face(start).data() != cdt::UNSET {
                 continue;
             }
-            let mut region = None;
-            let mut members = Vec::new();
-            label[start] = start as u32;
-            stack.push(start);
-            while let Some(f) = stack.pop() {
-                members.push(f);
-                for k in 0..3 {
+            let members = cdt::flood(&mut cdt, vec![start], cdt::DOMAIN, cdt::UNSET);
+            let region = members.iter().find_map(|g| {
+                let f = g.index() - 1;
+                (0..3).find_map(|k| {
                     let i = 3 * f + k;
                     if t.constrained[i] {
-                        if region.is_none() {
-                            region = self.side.get(&(t.v[i], t.v[3 * f + (k + 1) % 3])).copied();
-                        }
-                        continue;
+                        self.side.get(&(t.v[i], t.v[3 * f + (k + 1) % 3])).copied()
+                    } else {
+                        None
                     }
-                    let g = t.n[i];
-                    if g != NONE && label[g as usize] == NONE {
-                        label[g as usize] = start as u32;
-                        stack.push(g as usize);
-                    }
-                }
-            }
+                })
+            });
             if let Some(a) = region {
-                for f in members {
-                    t.inside[f] = true;
-                    t.attribute[f] = a;
+                for g in members {
+                    t.inside[g.index() - 1] = true;
+                    t.attribute[g.index() - 1] = a;
                 }
             }
         }
