@@ -187,23 +187,7 @@ impl Delaunay3d {
     /// The tetrahedralization as a [`TetMesh`]: vertices by public id (merged duplicates
     /// included), tetrahedra as in [`Self::tetrahedra`], their adjacency.
     pub fn to_mesh(&self) -> TetMesh {
-        let b = &self.builder;
-        let mut id = vec![-1i32; b.tets.len()];
-        let mut count = 0i32;
-        for (t, tet) in b.tets.iter().enumerate() {
-            if tet.v[0] != DEAD && tet.v[3] != INF {
-                id[t] = count;
-                count += 1;
-            }
-        }
-        let mut tetrahedra = Vec::with_capacity(4 * count as usize);
-        let mut neighbors = Vec::with_capacity(4 * count as usize);
-        for (t, tet) in b.tets.iter().enumerate() {
-            if id[t] >= 0 {
-                tetrahedra.extend(tet.v.iter().map(|&x| b.orig[x as usize]));
-                neighbors.extend(tet.n.iter().map(|&nb| id[(nb >> 2) as usize]));
-            }
-        }
+        let (tetrahedra, neighbors) = self.builder.finite_tetrahedra();
         TetMesh { vertices: self.coords.iter().flatten().copied().collect(), tetrahedra, neighbors }
     }
 
@@ -221,45 +205,16 @@ impl Delaunay3d {
     }
 
     /// The visibility walk towards `p`: the slot of a finite tetrahedron whose closure contains
-    /// `p`, or of a ghost whose hull triangle `p` is strictly beyond.
-    fn walk(&self, p: [f64; 3]) -> Option<u32> {
-        self.walk_from(p, None)
-    }
-
-    /// [`Self::walk`] from the slot `start` (when live), else from the last insertion.
+    /// `p`, or of a ghost whose hull triangle `p` is strictly beyond; from the slot `start` (when
+    /// live), else from the last insertion.
     fn walk_from(&self, p: [f64; 3], start: Option<u32>) -> Option<u32> {
         let b = &self.builder;
         let live = |t: u32| (t as usize) < b.tets.len() && b.tets[t as usize].v[0] != DEAD;
-        let mut t = match start {
+        let t = match start {
             Some(t) if self.started && live(t) => t,
             _ => self.start_slot()?,
         };
-        if b.is_ghost(t) {
-            t = b.tets[t as usize].n[3] >> 2;
-        }
-        let mut prev = u32::MAX;
-        let mut rotate = 0usize;
-        'walk: for _ in 0..b.tets.len() + 16 {
-            let v = b.tets[t as usize].v;
-            let q = [b.p(v[0]), b.p(v[1]), b.p(v[2]), b.p(v[3])];
-            rotate = rotate.wrapping_add(1);
-            for i in 0..4 {
-                let k = (rotate + i) & 3;
-                let nb = b.tets[t as usize].n[k] >> 2;
-                if nb == prev {
-                    continue;
-                }
-                let mut w = q;
-                w[k] = p;
-                if orient3d_sign(w[0], w[1], w[2], w[3]) < 0.0 {
-                    if b.is_ghost(nb) {
-                        return Some(nb);
-                    }
-                    prev = t;
-                    t = nb;
-                    continue 'walk;
-                }
-            }
+        if let Some(t) = b.walk(t, p, &mut 0) {
             return Some(t);
         }
         // No visibility cycles in a Delaunay triangulation; a scan anyway.
@@ -286,21 +241,7 @@ impl Delaunay3d {
     /// Where `p` lies (exact): a vertex, a finite tetrahedron containing it, or outside the hull.
     /// Non-finite coordinates are [`Location::Outside`].
     pub fn locate(&self, p: [f64; 3]) -> Location {
-        if let Some(&id) = self.by_coords.get(&key(p)) {
-            return Location::Vertex(id);
-        }
-        if !p.iter().all(|x| x.is_finite()) {
-            return Location::Outside;
-        }
-        let Some(t) = self.walk(p) else {
-            return Location::NoTetrahedra;
-        };
-        let b = &self.builder;
-        let tet = b.tets[t as usize];
-        if tet.v[3] == INF {
-            return Location::Outside;
-        }
-        Location::Tetrahedron(tet.v.map(|x| b.orig[x as usize]))
+        self.locate_near(p, u32::MAX)
     }
 
     /// One slot per internal id containing it (a scan; after builds from scratch).

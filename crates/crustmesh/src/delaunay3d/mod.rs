@@ -452,17 +452,35 @@ impl Builder {
                 .find(|&s| self.tets[s as usize].v[0] != DEAD)
                 .ok_or_else(|| internal("no tetrahedron"))?;
         }
+        let mut rotate = self.rotate;
+        let found = self.walk(t, self.p(p), &mut rotate);
+        self.rotate = rotate;
+        if let Some(t) = found {
+            return Ok(t);
+        }
+        // Unreachable for a Delaunay triangulation (no visibility cycles); a linear scan anyway.
+        (0..self.tets.len() as u32)
+            .find(|&s| self.tets[s as usize].v[0] != DEAD && self.conflict(s, p))
+            .ok_or_else(|| internal("point location failed"))
+    }
+
+    /// The visibility walk towards `p` from the live slot `t`: the slot of a finite tetrahedron
+    /// whose closure contains `p`, or of a ghost whose hull triangle `p` is strictly beyond (exact
+    /// `orient3d`). Each step tries the faces from a rotating start (`rotate`, carried from walk to
+    /// walk), so that no visibility cycle can trap it; `None` after more steps than there are
+    /// slots (unreachable for a Delaunay triangulation).
+    #[inline]
+    fn walk(&self, mut t: u32, p: [f64; 3], rotate: &mut u32) -> Option<u32> {
         if self.is_ghost(t) {
             t = self.tets[t as usize].n[3] >> 2;
         }
-        let pp = self.p(p);
         let mut prev = NONE;
         let limit = self.tets.len() + 16;
         'walk: for _ in 0..limit {
             let v = self.tets[t as usize].v;
             let q = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3])];
-            self.rotate = self.rotate.wrapping_add(1);
-            let r = self.rotate as usize;
+            *rotate = rotate.wrapping_add(1);
+            let r = *rotate as usize;
             for i in 0..4 {
                 let k = (r + i) & 3;
                 let nb = self.tets[t as usize].n[k] >> 2;
@@ -470,22 +488,19 @@ impl Builder {
                     continue;
                 }
                 let mut w = q;
-                w[k] = pp;
+                w[k] = p;
                 if orient3d_sign(w[0], w[1], w[2], w[3]) < 0.0 {
                     if self.is_ghost(nb) {
-                        return Ok(nb);
+                        return Some(nb);
                     }
                     prev = t;
                     t = nb;
                     continue 'walk;
                 }
             }
-            return Ok(t);
+            return Some(t);
         }
-        // Unreachable for a Delaunay triangulation (no visibility cycles); a linear scan anyway.
-        (0..self.tets.len() as u32)
-            .find(|&s| self.tets[s as usize].v[0] != DEAD && self.conflict(s, p))
-            .ok_or_else(|| internal("point location failed"))
+        None
     }
 
     fn insert(&mut self, p: u32) -> Result<()> {
@@ -591,6 +606,13 @@ impl Builder {
     }
 
     fn into_mesh(self, vertices: Vec<f64>) -> TetMesh {
+        let (tetrahedra, neighbors) = self.finite_tetrahedra();
+        TetMesh { vertices, tetrahedra, neighbors }
+    }
+
+    /// The finite tetrahedra (input ids) in slot order and their adjacency (`-1` across the hull),
+    /// as [`TetMesh`] has them.
+    fn finite_tetrahedra(&self) -> (Vec<u32>, Vec<i32>) {
         let mut id = vec![-1i32; self.tets.len()];
         let mut count = 0i32;
         for (t, tet) in self.tets.iter().enumerate() {
@@ -607,7 +629,7 @@ impl Builder {
                 neighbors.extend(tet.n.iter().map(|&nb| id[(nb >> 2) as usize]));
             }
         }
-        TetMesh { vertices, tetrahedra, neighbors }
+        (tetrahedra, neighbors)
     }
 }
 
