@@ -66,6 +66,7 @@ use std::collections::HashMap;
 use crate::delaunay3d::{Delaunay3d, FACES};
 use crate::kernel::geometry::norm2_3 as norm2;
 
+use super::Mesh3d;
 use crate::error::{Error, Result};
 use crate::kernel::geometry::{cross3, dot3, sub3};
 use crate::meshing3d::polyhedron::Polyhedron;
@@ -165,42 +166,9 @@ pub struct ConformReport {
     pub duplicates: usize,
 }
 
-/// The result of [`conforming`].
-#[derive(Debug, Clone, PartialEq)]
-pub struct ConformingMesh {
-    /// x, y, z per vertex: the polyhedron's vertices (same ids), then the Steiner points.
-    pub vertices: Vec<f64>,
-    /// Per vertex, the input feature it lies on.
-    pub features: Vec<Feature>,
-    /// The input edges (vertex ids, smaller first), in order of first appearance in the triangles.
-    pub edges: Vec<[u32; 2]>,
-    /// Four vertex ids per inside tetrahedron, positively oriented.
-    pub tetrahedra: Vec<u32>,
-    /// The boundary of the inside tetrahedra: three vertex ids per triangle, counter-clockwise
-    /// seen from outside.
-    pub boundary: Vec<u32>,
-    /// Per boundary triangle, the facet it lies in (`u32::MAX`: none, an inconsistency).
-    pub boundary_faces: Vec<u32>,
-    /// The facets: the input triangles (indices into [`Polyhedron::triangles`]) of each; see
-    /// [`ConformOptions::merge_coplanar`].
-    pub facets: Vec<Vec<u32>>,
-    /// What was done.
-    pub report: ConformReport,
-}
-
-impl ConformingMesh {
-    /// The volume of each tetrahedron (floating point).
-    pub fn volumes(&self) -> Vec<f64> {
-        let p = |i: u32| point(&self.vertices, i);
-        self.tetrahedra
-            .chunks_exact(4)
-            .map(|t| {
-                let (a, b, c, d) = (p(t[0]), p(t[1]), p(t[2]), p(t[3]));
-                dot3(sub3(b, a), cross3(sub3(c, a), sub3(d, a))) / 6.0
-            })
-            .collect()
-    }
-}
+/// The result of [`conforming`]: a [`Mesh3d`] whose report is the boundary recovery's (every
+/// weight zero: the tetrahedra are Delaunay).
+pub type ConformingMesh = Mesh3d<ConformReport>;
 
 pub(super) fn point(v: &[f64], i: u32) -> [f64; 3] {
     let i = i as usize * 3;
@@ -956,6 +924,7 @@ impl State {
         report.inconsistent_faces = inconsistent;
         report.complete = bad_segments == 0 && bad_faces == 0 && inconsistent == 0;
         Ok(ConformingMesh {
+            weights: vec![0.0; self.features.len()],
             vertices: mesh.vertices,
             features: self.features,
             edges: self.edges,

@@ -71,6 +71,7 @@ pub use refine::RefineReport;
 pub use slivers::SliverOptions;
 
 use crate::error::{Error, Result};
+use crate::kernel::geometry::{cross3, dot3, sub3};
 use crate::meshing3d::polyhedron::Polyhedron;
 use conforming::State;
 
@@ -164,31 +165,66 @@ pub struct Mesh3dReport {
     pub quality: TetQuality,
 }
 
-/// A tetrahedral mesh of a polyhedral domain (see [`mesh3d`]).
+/// A tetrahedral mesh of a polyhedral domain: of [`mesh3d`] (with its [`Mesh3dReport`]), or of
+/// its boundary recovery stage alone ([`conforming`], a [`ConformingMesh`] with its
+/// [`ConformReport`]).
 #[derive(Debug, Clone, PartialEq)]
-pub struct Mesh3d {
+pub struct Mesh3d<R = Mesh3dReport> {
     /// x, y, z per vertex: the polyhedron's vertices (same ids), then the Steiner points, each a
     /// vertex of some tetrahedron (so is every polyhedron vertex when the mesh is complete).
     pub vertices: Vec<f64>,
     /// Per vertex, the input feature it lies on.
     pub features: Vec<Feature>,
-    /// The input edges (vertex ids, smaller first), indexed by [`Feature::Edge`].
+    /// The input edges (vertex ids, smaller first), in order of first appearance in the
+    /// triangles, indexed by [`Feature::Edge`].
     pub edges: Vec<[u32; 2]>,
-    /// Four vertex ids per tetrahedron, positively oriented.
+    /// Four vertex ids per tetrahedron (those inside the domain), positively oriented.
     pub tetrahedra: Vec<u32>,
-    /// The boundary faces: three vertex ids each, counter-clockwise seen from outside.
+    /// The boundary faces of the tetrahedra: three vertex ids each, counter-clockwise seen from
+    /// outside.
     pub boundary: Vec<u32>,
-    /// Per boundary face, the facet it lies in (an index into [`Mesh3d::facets`]).
+    /// Per boundary face, the facet it lies in (an index into [`Mesh3d::facets`]; `u32::MAX`:
+    /// none, an inconsistency of an incomplete boundary recovery).
     pub boundary_faces: Vec<u32>,
-    /// The facets: the input triangles of each (groups of exactly coplanar neighbours, see
-    /// [`ConformOptions::merge_coplanar`]). Every facet is a union of boundary faces.
+    /// The facets: the input triangles (indices into [`Polyhedron::triangles`]) of each (groups
+    /// of exactly coplanar neighbours, see [`ConformOptions::merge_coplanar`]). Every facet is a
+    /// union of boundary faces.
     pub facets: Vec<Vec<u32>>,
     /// Per vertex, its weight: the tetrahedra are the regular (weighted Delaunay)
     /// tetrahedralization of the weighted vertices inside the boundary (all zero, so Delaunay,
     /// unless exudation gave some vertices weights; see [`exudation`]).
     pub weights: Vec<f64>,
     /// What was done.
-    pub report: Mesh3dReport,
+    pub report: R,
+}
+
+impl<R> Mesh3d<R> {
+    /// The volume of each tetrahedron (floating point).
+    pub fn volumes(&self) -> Vec<f64> {
+        let p = |i: u32| conforming::point(&self.vertices, i);
+        self.tetrahedra
+            .chunks_exact(4)
+            .map(|t| {
+                let (a, b, c, d) = (p(t[0]), p(t[1]), p(t[2]), p(t[3]));
+                dot3(sub3(b, a), cross3(sub3(c, a), sub3(d, a))) / 6.0
+            })
+            .collect()
+    }
+
+    /// The same mesh with another report.
+    fn with_report<S>(self, report: S) -> Mesh3d<S> {
+        Mesh3d {
+            vertices: self.vertices,
+            features: self.features,
+            edges: self.edges,
+            tetrahedra: self.tetrahedra,
+            boundary: self.boundary,
+            boundary_faces: self.boundary_faces,
+            facets: self.facets,
+            weights: self.weights,
+            report,
+        }
+    }
 }
 
 /// Drops the Steiner points no tetrahedron uses (points that fell outside the domain) and
@@ -205,10 +241,12 @@ fn compact(m: &mut ConformingMesh, nv: usize) {
     let mut new_id = vec![u32::MAX; n];
     let mut vertices = Vec::new();
     let mut features = Vec::new();
+    let mut weights = Vec::new();
     for i in 0..n {
         if i < nv || used[i] {
             new_id[i] = features.len() as u32;
             features.push(m.features[i]);
+            weights.push(m.weights[i]);
             vertices.extend_from_slice(&m.vertices[3 * i..3 * i + 3]);
         }
     }
@@ -217,6 +255,7 @@ fn compact(m: &mut ConformingMesh, nv: usize) {
     }
     m.vertices = vertices;
     m.features = features;
+    m.weights = weights;
 }
 
 /// Where [`mesh3d_with_progress`] is: step `done` of at most `total` of `stage` (a stage can end
@@ -304,36 +343,25 @@ pub fn mesh3d_with_progress(
         stage: "delaunay refinement",
         quality: quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle),
     }];
-    let mut weights = vec![0.0; m.features.len()];
     let mut exudation = ExudationReport::default();
     if m.report.complete {
         stages.extend(slivers::remove_slivers(&mut m, &polyhedron, &options.slivers, options.sliver_angle, progress)?);
         if options.slivers.exudation_rounds > 0 {
             let stage;
-            (weights, exudation, stage) =
-                slivers::exude_slivers(&mut m, &options.slivers, options.sliver_angle, progress)?;
+            (exudation, stage) = slivers::exude_slivers(&mut m, &options.slivers, options.sliver_angle, progress)?;
             stages.push(stage);
         }
     }
     let quality = quality::tet_quality(&m.vertices, &m.tetrahedra, options.sliver_angle);
-    Ok(Mesh3d {
-        report: Mesh3dReport {
-            complete: m.report.complete && refine.complete,
-            conform: m.report,
-            refine,
-            exudation,
-            stages,
-            quality,
-        },
-        weights,
-        vertices: m.vertices,
-        features: m.features,
-        edges: m.edges,
-        tetrahedra: m.tetrahedra,
-        boundary: m.boundary,
-        boundary_faces: m.boundary_faces,
-        facets: m.facets,
-    })
+    let report = Mesh3dReport {
+        complete: m.report.complete && refine.complete,
+        conform: m.report,
+        refine,
+        exudation,
+        stages,
+        quality,
+    };
+    Ok(m.with_report(report))
 }
 
 /// Inside tetrahedra over the bounds (a classification of the current state): those away from

@@ -227,16 +227,17 @@ pub(super) fn remove_slivers(
     Ok(stages)
 }
 
-/// The exudation stage (see [`super::exudation`]) on `mesh` in place: the weights per vertex and
-/// the stage's quality.
+/// The exudation stage (see [`super::exudation`]) on `mesh` in place (its tetrahedra and weights):
+/// the stage's report and quality.
 pub(super) fn exude_slivers(
     mesh: &mut ConformingMesh,
     options: &SliverOptions,
     sliver_angle: f64,
     progress: &mut dyn FnMut(super::Mesh3dProgress),
-) -> Result<(Vec<f64>, super::exudation::ExudationReport, StageQuality)> {
+) -> Result<(super::exudation::ExudationReport, StageQuality)> {
     let (weights, report) = super::exudation::exude(&mesh.vertices, &mut mesh.tetrahedra, options, progress)?;
-    Ok((weights, report, StageQuality { stage: "exudation", quality: unchanged(mesh, sliver_angle) }))
+    mesh.weights = weights;
+    Ok((report, StageQuality { stage: "exudation", quality: unchanged(mesh, sliver_angle) }))
 }
 
 fn unchanged(mesh: &ConformingMesh, sliver_angle: f64) -> super::quality::TetQuality {
