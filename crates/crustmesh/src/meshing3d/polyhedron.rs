@@ -356,19 +356,18 @@ fn directed_edges(tris: &[[u32; 3]]) -> Vec<(u32, u32, u32, u32)> {
     directed
 }
 
+/// Whether two entries of [`directed_edges`] are sides of the same undirected edge.
+fn same_edge(x: &(u32, u32, u32, u32), y: &(u32, u32, u32, u32)) -> bool {
+    x.0 == y.0 && x.1 == y.1
+}
+
 /// The error naming the first edge or vertex that keeps the triangles from being a closed
 /// oriented 2-manifold.
 fn manifold_error(tris: &[[u32; 3]], report: &ManifoldReport) -> Error {
     let directed = directed_edges(tris);
     let mut open = None;
     let mut flipped = None;
-    let mut i = 0;
-    while i < directed.len() {
-        let mut j = i;
-        while j < directed.len() && directed[j].0 == directed[i].0 && directed[j].1 == directed[i].1 {
-            j += 1;
-        }
-        let g = &directed[i..j];
+    for g in directed.chunk_by(same_edge) {
         let (a, b) = (g[0].0, g[0].1);
         match g.len() {
             1 => {
@@ -389,7 +388,6 @@ fn manifold_error(tris: &[[u32; 3]], report: &ManifoldReport) -> Error {
                 ));
             }
         }
-        i = j;
     }
     if let Some((a, b, t)) = open {
         return invalid(format!(
@@ -540,13 +538,7 @@ impl Polyhedron {
         let normal = |t: [u32; 3]| cross(sub(p(t[1]), p(t[0])), sub(p(t[2]), p(t[0])));
         let directed = directed_edges(&tris);
         let mut out = Vec::new();
-        let mut i = 0;
-        while i < directed.len() {
-            let mut j = i;
-            while j < directed.len() && directed[j].0 == directed[i].0 && directed[j].1 == directed[i].1 {
-                j += 1;
-            }
-            let g = &directed[i..j];
+        for g in directed.chunk_by(same_edge) {
             if g.len() == 2 && g[0].2 != g[1].2 {
                 let (lo, hi) = (g[0].0, g[0].1);
                 // g[0] traverses lo -> hi when its from is lo.
@@ -560,7 +552,6 @@ impl Polyhedron {
                     out.push([lo, hi]);
                 }
             }
-            i = j;
         }
         out
     }

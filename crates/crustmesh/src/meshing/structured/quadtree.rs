@@ -81,7 +81,7 @@ fn build(shape: &Shape, options: &StructuredOptions) -> Result<Tree> {
     let all: Vec<u32> = (0..shape.domain.edges.len() as u32).collect();
     let mut stack: Vec<(Key, Vec<u32>)> = vec![((0, 0, 0), all)];
     while let Some((key, segments)) = stack.pop() {
-        let (l, i, j) = key;
+        let l = key.0;
         let size = tree.size(l);
         let meets = !segments.is_empty();
         let split = l < depth && ((meets && size > h) || (size > max_cell && (meets || inside(shape, &tree, key))));
@@ -92,22 +92,27 @@ fn build(shape: &Shape, options: &StructuredOptions) -> Result<Tree> {
         if tree.leaves.len() + stack.len() + 4 > budget {
             return Err(over_budget(h, (tree.leaves.len() + stack.len()) as f64 * 2.0, options));
         }
-        for (di, dj) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-            let child = (l + 1, 2 * i + di, 2 * j + dj);
-            let bx = tree.cell(child);
-            let kept = segments
-                .iter()
-                .copied()
-                .filter(|&s| {
-                    let [a, b] = shape.domain.edges[s as usize];
-                    meets_box(a, b, bx)
-                })
-                .collect();
-            stack.push((child, kept));
-        }
+        stack.extend(children(shape, &tree, key, &segments));
     }
     balance(shape, &mut tree, options)?;
     Ok(tree)
+}
+
+/// The four children of a cell, each with those of the cell's segments that meet it.
+fn children(shape: &Shape, tree: &Tree, (l, i, j): Key, segments: &[u32]) -> [(Key, Vec<u32>); 4] {
+    [(0, 0), (1, 0), (0, 1), (1, 1)].map(|(di, dj)| {
+        let child = (l + 1, 2 * i + di, 2 * j + dj);
+        let bx = tree.cell(child);
+        let kept = segments
+            .iter()
+            .copied()
+            .filter(|&s| {
+                let [a, b] = shape.domain.edges[s as usize];
+                meets_box(a, b, bx)
+            })
+            .collect();
+        (child, kept)
+    })
 }
 
 /// The cell's centre is inside the domain (for cells meeting no segment: all in or all out).
@@ -141,17 +146,7 @@ fn balance(shape: &Shape, tree: &mut Tree, options: &StructuredOptions) -> Resul
                     return Err(over_budget(shape.h, tree.leaves.len() as f64 * 2.0, options));
                 }
                 let segments = tree.leaves.remove(&leaf).unwrap_or_default();
-                for (ci, cj) in [(0, 0), (1, 0), (0, 1), (1, 1)] {
-                    let child = (leaf.0 + 1, 2 * leaf.1 + ci, 2 * leaf.2 + cj);
-                    let bx = tree.cell(child);
-                    let kept: Vec<u32> = segments
-                        .iter()
-                        .copied()
-                        .filter(|&s| {
-                            let [a, b] = shape.domain.edges[s as usize];
-                            meets_box(a, b, bx)
-                        })
-                        .collect();
+                for (child, kept) in children(shape, tree, leaf, &segments) {
                     tree.leaves.insert(child, kept);
                     queue.push(child);
                 }
