@@ -27,9 +27,8 @@
 
 use std::collections::HashMap;
 
-use super::{distinct_points, Builder, TetMesh, DEAD, INF};
+use super::{batch, Builder, TetMesh, DEAD, INF};
 use crate::error::{Error, Result};
-use crate::kernel::order::brio_order_3d as brio_order;
 use crate::kernel::predicates::{insphere_sign, orient3d_sign, sos_insphere};
 
 /// Where a point lies in a [`Delaunay3d`] (see [`Delaunay3d::locate`]).
@@ -86,16 +85,10 @@ impl Delaunay3d {
     /// points), built in the BRIO order of [`delaunay3d`](super::delaunay3d). Duplicates are merged
     /// (the first index is kept; the others are ids of the same point, in no tetrahedron).
     pub fn new(coords: &[f64]) -> Result<Self> {
-        crate::kernel::predicates::check_coords("coords", coords, 3)?;
-        let n = coords.len() / 3;
-        if n > crate::delaunay::MAX_POINTS {
-            return Err(Error::TooManyPoints { count: n, limit: crate::delaunay::MAX_POINTS });
-        }
-        let pts: Vec<[f64; 3]> = coords.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
-        let distinct = distinct_points(&pts);
-        let order = brio_order(&pts, &distinct);
-        let inner: Vec<[f64; 3]> = order.iter().map(|&i| pts[i as usize]).collect();
-        let mut by_coords = HashMap::with_capacity(distinct.len());
+        let (pts, builder) = batch(coords)?;
+        let n = pts.len();
+        let order = &builder.orig;
+        let mut by_coords = HashMap::with_capacity(order.len());
         let mut internal = vec![u32::MAX; n];
         for (k, &i) in order.iter().enumerate() {
             internal[i as usize] = k as u32;
@@ -107,9 +100,6 @@ impl Delaunay3d {
                 internal[i] = internal[kept as usize];
             }
         }
-        let mut builder = Builder::new(inner, order);
-        let sequence: Vec<u32> = (0..builder.pts.len() as u32).collect();
-        builder.build(&sequence)?;
         let started = !builder.tets.is_empty();
         let mut dt = Delaunay3d { coords: pts, internal, by_coords, builder, started, hint: Vec::new() };
         dt.refresh_hints();

@@ -198,6 +198,13 @@ const DEAD: u32 = u32::MAX - 1;
 /// # Ok::<(), crustmesh::Error>(())
 /// ```
 pub fn delaunay3d(coords: &[f64]) -> Result<TetMesh> {
+    let (_, tri) = batch(coords)?;
+    Ok(tri.into_mesh(coords.to_vec()))
+}
+
+/// Validates `coords` (as [`delaunay3d`]) and builds the tetrahedralization of its distinct points
+/// in BRIO order; returns the points and the builder.
+fn batch(coords: &[f64]) -> Result<(Vec<[f64; 3]>, Builder)> {
     crate::kernel::predicates::check_coords("coords", coords, 3)?;
     let n = coords.len() / 3;
     if n > crate::delaunay::MAX_POINTS {
@@ -212,7 +219,7 @@ pub fn delaunay3d(coords: &[f64]) -> Result<TetMesh> {
     let mut tri = Builder::new(internal, order);
     let sequence: Vec<u32> = (0..tri.pts.len() as u32).collect();
     tri.build(&sequence)?;
-    Ok(tri.into_mesh(coords.to_vec()))
+    Ok((pts, tri))
 }
 
 /// The indices of the distinct points (the first of each group of equal points), ascending.
