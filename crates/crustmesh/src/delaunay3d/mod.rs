@@ -476,20 +476,20 @@ impl Builder {
     /// `orient3d`). Each step tries the faces from a rotating start (`rotate`, carried from walk to
     /// walk), so that no visibility cycle can trap it; `None` after more steps than there are
     /// slots (unreachable for a Delaunay triangulation).
-    #[inline]
+    #[inline(always)]
     fn walk(&self, mut t: u32, p: [f64; 3], rotate: &mut u32) -> Option<u32> {
         if self.is_ghost(t) {
             t = self.tets[t as usize].n[3] >> 2;
         }
         let mut prev = NONE;
+        let mut r = *rotate;
         let limit = self.tets.len() + 16;
         'walk: for _ in 0..limit {
             let v = self.tets[t as usize].v;
             let q = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3])];
-            *rotate = rotate.wrapping_add(1);
-            let r = *rotate as usize;
+            r = r.wrapping_add(1);
             for i in 0..4 {
-                let k = (r + i) & 3;
+                let k = (r as usize + i) & 3;
                 let nb = self.tets[t as usize].n[k] >> 2;
                 if nb == prev {
                     continue;
@@ -498,6 +498,7 @@ impl Builder {
                 w[k] = p;
                 if orient3d_sign(w[0], w[1], w[2], w[3]) < 0.0 {
                     if self.is_ghost(nb) {
+                        *rotate = r;
                         return Some(nb);
                     }
                     prev = t;
@@ -505,8 +506,10 @@ impl Builder {
                     continue 'walk;
                 }
             }
+            *rotate = r;
             return Some(t);
         }
+        *rotate = r;
         None
     }
 
