@@ -76,9 +76,9 @@ use crate::meshing3d::polyhedron::Polyhedron;
 pub enum Feature {
     /// An input vertex (its id).
     Corner(u32),
-    /// The interior of an input edge (an index into [`ConformingMesh::edges`]).
+    /// The interior of an input edge (an index into [`Mesh3d::edges`]).
     Edge(u32),
-    /// The interior of a facet (an index into [`ConformingMesh::facets`]: a group of coplanar
+    /// The interior of a facet (an index into [`Mesh3d::facets`]: a group of coplanar
     /// input triangles, or one triangle).
     Face(u32),
     /// The interior of the domain (a point added by quality refinement).

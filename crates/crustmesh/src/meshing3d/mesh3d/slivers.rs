@@ -32,7 +32,7 @@
 //!
 //! # Guarantees
 //!
-//! - The boundary faces ([`ConformingMesh::boundary`], [`ConformingMesh::boundary_faces`]), the
+//! - The boundary faces ([`Mesh3d::boundary`](super::Mesh3d::boundary), [`Mesh3d::boundary_faces`](super::Mesh3d::boundary_faces)), the
 //!   boundary vertices (bit for bit) and so the domain and its volume are unchanged.
 //! - The tetrahedra are exactly the inside tetrahedra of the Delaunay tetrahedralization of the
 //!   vertices (exact predicates, the kernel's symbolic perturbation), positively oriented.
