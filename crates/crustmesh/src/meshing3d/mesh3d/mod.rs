@@ -166,7 +166,7 @@ pub struct Mesh3dReport {
 }
 
 /// A tetrahedral mesh of a polyhedral domain: of [`mesh3d`] (with its [`Mesh3dReport`]), or of
-/// its boundary recovery stage alone ([`conforming`], a [`ConformingMesh`] with its
+/// its boundary recovery stage alone ([`conforming()`], a [`ConformingMesh`] with its
 /// [`ConformReport`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh3d<R = Mesh3dReport> {
