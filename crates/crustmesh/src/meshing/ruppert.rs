@@ -420,10 +420,8 @@ impl Refiner {
                 }
             }
         }
-        let built = crate::delaunay::cdt::build(
-            hilbert.iter().map(|&o| [unique[o as usize].x, unique[o as usize].y]),
-            edges.iter().copied(),
-        )?;
+        let built =
+            cdt::build(hilbert.iter().map(|&o| [unique[o as usize].x, unique[o as usize].y]), edges.iter().copied())?;
         let Some((cdt, constraints)) = built else {
             return Err(Error::InvalidArgument {
                 argument: "vertices",
