@@ -29,7 +29,7 @@ use std::collections::HashMap;
 
 use super::{batch, Builder, TetMesh, DEAD, INF};
 use crate::error::{Error, Result};
-use crate::kernel::predicates::{insphere_sign, orient3d_sign, sos_insphere};
+use crate::kernel::predicates::orient3d_sign;
 
 /// Where a point lies in a [`Delaunay3d`] (see [`Delaunay3d::locate`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -380,13 +380,7 @@ impl Delaunay3d {
                 let o = orient3d_sign(b.p(v[0]), b.p(v[1]), b.p(v[2]), p);
                 return o > 0.0;
             }
-            let pts = [b.p(v[0]), b.p(v[1]), b.p(v[2]), b.p(v[3]), p];
-            let s = insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
-            if s != 0.0 {
-                return s > 0.0;
-            }
-            let o = |x: u32| b.orig[x as usize];
-            sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), rank])
+            b.in_sphere(t, p, rank)
         };
         let mut seen = std::collections::HashSet::new();
         let mut stack = vec![seed];

@@ -440,14 +440,21 @@ impl Builder {
 
     #[inline(always)]
     fn conflict_finite(&self, t: u32, p: u32) -> bool {
+        self.in_sphere(t, self.p(p), self.orig[p as usize])
+    }
+
+    /// Whether the point `q`, ranked `rank` by the symbolic perturbation, is inside the
+    /// circumsphere of the finite tetrahedron `t` (exact, ties broken by the perturbation).
+    #[inline(always)]
+    fn in_sphere(&self, t: u32, q: [f64; 3], rank: u32) -> bool {
         let v = self.tets[t as usize].v;
-        let pts = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3]), self.p(p)];
+        let pts = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3]), q];
         let s = insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
         if s != 0.0 {
             return s > 0.0;
         }
         let o = |x: u32| self.orig[x as usize];
-        sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), o(p)])
+        sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), rank])
     }
 
     /// A tetrahedron in conflict with `p`: a finite one containing it, or a ghost whose hull
