@@ -198,6 +198,13 @@ const DEAD: u32 = u32::MAX - 1;
 /// # Ok::<(), crustmesh::Error>(())
 /// ```
 pub fn delaunay3d(coords: &[f64]) -> Result<TetMesh> {
+    let (_, tri) = batch(coords)?;
+    Ok(tri.into_mesh(coords.to_vec()))
+}
+
+/// Validates `coords` (as [`delaunay3d`]) and builds the tetrahedralization of its distinct points
+/// in BRIO order; returns the points and the builder.
+fn batch(coords: &[f64]) -> Result<(Vec<[f64; 3]>, Builder)> {
     crate::kernel::predicates::check_coords("coords", coords, 3)?;
     let n = coords.len() / 3;
     if n > crate::delaunay::MAX_POINTS {
@@ -212,7 +219,7 @@ pub fn delaunay3d(coords: &[f64]) -> Result<TetMesh> {
     let mut tri = Builder::new(internal, order);
     let sequence: Vec<u32> = (0..tri.pts.len() as u32).collect();
     tri.build(&sequence)?;
-    Ok(tri.into_mesh(coords.to_vec()))
+    Ok((pts, tri))
 }
 
 /// The indices of the distinct points (the first of each group of equal points), ascending.
@@ -433,14 +440,21 @@ impl Builder {
 
     #[inline(always)]
     fn conflict_finite(&self, t: u32, p: u32) -> bool {
+        self.in_sphere(t, self.p(p), self.orig[p as usize])
+    }
+
+    /// Whether the point `q`, ranked `rank` by the symbolic perturbation, is inside the
+    /// circumsphere of the finite tetrahedron `t` (exact, ties broken by the perturbation).
+    #[inline(always)]
+    fn in_sphere(&self, t: u32, q: [f64; 3], rank: u32) -> bool {
         let v = self.tets[t as usize].v;
-        let pts = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3]), self.p(p)];
+        let pts = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3]), q];
         let s = insphere_sign(pts[0], pts[1], pts[2], pts[3], pts[4]);
         if s != 0.0 {
             return s > 0.0;
         }
         let o = |x: u32| self.orig[x as usize];
-        sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), o(p)])
+        sos_insphere(pts, [o(v[0]), o(v[1]), o(v[2]), o(v[3]), rank])
     }
 
     /// A tetrahedron in conflict with `p`: a finite one containing it, or a ghost whose hull
@@ -452,40 +466,58 @@ impl Builder {
                 .find(|&s| self.tets[s as usize].v[0] != DEAD)
                 .ok_or_else(|| internal("no tetrahedron"))?;
         }
-        if self.is_ghost(t) {
-            t = self.tets[t as usize].n[3] >> 2;
-        }
-        let pp = self.p(p);
-        let mut prev = NONE;
-        let limit = self.tets.len() + 16;
-        'walk: for _ in 0..limit {
-            let v = self.tets[t as usize].v;
-            let q = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3])];
-            self.rotate = self.rotate.wrapping_add(1);
-            let r = self.rotate as usize;
-            for i in 0..4 {
-                let k = (r + i) & 3;
-                let nb = self.tets[t as usize].n[k] >> 2;
-                if nb == prev {
-                    continue;
-                }
-                let mut w = q;
-                w[k] = pp;
-                if orient3d_sign(w[0], w[1], w[2], w[3]) < 0.0 {
-                    if self.is_ghost(nb) {
-                        return Ok(nb);
-                    }
-                    prev = t;
-                    t = nb;
-                    continue 'walk;
-                }
-            }
+        let mut rotate = self.rotate;
+        let found = self.walk(t, self.p(p), &mut rotate);
+        self.rotate = rotate;
+        if let Some(t) = found {
             return Ok(t);
         }
         // Unreachable for a Delaunay triangulation (no visibility cycles); a linear scan anyway.
         (0..self.tets.len() as u32)
             .find(|&s| self.tets[s as usize].v[0] != DEAD && self.conflict(s, p))
             .ok_or_else(|| internal("point location failed"))
+    }
+
+    /// The visibility walk towards `p` from the live slot `t`: the slot of a finite tetrahedron
+    /// whose closure contains `p`, or of a ghost whose hull triangle `p` is strictly beyond (exact
+    /// `orient3d`). Each step tries the faces from a rotating start (`rotate`, carried from walk to
+    /// walk), so that no visibility cycle can trap it; `None` after more steps than there are
+    /// slots (unreachable for a Delaunay triangulation).
+    #[inline(always)]
+    fn walk(&self, mut t: u32, p: [f64; 3], rotate: &mut u32) -> Option<u32> {
+        if self.is_ghost(t) {
+            t = self.tets[t as usize].n[3] >> 2;
+        }
+        let mut prev = NONE;
+        let mut r = *rotate;
+        let limit = self.tets.len() + 16;
+        'walk: for _ in 0..limit {
+            let v = self.tets[t as usize].v;
+            let q = [self.p(v[0]), self.p(v[1]), self.p(v[2]), self.p(v[3])];
+            r = r.wrapping_add(1);
+            for i in 0..4 {
+                let k = (r as usize + i) & 3;
+                let nb = self.tets[t as usize].n[k] >> 2;
+                if nb == prev {
+                    continue;
+                }
+                let mut w = q;
+                w[k] = p;
+                if orient3d_sign(w[0], w[1], w[2], w[3]) < 0.0 {
+                    if self.is_ghost(nb) {
+                        *rotate = r;
+                        return Some(nb);
+                    }
+                    prev = t;
+                    t = nb;
+                    continue 'walk;
+                }
+            }
+            *rotate = r;
+            return Some(t);
+        }
+        *rotate = r;
+        None
     }
 
     fn insert(&mut self, p: u32) -> Result<()> {
@@ -591,6 +623,13 @@ impl Builder {
     }
 
     fn into_mesh(self, vertices: Vec<f64>) -> TetMesh {
+        let (tetrahedra, neighbors) = self.finite_tetrahedra();
+        TetMesh { vertices, tetrahedra, neighbors }
+    }
+
+    /// The finite tetrahedra (input ids) in slot order and their adjacency (`-1` across the hull),
+    /// as [`TetMesh`] has them.
+    fn finite_tetrahedra(&self) -> (Vec<u32>, Vec<i32>) {
         let mut id = vec![-1i32; self.tets.len()];
         let mut count = 0i32;
         for (t, tet) in self.tets.iter().enumerate() {
@@ -607,7 +646,7 @@ impl Builder {
                 neighbors.extend(tet.n.iter().map(|&nb| id[(nb >> 2) as usize]));
             }
         }
-        TetMesh { vertices, tetrahedra, neighbors }
+        (tetrahedra, neighbors)
     }
 }
 
