@@ -56,13 +56,13 @@ fn parse(args: &[String]) -> Result<Options, Failure> {
                 let what = "a radius-edge bound (a number, at least 1)";
                 let text = a.attached_or_next(q, "-q", what)?;
                 mesh.radius_edge = ArgReader::number(text, "-q", what)?;
-                flags.push(("radius_edge", format!("-q {text}")));
+                flags.push(("radiusEdge", format!("-q {text}")));
             }
             Arg::Flag(v) if v.starts_with("-a") => {
                 let what = "a volume bound (a positive number)";
                 let text = a.attached_or_next(v, "-a", what)?;
                 mesh.max_volume = ArgReader::number(text, "-a", what)?;
-                flags.push(("max_volume", format!("-a {text}")));
+                flags.push(("maxVolume", format!("-a {text}")));
             }
             Arg::Flag("--odt") => mesh.slivers.odt_iterations = a.count("--odt", "a number of ODT iterations")?,
             Arg::Flag("--perturb") => {

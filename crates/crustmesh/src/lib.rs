@@ -29,6 +29,7 @@ pub mod formats;
 pub mod kernel;
 pub mod meshing;
 pub mod meshing3d;
+pub mod options;
 pub mod reconstruction;
 pub mod reconstruction3d;
 

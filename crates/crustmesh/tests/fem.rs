@@ -347,7 +347,7 @@ fn bad_input_names_the_problem() {
 
     let bad = SolveOptions { tolerance: f64::NAN, ..Default::default() };
     let e = solve_poisson(&mesh, &Poisson::new(&one, &one), &bad).unwrap_err().to_string();
-    assert!(e.starts_with("options.tolerance"), "{e}");
+    assert!(e.starts_with("tolerance"), "{e}");
 }
 
 #[test]

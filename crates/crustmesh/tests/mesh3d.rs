@@ -316,9 +316,9 @@ fn a_tighter_bound_refines_more() {
 #[test]
 fn bad_options_are_named() {
     for (o, name) in [
-        (Mesh3dOptions { radius_edge: 0.5, ..Default::default() }, "radius_edge"),
-        (Mesh3dOptions { max_volume: -1.0, ..Default::default() }, "max_volume"),
-        (Mesh3dOptions { sliver_angle: f64::NAN, ..Default::default() }, "sliver_angle"),
+        (Mesh3dOptions { radius_edge: 0.5, ..Default::default() }, "radiusEdge"),
+        (Mesh3dOptions { max_volume: -1.0, ..Default::default() }, "maxVolume"),
+        (Mesh3dOptions { sliver_angle: f64::NAN, ..Default::default() }, "sliverAngle"),
     ] {
         let e = mesh3d(&cube(1.0), &o).unwrap_err().to_string();
         assert!(e.contains(name), "{e}");

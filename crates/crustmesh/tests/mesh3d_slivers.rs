@@ -223,16 +223,16 @@ fn stages_run_only_when_asked() {
 fn bad_options_are_named() {
     let poly = cube(1.0);
     let cases: [(SliverOptions, &str); 10] = [
-        (SliverOptions { exudation_weight_ratio: 0.0, ..SliverOptions::default() }, "exudation_weight_ratio"),
-        (SliverOptions { exudation_weight_ratio: 0.5, ..SliverOptions::default() }, "exudation_weight_ratio"),
-        (SliverOptions { exudation_weight_ratio: f64::NAN, ..SliverOptions::default() }, "exudation_weight_ratio"),
-        (SliverOptions { target_angle: f64::NAN, ..SliverOptions::default() }, "target_angle"),
-        (SliverOptions { target_angle: 80.0, ..SliverOptions::default() }, "target_angle"),
-        (SliverOptions { odt_tolerance: -1.0, ..SliverOptions::default() }, "odt_tolerance"),
+        (SliverOptions { exudation_weight_ratio: 0.0, ..SliverOptions::default() }, "exudationWeightRatio"),
+        (SliverOptions { exudation_weight_ratio: 0.5, ..SliverOptions::default() }, "exudationWeightRatio"),
+        (SliverOptions { exudation_weight_ratio: f64::NAN, ..SliverOptions::default() }, "exudationWeightRatio"),
+        (SliverOptions { target_angle: f64::NAN, ..SliverOptions::default() }, "targetAngle"),
+        (SliverOptions { target_angle: 80.0, ..SliverOptions::default() }, "targetAngle"),
+        (SliverOptions { odt_tolerance: -1.0, ..SliverOptions::default() }, "odtTolerance"),
         (SliverOptions { step: 0.0, ..SliverOptions::default() }, "step"),
         (SliverOptions { step: 2.0, ..SliverOptions::default() }, "step"),
-        (SliverOptions { guard_margin: -0.1, ..SliverOptions::default() }, "guard_margin"),
-        (SliverOptions { guard_margin: f64::INFINITY, ..SliverOptions::default() }, "guard_margin"),
+        (SliverOptions { guard_margin: -0.1, ..SliverOptions::default() }, "guardMargin"),
+        (SliverOptions { guard_margin: f64::INFINITY, ..SliverOptions::default() }, "guardMargin"),
     ];
     for (s, field) in cases {
         match mesh3d(&poly, &options(f64::INFINITY, s)) {

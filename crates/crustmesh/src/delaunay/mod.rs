@@ -67,6 +67,19 @@ pub enum Orientation {
     Clockwise,
 }
 
+impl Orientation {
+    /// A counter-clockwise triangle's vertices in this orientation: unchanged, or (clockwise) its
+    /// second and third vertex swapped. Every mesh triangle the crate hands out in another
+    /// orientation goes through here ([`crate::Mesh2D::oriented_triangles`], the refiner's
+    /// [`crate::ruppert::Event::in_orientation`]).
+    pub fn triangle(self, t: [u32; 3]) -> [u32; 3] {
+        match self {
+            Orientation::CounterClockwise => t,
+            Orientation::Clockwise => [t[0], t[2], t[1]],
+        }
+    }
+}
+
 /// A Delaunay triangulation in Delaunator's flat data model. See the [module docs](self).
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Triangulation {
@@ -451,6 +464,15 @@ impl Triangulation {
     /// The rotational sense of the triangles.
     pub fn orientation(&self) -> Orientation {
         self.orientation
+    }
+
+    /// The triangulation in `orientation`: itself, or [`Triangulation::reverse_orientation`]'s
+    /// layout.
+    pub fn into_orientation(mut self, orientation: Orientation) -> Triangulation {
+        if self.orientation != orientation {
+            self.reverse_orientation();
+        }
+        self
     }
 
     /// Flips the rotational sense of every triangle and of the hull, in place, in one pass:

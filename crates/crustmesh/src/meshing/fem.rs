@@ -202,8 +202,10 @@ impl<'a> Poisson<'a> {
     }
 }
 
-/// The preconditioner of conjugate gradients.
+/// The preconditioner of conjugate gradients (`"none"`, `"jacobi"`, `"incompleteCholesky"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Preconditioner {
     /// Plain CG.
     None,
@@ -226,11 +228,14 @@ pub const PIVOT_FLOOR: f64 = 1e-8;
 
 /// Options of [`solve_poisson`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct SolveOptions {
     /// CG stops when the relative residual `|r| / |b|` is at most this (default 1e-10; 0 runs to
     /// `max_iterations`).
     pub tolerance: f64,
     /// At most this many CG iterations (default 20,000).
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub max_iterations: usize,
     /// Incomplete Cholesky (default), Jacobi or none.
     pub preconditioner: Preconditioner,
@@ -241,10 +246,27 @@ pub struct SolveOptions {
     /// Lanczos steps on the unpreconditioned matrix for the condition estimate when a
     /// preconditioner is used (default 200); 0 skips the estimate (its fields are NaN). Without a
     /// preconditioner the estimate comes from CG's coefficients, and any value but 0 means "yes".
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub lanczos_steps: usize,
     /// The Lanczos run stops early when over 10 steps neither extreme eigenvalue estimate moved
     /// by more than this, relatively (default 1e-6; 0: always `lanczos_steps`).
     pub lanczos_tolerance: f64,
+}
+
+impl SolveOptions {
+    /// Checks the values: `tolerance` finite and at least 0, `relaxation` in [0, 1].
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        if self.tolerance < 0.0 || !self.tolerance.is_finite() {
+            return Err(invalid("tolerance", format!("{}: expected a finite non-negative number", self.tolerance)));
+        }
+        if !(0.0..=1.0).contains(&self.relaxation) {
+            return Err(invalid("relaxation", format!("{}: expected a number in [0, 1]", self.relaxation)));
+        }
+        Ok(())
+    }
 }
 
 impl Default for SolveOptions {
@@ -957,15 +979,7 @@ pub fn tridiagonal_extremes(d: &[f64], e: &[f64]) -> (f64, f64) {
 /// assembly, CG, the condition estimate of the stiffness matrix and, with an exact solution, the
 /// errors.
 pub fn solve_poisson(mesh: &Mesh2D, problem: &Poisson, options: &SolveOptions) -> Result<PoissonSolution> {
-    if options.tolerance < 0.0 || !options.tolerance.is_finite() {
-        return Err(invalid(
-            "options.tolerance",
-            format!("{}: expected a finite non-negative number", options.tolerance),
-        ));
-    }
-    if !(0.0..=1.0).contains(&options.relaxation) {
-        return Err(invalid("options.relaxation", format!("{}: expected a number in [0, 1]", options.relaxation)));
-    }
+    options.check()?;
     let system = assemble_poisson(mesh, problem)?;
     let m = system.rhs.len();
     let mut x = vec![0.0; m];

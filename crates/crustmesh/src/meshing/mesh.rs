@@ -121,6 +121,12 @@ impl Mesh2D {
         Mesh2D::from_parts_in(vertices, triangles, segments, crate::Orientation::CounterClockwise)
     }
 
+    /// The triangles (kept counter-clockwise) in `orientation`, three ids each
+    /// ([`crate::Orientation::triangle`]).
+    pub fn oriented_triangles(&self, orientation: crate::Orientation) -> Vec<u32> {
+        self.triangles.chunks_exact(3).flat_map(|t| orientation.triangle([t[0], t[1], t[2]])).collect()
+    }
+
     /// [`Mesh2D::from_parts`] for triangles given in `orientation` (Delaunator's order is
     /// [`crate::Orientation::Clockwise`]); the mesh keeps them counter-clockwise, and errors name
     /// the triangles as given.

@@ -30,8 +30,10 @@ use crate::meshing::pslg::Pslg;
 use crate::meshing::ruppert::{refine, RefineOptions};
 use crate::meshing::smoothing::SmoothOptions;
 
-/// Which smoother the rounds use.
+/// Which smoother the rounds use (`"lloyd"`, `"odt"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Smoothing {
     /// Lloyd's centroidal Voronoi iteration ([`crate::meshing::lloyd`]).
     #[default]
@@ -40,19 +42,38 @@ pub enum Smoothing {
     Odt,
 }
 
-/// Options of [`optimize`].
+/// Options of [`optimize`] (checked by [`OptimizeOptions::check`]).
 #[derive(Clone)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct OptimizeOptions {
     /// The refinement's bounds and budget.
     pub refine: RefineOptions,
     /// The smoother.
     pub smoothing: Smoothing,
-    /// Smoothing iterations per round (default 10).
+    /// Smoothing iterations per round (default 10; at most [`MAX_PHASES`] are run).
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub steps: usize,
-    /// At most this many refine-smooth rounds (default 5).
+    /// At most this many refine-smooth rounds (default 5; at most [`MAX_PHASES`] are run).
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub rounds: usize,
     /// The smoother's options (`iterations` is replaced by `steps`).
     pub smooth: SmoothOptions,
+}
+
+/// The most rounds, and the most smoothing steps per round, that [`optimize`] runs whatever the
+/// options ask (`Infinity` in an options object reads as a count this large or larger).
+pub const MAX_PHASES: usize = 1_000_000;
+
+impl OptimizeOptions {
+    /// Checks the refinement's and the smoother's options.
+    ///
+    /// # Errors
+    /// Those of [`RefineOptions::check`] and [`SmoothOptions::check`].
+    pub fn check(&self) -> Result<()> {
+        self.refine.check()?;
+        self.smooth.check()
+    }
 }
 
 impl Default for OptimizeOptions {
@@ -114,16 +135,16 @@ fn snapshot(mesh: &Mesh2D, phase: Phase, round: usize) -> PhaseQuality {
 /// Refines `pslg`, then alternates smoothing and refinement; returns the final mesh and the quality
 /// after each phase. `mesh.stats.complete` is false when a budget (Steiner points, time) ended it.
 pub fn optimize(pslg: &Pslg, options: &OptimizeOptions) -> Result<(Mesh2D, Vec<PhaseQuality>)> {
-    options.smooth.check()?;
+    options.check()?;
     let mut mesh = refine(pslg, &options.refine)?;
     let first_input = mesh.vertices.len() / 2 - mesh.stats.steiner_points;
     let mut phases = vec![snapshot(&mesh, Phase::Refine, 0)];
     let smooth = SmoothOptions { iterations: 1, ..options.smooth.clone() };
-    for round in 1..=options.rounds {
+    for round in 1..=options.rounds.min(MAX_PHASES) {
         if !mesh.stats.complete {
             break;
         }
-        for _ in 0..options.steps {
+        for _ in 0..options.steps.min(MAX_PHASES) {
             let (next, history) = match options.smoothing {
                 Smoothing::Lloyd => lloyd(&mesh, &smooth)?,
                 Smoothing::Odt => odt(&mesh, &smooth)?,

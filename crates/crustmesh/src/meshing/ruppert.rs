@@ -71,8 +71,10 @@ const DOMAIN: u32 = 1;
 /// and the triangles their splits make are not refined.
 pub const SMALL_INPUT_ANGLE: f64 = 60.0;
 
-/// Options of [`refine`] and [`Refiner`].
+/// Options of [`refine`] and [`Refiner`] (checked by [`RefineOptions::check`]).
 #[derive(Clone)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct RefineOptions {
     /// The angle bound alpha, degrees (0: no angle refinement). Above 34 refinement may not end
     /// before the budget.
@@ -82,8 +84,11 @@ pub struct RefineOptions {
     /// Steiner points: Ungor's off-centres (true) or circumcentres.
     pub off_centers: bool,
     /// At most this many Steiner points (segment splits included).
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub max_steiner: usize,
-    /// An optional size function: the largest area wanted at a point.
+    /// An optional size function: the largest area wanted at a point (set by the caller, not read
+    /// from an options object).
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub size: Option<Rc<dyn Fn([f64; 2]) -> f64>>,
     /// Which points encroach a segment: inside its diametral circle, or only inside its smaller
     /// diametral lens (Triangle's default).
@@ -92,19 +97,24 @@ pub struct RefineOptions {
     pub order: Order,
 }
 
-/// The order of the bad-triangle queue.
+/// The order of the bad-triangle queue (`"worstFirst"`, `"shortestEdge"` in options objects).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Order {
     /// Smallest angle first (skinny before too large, largest area ratio first among those).
     WorstFirst,
     /// Shortest edge first, skinny and too large alike (Triangle's order): small features are
     /// resolved before the large triangles around them, which grades the mesh with fewer points.
     #[default]
+    #[cfg_attr(feature = "serde", serde(rename = "shortestEdge"))]
     ShortestEdgeFirst,
 }
 
-/// The region around a segment in which a vertex encroaches it.
+/// The region around a segment in which a vertex encroaches it (`"circle"`, `"lens"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Encroachment {
     /// The diametral circle: p encroaches ab when the angle apb exceeds 90 degrees (decided
     /// exactly). Every subsegment ends up Delaunay (the mesh is conforming).
@@ -128,6 +138,25 @@ impl Default for RefineOptions {
             encroachment: Encroachment::Lens,
             order: Order::ShortestEdgeFirst,
         }
+    }
+}
+
+impl RefineOptions {
+    /// Checks the values: `minAngle` in [0, 60) degrees, `maxArea` finite.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        if !(self.min_angle >= 0.0 && self.min_angle < 60.0) {
+            return Err(Error::InvalidArgument {
+                argument: "minAngle",
+                message: format!("{} degrees: expected a number in [0, 60)", self.min_angle),
+            });
+        }
+        if self.max_area.is_nan() || self.max_area.is_infinite() {
+            return Err(crate::options::invalid("maxArea", self.max_area, "a finite number (0 or less: none)"));
+        }
+        Ok(())
     }
 }
 
@@ -180,6 +209,23 @@ pub enum Event {
         /// Whether every bound is met (the skipped small-angle triangles aside).
         complete: bool,
     },
+}
+
+impl Event {
+    /// The event with its triangle's vertices in `orientation` (the refiner's are
+    /// counter-clockwise).
+    pub fn in_orientation(self, orientation: crate::Orientation) -> Event {
+        let o = |t| orientation.triangle(t);
+        match self {
+            Event::InsertCircumcenter { triangle, point } => Event::InsertCircumcenter { triangle: o(triangle), point },
+            Event::InsertOffCenter { triangle, point } => Event::InsertOffCenter { triangle: o(triangle), point },
+            Event::RejectCandidate { triangle, candidate, encroached } => {
+                Event::RejectCandidate { triangle: o(triangle), candidate, encroached }
+            }
+            Event::SkipTriangle { triangle, reason } => Event::SkipTriangle { triangle: o(triangle), reason },
+            e @ (Event::SplitSegment { .. } | Event::Done { .. }) => e,
+        }
+    }
 }
 
 /// Per vertex: where it came from.
@@ -373,18 +419,7 @@ impl Refiner {
     /// polygons with holes; hole seeds are then not needed).
     fn with_carving(pslg: &Pslg, options: RefineOptions, parity: bool) -> Result<Refiner> {
         let order = options.order;
-        if !(options.min_angle >= 0.0 && options.min_angle < 60.0) {
-            return Err(Error::InvalidArgument {
-                argument: "minAngle",
-                message: format!("{} degrees: expected a number in [0, 60)", options.min_angle),
-            });
-        }
-        if options.max_area.is_nan() || options.max_area.is_infinite() {
-            return Err(Error::InvalidArgument {
-                argument: "maxArea",
-                message: format!("{}: expected a finite number (0 or less: none)", options.max_area),
-            });
-        }
+        options.check()?;
         let (pslg, sources) = pslg.validated_with_sources()?;
         let n = pslg.vertex_count();
         // The distinct vertices that segments or the input use, in input order.

@@ -34,8 +34,10 @@ pub(crate) type Rule = dyn Fn(&Smoother) -> (Vec<[f64; 2]>, f64);
 /// No neighbour (outside the convex hull).
 pub(crate) const NONE: u32 = u32::MAX;
 
-/// What the vertices on segments do.
+/// What the vertices on segments do (`"slide"`, `"fixed"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Boundary {
     /// Vertices inside an input segment slide along it (input corners stay).
     Slide,
@@ -45,8 +47,10 @@ pub enum Boundary {
     Fixed,
 }
 
-/// The density of Lloyd's centroids.
+/// The density of Lloyd's centroids (`"uniform"`, `"meshSize"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Density {
     /// rho = 1: the cells become equal, and a graded mesh loses its grading.
     Uniform,
@@ -59,8 +63,11 @@ pub enum Density {
 
 /// Options of [`crate::meshing::lloyd::lloyd`] and [`crate::meshing::odt::odt`].
 #[derive(Clone)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct SmoothOptions {
     /// At most this many iterations (default 100).
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub iterations: usize,
     /// Stop when the energy changes by less than this fraction in one iteration (default 1e-7;
     /// 0: run every iteration).
@@ -77,10 +84,13 @@ pub struct SmoothOptions {
     pub collinear_tolerance: f64,
     /// Lloyd's density (default [`Density::MeshSize`]; ODT ignores it).
     pub density: Density,
-    /// Stop after this many milliseconds (0: no limit), measured by `clock`.
+    /// Stop after this many milliseconds (0: no limit), measured by `clock` (`timeLimit` in
+    /// options objects).
+    #[cfg_attr(feature = "serde", serde(rename = "timeLimit"))]
     pub time_limit_ms: f64,
     /// Milliseconds from any origin. Natively `None` uses the system clock; in wasm the binding
     /// passes `Date.now`.
+    #[cfg_attr(feature = "serde", serde(skip))]
     pub clock: Option<Rc<dyn Fn() -> f64>>,
 }
 
@@ -114,10 +124,13 @@ impl std::fmt::Debug for SmoothOptions {
 }
 
 impl SmoothOptions {
-    pub(crate) fn check(&self) -> Result<()> {
-        let bad = |argument: &'static str, v: f64, expected: &str| {
-            Err(Error::InvalidArgument { argument, message: format!("{v}: expected {expected}") })
-        };
+    /// Checks the values: `tolerance` finite and at least 0, `collinearTolerance` in [0, 1),
+    /// `timeLimit` at least 0.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        let bad = |argument: &'static str, v: f64, expected: &str| Err(crate::options::invalid(argument, v, expected));
         if !(self.tolerance >= 0.0 && self.tolerance.is_finite()) {
             return bad("tolerance", self.tolerance, "a finite number >= 0");
         }

@@ -33,6 +33,8 @@ use crate::reconstruction::lfs::FeatureSize;
 
 /// Options of [`epsilon_sample`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct SampleOptions {
     /// Samples are never closer than this along the curve (0: no limit beyond the polyline's own
     /// vertices). Where it binds the bound is not met, and the result says `complete: false`.
@@ -40,6 +42,28 @@ pub struct SampleOptions {
     /// The walk aims at `safety * epsilon` at the polyline's vertices, so that points between
     /// vertices stay within `epsilon` too.
     pub safety: f64,
+}
+
+impl SampleOptions {
+    /// Checks the values: `minSpacing` finite and at least 0, `safety` in (0, 1].
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        if !(self.min_spacing >= 0.0 && self.min_spacing.is_finite()) {
+            return Err(Error::InvalidArgument {
+                argument: "minSpacing",
+                message: format!("{} is not a non-negative number", self.min_spacing),
+            });
+        }
+        if !(self.safety > 0.0 && self.safety <= 1.0) {
+            return Err(Error::InvalidArgument {
+                argument: "safety",
+                message: format!("{} is not in (0, 1]", self.safety),
+            });
+        }
+        Ok(())
+    }
 }
 
 impl Default for SampleOptions {
@@ -76,18 +100,7 @@ pub fn epsilon_sample_with(curves: &[Curve], epsilon: f64, options: &SampleOptio
     if !(epsilon > 0.0 && epsilon <= 10.0) {
         return Err(Error::InvalidArgument { argument: "epsilon", message: format!("{epsilon} is not in (0, 10]") });
     }
-    if !(options.min_spacing >= 0.0 && options.min_spacing.is_finite()) {
-        return Err(Error::InvalidArgument {
-            argument: "minSpacing",
-            message: format!("{} is not a non-negative number", options.min_spacing),
-        });
-    }
-    if !(options.safety > 0.0 && options.safety <= 1.0) {
-        return Err(Error::InvalidArgument {
-            argument: "safety",
-            message: format!("{} is not in (0, 1]", options.safety),
-        });
-    }
+    options.check()?;
     let target = epsilon * options.safety;
     let mut out = Sample { points: Vec::new(), curve: Vec::new(), vertex: Vec::new(), complete: true };
     for (k, c) in curves.iter().enumerate() {

@@ -63,6 +63,8 @@ use crate::reconstruction3d::poles::poles_from_mesh;
 
 /// Options of [`cocone`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct CoconeOptions {
     /// The cocone's half-angle around the tangent plane (radians, in `(0, pi / 2)`), `pi / 8` by
     /// default.
@@ -72,9 +74,26 @@ pub struct CoconeOptions {
     pub sharp_angle: f64,
     /// Close the holes whose boundary has at most this many edges (as
     /// [`crate::reconstruction3d::crust3d::Crust3dOptions::close_holes`]). Default [`CLOSE_HOLES`].
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::finite_count"))]
     pub close_holes: usize,
     /// Keep the intermediate stages in [`Reconstruction3d::stages`].
     pub stages: bool,
+}
+
+impl CoconeOptions {
+    /// Checks the values: `theta` in (0, pi / 2), `sharpAngle` in (pi, 2 pi] radians.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        if !(self.theta > 0.0 && self.theta < std::f64::consts::FRAC_PI_2) {
+            return Err(Error::InvalidArgument {
+                argument: "theta",
+                message: format!("{} is not an angle in (0, pi / 2) radians", self.theta),
+            });
+        }
+        check_sharp_angle(self.sharp_angle)
+    }
 }
 
 impl Default for CoconeOptions {
@@ -115,13 +134,7 @@ fn meets(fa: f64, fb: f64, s: f64) -> bool {
 /// The cocone surface of the samples `coords` (x, y, z per sample). Errors as [`delaunay3d`] for
 /// the samples, and for options out of range. See the [module documentation](self).
 pub fn cocone(coords: &[f64], options: &CoconeOptions) -> Result<Reconstruction3d> {
-    if !(options.theta > 0.0 && options.theta < std::f64::consts::FRAC_PI_2) {
-        return Err(Error::InvalidArgument {
-            argument: "theta",
-            message: format!("{} is not an angle in (0, pi / 2) radians", options.theta),
-        });
-    }
-    check_sharp_angle(options.sharp_angle)?;
+    options.check()?;
     let mesh = delaunay3d(coords)?;
     let poles = poles_from_mesh(&mesh)?;
     let centres = mesh.circumcenters();

@@ -69,6 +69,8 @@ use crate::reconstruction3d::poles::{poles_from_mesh, Poles};
 
 /// Options of [`crust3d`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct Crust3dOptions {
     /// Largest angle (radians) between a triangle's normal and the pole vector of each of its
     /// vertices; `pi / 2` or more turns normal filtering off. Default `3 pi / 8` (67.5 degrees).
@@ -79,6 +81,7 @@ pub struct Crust3dOptions {
     /// Close the holes whose boundary has at most this many edges ([`manifold::close_holes`]):
     /// the small gaps the filters leave where a triangle of the surface did not pass. 0 or 1 or 2:
     /// none. Default [`CLOSE_HOLES`].
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::finite_count"))]
     pub close_holes: usize,
     /// Keep the intermediate stages in [`Reconstruction3d::stages`].
     pub stages: bool,
@@ -86,6 +89,22 @@ pub struct Crust3dOptions {
 
 /// The default largest hole closed after the manifold extraction: loops of 4 edges.
 pub const CLOSE_HOLES: usize = 4;
+
+impl Crust3dOptions {
+    /// Checks the values: `normalAngle` positive, `sharpAngle` in (pi, 2 pi] radians.
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        if !(self.normal_angle > 0.0 && self.normal_angle.is_finite()) {
+            return Err(Error::InvalidArgument {
+                argument: "normalAngle",
+                message: format!("{} is not a positive angle in radians", self.normal_angle),
+            });
+        }
+        check_sharp_angle(self.sharp_angle)
+    }
+}
 
 impl Default for Crust3dOptions {
     fn default() -> Self {
@@ -217,13 +236,7 @@ fn usable_poles(poles: &Poles, coords: &[f64]) -> Vec<f64> {
 /// samples (length, non-finite or out-of-range coordinates, too many points), and for options
 /// out of range. See the [module documentation](self).
 pub fn crust3d(coords: &[f64], options: &Crust3dOptions) -> Result<Reconstruction3d> {
-    if !(options.normal_angle > 0.0 && options.normal_angle.is_finite()) {
-        return Err(Error::InvalidArgument {
-            argument: "normalAngle",
-            message: format!("{} is not a positive angle in radians", options.normal_angle),
-        });
-    }
-    check_sharp_angle(options.sharp_angle)?;
+    options.check()?;
     let mesh = delaunay3d(coords)?;
     let poles = poles_from_mesh(&mesh)?;
     let n = coords.len() / 3;

@@ -99,13 +99,32 @@ pub enum StructuredKind {
 
 /// Options of [`structured_mesh`], [`advancing_front_steps`] and [`quadtree_cells`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields, rename_all = "camelCase", default))]
 pub struct StructuredOptions {
     /// Target edge length `h`. Zero or negative: chosen from the shape, the bounding box's diagonal
     /// over [`AUTO_SIZE_DIVISIONS`]. NaN or infinite: an error naming `size`.
     pub size: f64,
     /// The largest number of triangles the size may ask for (estimated before the work): more is an
     /// error naming `size`. Zero is an error naming `maxTriangles`.
+    #[cfg_attr(feature = "serde", serde(deserialize_with = "crate::options::count"))]
     pub max_triangles: usize,
+}
+
+impl StructuredOptions {
+    /// Checks the values: `size` finite, `maxTriangles` positive.
+    ///
+    /// # Errors
+    /// [`crate::Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
+        if !self.size.is_finite() {
+            return Err(invalid("size", format!("{}: expected a finite number (0 or less: automatic)", self.size)));
+        }
+        if self.max_triangles == 0 {
+            return Err(invalid("maxTriangles", "0: expected a positive number of triangles".into()));
+        }
+        Ok(())
+    }
 }
 
 /// The default triangle budget.
@@ -183,12 +202,7 @@ pub(crate) struct Shape {
 impl Shape {
     /// Validates `shape` and `options`; `None` for an empty shape (no vertices, no segments).
     pub fn prepare(shape: &Pslg, options: &StructuredOptions) -> Result<Option<Shape>> {
-        if !options.size.is_finite() {
-            return Err(invalid("size", format!("{}: expected a finite number (0 or less: automatic)", options.size)));
-        }
-        if options.max_triangles == 0 {
-            return Err(invalid("maxTriangles", "0: expected a positive number of triangles".into()));
-        }
+        options.check()?;
         let (pslg, sources) = shape.validated_with_sources()?;
         if pslg.vertices.is_empty() && pslg.segments.is_empty() {
             return Ok(None);

@@ -125,16 +125,20 @@ impl Default for ConformOptions {
 }
 
 impl ConformOptions {
-    pub(super) fn check(&self) -> Result<()> {
+    /// Checks the values: `encroachmentMargin` in [0, 0.5), `protectBelowDegrees` in [0, 180].
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
         if !(self.encroachment_margin.is_finite() && (0.0..0.5).contains(&self.encroachment_margin)) {
             return Err(Error::InvalidArgument {
-                argument: "encroachment_margin",
+                argument: "encroachmentMargin",
                 message: format!("must be in [0, 0.5), got {}", self.encroachment_margin),
             });
         }
         if !(self.protect_below_degrees.is_finite() && (0.0..=180.0).contains(&self.protect_below_degrees)) {
             return Err(Error::InvalidArgument {
-                argument: "protect_below_degrees",
+                argument: "protectBelowDegrees",
                 message: format!("must be in [0, 180], got {}", self.protect_below_degrees),
             });
         }

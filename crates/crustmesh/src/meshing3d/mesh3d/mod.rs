@@ -74,8 +74,12 @@ use crate::error::{Error, Result};
 use crate::meshing3d::polyhedron::Polyhedron;
 use conforming::State;
 
-/// Options of [`mesh3d`].
+/// Options of [`mesh3d`] (checked by [`Mesh3dOptions::check`]). Options objects name them flat
+/// (`radiusEdge`, `odtIterations`, `protectBelowDegrees`, ...: the fields of this struct and of its
+/// `conform` and `slivers` that a user sets).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(from = "FlatMesh3dOptions"))]
 pub struct Mesh3dOptions {
     /// Largest radius-edge ratio of a tetrahedron (default 2; at least 1; below about 1.2
     /// refinement may not finish within the budget). `f64::INFINITY`: no quality bound.
@@ -114,21 +118,108 @@ impl Default for Mesh3dOptions {
     }
 }
 
+/// [`Mesh3dOptions`] as options objects write them: one flat list of names.
+#[cfg(feature = "serde")]
+#[derive(serde::Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
+struct FlatMesh3dOptions {
+    radius_edge: f64,
+    max_volume: f64,
+    #[serde(deserialize_with = "crate::options::count")]
+    max_steiner: usize,
+    #[serde(deserialize_with = "crate::options::count")]
+    max_passes: usize,
+    #[serde(deserialize_with = "crate::options::count")]
+    odt_iterations: usize,
+    #[serde(deserialize_with = "crate::options::count")]
+    perturbation_rounds: usize,
+    #[serde(deserialize_with = "crate::options::count")]
+    exudation_rounds: usize,
+    exudation_weight_ratio: f64,
+    target_angle: f64,
+    sliver_angle: f64,
+    protect_below_degrees: f64,
+    encroachment_margin: f64,
+    split_encroached_subfaces: bool,
+    merge_coplanar: bool,
+    boundary_sliver_angle: f64,
+}
+
+#[cfg(feature = "serde")]
+impl Default for FlatMesh3dOptions {
+    fn default() -> Self {
+        let d = Mesh3dOptions::default();
+        FlatMesh3dOptions {
+            radius_edge: d.radius_edge,
+            max_volume: d.max_volume,
+            max_steiner: d.max_steiner,
+            max_passes: d.max_passes,
+            odt_iterations: d.slivers.odt_iterations,
+            perturbation_rounds: d.slivers.perturbation_rounds,
+            exudation_rounds: d.slivers.exudation_rounds,
+            exudation_weight_ratio: d.slivers.exudation_weight_ratio,
+            target_angle: d.slivers.target_angle,
+            sliver_angle: d.sliver_angle,
+            protect_below_degrees: d.conform.protect_below_degrees,
+            encroachment_margin: d.conform.encroachment_margin,
+            split_encroached_subfaces: d.conform.split_encroached_subfaces,
+            merge_coplanar: d.conform.merge_coplanar,
+            boundary_sliver_angle: d.boundary_sliver_angle,
+        }
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<FlatMesh3dOptions> for Mesh3dOptions {
+    fn from(o: FlatMesh3dOptions) -> Self {
+        let d = Mesh3dOptions::default();
+        Mesh3dOptions {
+            radius_edge: o.radius_edge,
+            max_volume: o.max_volume,
+            max_steiner: o.max_steiner,
+            max_passes: o.max_passes,
+            conform: ConformOptions {
+                protect_below_degrees: o.protect_below_degrees,
+                encroachment_margin: o.encroachment_margin,
+                split_encroached_subfaces: o.split_encroached_subfaces,
+                merge_coplanar: o.merge_coplanar,
+                ..d.conform
+            },
+            slivers: SliverOptions {
+                odt_iterations: o.odt_iterations,
+                perturbation_rounds: o.perturbation_rounds,
+                exudation_rounds: o.exudation_rounds,
+                exudation_weight_ratio: o.exudation_weight_ratio,
+                target_angle: o.target_angle,
+                ..d.slivers
+            },
+            sliver_angle: o.sliver_angle,
+            boundary_sliver_angle: o.boundary_sliver_angle,
+        }
+    }
+}
+
 impl Mesh3dOptions {
-    fn check(&self) -> Result<()> {
+    /// Checks the values: `radiusEdge` at least 1, `maxVolume` positive, `sliverAngle` in
+    /// [0, 70] and `boundarySliverAngle` in [0, 30] degrees, and those of [`ConformOptions::check`]
+    /// and [`SliverOptions::check`].
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
         let bad = |argument: &'static str, message: String| Err(Error::InvalidArgument { argument, message });
         if self.radius_edge.is_nan() || self.radius_edge < 1.0 {
-            return bad("radius_edge", format!("must be at least 1, got {}", self.radius_edge));
+            return bad("radiusEdge", format!("must be at least 1, got {}", self.radius_edge));
         }
         if self.max_volume.is_nan() || self.max_volume <= 0.0 {
-            return bad("max_volume", format!("must be positive, got {}", self.max_volume));
+            return bad("maxVolume", format!("must be positive, got {}", self.max_volume));
         }
         if !(self.sliver_angle.is_finite() && (0.0..=70.0).contains(&self.sliver_angle)) {
-            return bad("sliver_angle", format!("must be in [0, 70] degrees, got {}", self.sliver_angle));
+            return bad("sliverAngle", format!("must be in [0, 70] degrees, got {}", self.sliver_angle));
         }
         if !(self.boundary_sliver_angle.is_finite() && (0.0..=30.0).contains(&self.boundary_sliver_angle)) {
             return bad(
-                "boundary_sliver_angle",
+                "boundarySliverAngle",
                 format!("must be in [0, 30] degrees, got {}", self.boundary_sliver_angle),
             );
         }

@@ -136,25 +136,30 @@ impl Default for SliverOptions {
 }
 
 impl SliverOptions {
-    pub(super) fn check(&self) -> Result<()> {
+    /// Checks the values: `targetAngle` in [0, 70] degrees, `odtTolerance` at least 0, `step` in
+    /// (0, 1], `guardMargin` in [0, 0.5), `exudationWeightRatio` in (0, 0.5).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
         let bad = |argument: &'static str, message: String| Err(Error::InvalidArgument { argument, message });
         if !(self.target_angle.is_finite() && (0.0..=70.0).contains(&self.target_angle)) {
-            return bad("target_angle", format!("must be in [0, 70] degrees, got {}", self.target_angle));
+            return bad("targetAngle", format!("must be in [0, 70] degrees, got {}", self.target_angle));
         }
         if !(self.odt_tolerance.is_finite() && self.odt_tolerance >= 0.0) {
-            return bad("odt_tolerance", format!("must be finite and at least 0, got {}", self.odt_tolerance));
+            return bad("odtTolerance", format!("must be finite and at least 0, got {}", self.odt_tolerance));
         }
         if !(self.step.is_finite() && self.step > 0.0 && self.step <= 1.0) {
             return bad("step", format!("must be in (0, 1], got {}", self.step));
         }
         if !(self.guard_margin.is_finite() && (0.0..0.5).contains(&self.guard_margin)) {
-            return bad("guard_margin", format!("must be in [0, 0.5), got {}", self.guard_margin));
+            return bad("guardMargin", format!("must be in [0, 0.5), got {}", self.guard_margin));
         }
         if !(self.exudation_weight_ratio.is_finite()
             && self.exudation_weight_ratio > 0.0
             && self.exudation_weight_ratio < 0.5)
         {
-            return bad("exudation_weight_ratio", format!("must be in (0, 0.5), got {}", self.exudation_weight_ratio));
+            return bad("exudationWeightRatio", format!("must be in (0, 0.5), got {}", self.exudation_weight_ratio));
         }
         Ok(())
     }
