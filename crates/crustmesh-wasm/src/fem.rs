@@ -7,73 +7,10 @@
 //! a non-number records the first failure and returns NaN, which stops the core at once; the
 //! recorded message (naming `f`, `g` or `exact` and the point) is then the error.
 
-use crate::js_error;
-use crate::reconstruct::options;
+use crate::{js_error, option_error, options};
 use crustmesh::fem::{Poisson, PoissonSolution, Preconditioner, SolveOptions};
 use crustmesh::mesh::Mesh2D;
-use serde::Deserialize;
 use wasm_bindgen::prelude::*;
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsSolveOptions {
-    tolerance: f64,
-    max_iterations: f64,
-    preconditioner: JsPreconditioner,
-    relaxation: f64,
-    lanczos_steps: f64,
-    lanczos_tolerance: f64,
-}
-
-#[derive(Deserialize, Default, Clone, Copy)]
-#[serde(rename_all = "camelCase")]
-enum JsPreconditioner {
-    #[default]
-    IncompleteCholesky,
-    Jacobi,
-    None,
-}
-
-impl Default for JsSolveOptions {
-    fn default() -> Self {
-        let d = SolveOptions::default();
-        JsSolveOptions {
-            tolerance: d.tolerance,
-            max_iterations: d.max_iterations as f64,
-            preconditioner: JsPreconditioner::IncompleteCholesky,
-            relaxation: d.relaxation,
-            lanczos_steps: d.lanczos_steps as f64,
-            lanczos_tolerance: d.lanczos_tolerance,
-        }
-    }
-}
-
-const SOLVE_FIELDS: &[&str] =
-    &["tolerance", "maxIterations", "preconditioner", "relaxation", "lanczosSteps", "lanczosTolerance"];
-
-/// A count from JS: a non-negative integer (Infinity: as many as fit).
-fn count(v: f64, name: &str) -> Result<usize, JsError> {
-    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
-        return Err(JsError::new(&format!("options.{name}: {v}: expected a non-negative integer")));
-    }
-    Ok(v.min(u32::MAX as f64) as usize)
-}
-
-fn solve_options(value: JsValue) -> Result<SolveOptions, JsError> {
-    let o: JsSolveOptions = options(value, "options", SOLVE_FIELDS)?;
-    Ok(SolveOptions {
-        tolerance: o.tolerance,
-        max_iterations: count(o.max_iterations, "maxIterations")?,
-        preconditioner: match o.preconditioner {
-            JsPreconditioner::IncompleteCholesky => Preconditioner::IncompleteCholesky,
-            JsPreconditioner::Jacobi => Preconditioner::Jacobi,
-            JsPreconditioner::None => Preconditioner::None,
-        },
-        relaxation: o.relaxation,
-        lanczos_steps: count(o.lanczos_steps, "lanczosSteps")?,
-        lanczos_tolerance: o.lanczos_tolerance,
-    })
-}
 
 fn preconditioner_name(p: Preconditioner) -> &'static str {
     match p {
@@ -179,13 +116,14 @@ pub fn solve_poisson(
     exact: &[f64],
     options_value: JsValue,
 ) -> Result<RawPoisson, JsError> {
-    let o = solve_options(options_value)?;
+    let o: SolveOptions = options(options_value, "options", &[])?;
     let mesh = mesh(vertices, triangles)?;
     let mut problem = Poisson::tabulated(f, g);
     if !exact.is_empty() {
         problem = problem.with_exact_values(exact);
     }
-    let solution = crustmesh::fem::solve_poisson(&mesh, &problem, &o).map_err(js_error)?;
+    let solution =
+        crustmesh::fem::solve_poisson(&mesh, &problem, &o).map_err(option_error::<SolveOptions>("options"))?;
     Ok(RawPoisson { solution })
 }
 

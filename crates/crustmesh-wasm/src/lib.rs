@@ -1,9 +1,38 @@
 //! The wasm-bindgen layer of the npm package `crustmesh`: typed arrays in, typed arrays out, every
-//! error a JS `Error` with a message. No algorithm lives here; each function converts its arguments,
-//! calls `crustmesh`, and converts the result (including the orientation flip to Delaunator's order
-//! that API.md asks of every JS triangle array).
+//! error a JS `Error` with a message. No algorithm lives here, and no option: each function converts
+//! its arguments, reads its options object straight into the core's options struct (serde, the
+//! names, defaults and checks all the core's), calls `crustmesh`, and converts the result (triangles
+//! in Delaunator's order asked of the core: `Orientation::Clockwise`).
 //!
 //! The hand-written TypeScript API in `web/src` wraps these raw bindings; users never see them.
+
+/// Methods that move each array out of a raw result once: `takes!(RawX { /// doc
+/// takeVertices vertices: Vec<f64>; ... })`.
+macro_rules! takes {
+    ($raw:ident { $($(#[$doc:meta])* $js:ident $field:ident: $ty:ty;)* }) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $raw {
+            $($(#[$doc])* #[wasm_bindgen(js_name = $js)] pub fn $field(&mut self) -> $ty { std::mem::take(&mut self.$field) })*
+        }
+    };
+}
+
+/// Methods that return a copy of each field of a raw result: `gets!(RawX { /// doc
+/// minAngle min_angle: f64; ... })`; `gets!(getter RawX { ... })` makes them JS getters.
+macro_rules! gets {
+    ($raw:ident { $($(#[$doc:meta])* $js:ident $field:ident: $ty:ty;)* }) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $raw {
+            $($(#[$doc])* #[wasm_bindgen(js_name = $js)] pub fn $field(&self) -> $ty { self.$field.clone() })*
+        }
+    };
+    (getter $raw:ident { $($(#[$doc:meta])* $js:ident $field:ident: $ty:ty;)* }) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $raw {
+            $($(#[$doc])* #[wasm_bindgen(getter, js_name = $js)] pub fn $field(&self) -> $ty { self.$field.clone() })*
+        }
+    };
+}
 
 mod fem;
 mod mesh3d;
@@ -34,7 +63,9 @@ pub use triangle_files::{read_triangle, write_triangle, RawPslgFile};
 pub use view3d::RawView3d;
 
 use crustmesh::delaunay::Triangulation;
-use crustmesh::Orientation;
+use crustmesh::options::field_names;
+use crustmesh::{Error, Orientation};
+use serde::de::DeserializeOwned;
 use wasm_bindgen::prelude::*;
 
 /// The crate version, to check that the JS wrapper and the module match.
@@ -43,8 +74,98 @@ pub fn version() -> String {
     env!("CARGO_PKG_VERSION").to_string()
 }
 
-pub(crate) fn js_error(e: crustmesh::Error) -> JsError {
+pub(crate) fn js_error(e: Error) -> JsError {
     JsError::new(&e.to_string())
+}
+
+/// A core error with the options of `T` named as the JS caller wrote them: `what.radiusEdge`.
+pub(crate) fn option_error<T: DeserializeOwned>(what: &str) -> impl Fn(Error) -> JsError + '_ {
+    move |e| match &e {
+        Error::InvalidArgument { argument, .. } if field_names::<T>().contains(argument) => {
+            JsError::new(&format!("{what}.{e}"))
+        }
+        _ => js_error(e),
+    }
+}
+
+/// Whether a core error names a surface's `vertices` or `triangles`.
+pub(crate) fn is_surface_error(e: &Error) -> bool {
+    match e {
+        Error::OddLength { argument, .. }
+        | Error::NonFinite { argument, .. }
+        | Error::OutOfRange { argument, .. }
+        | Error::InvalidArgument { argument, .. } => matches!(*argument, "vertices" | "triangles"),
+        _ => false,
+    }
+}
+
+/// A core error with a surface's arrays named as the JS caller wrote them: `surface.vertices[4]`.
+pub(crate) fn surface_error(e: Error) -> JsError {
+    if is_surface_error(&e) {
+        JsError::new(&format!("surface.{e}"))
+    } else {
+        js_error(e)
+    }
+}
+
+/// Reads an options object strictly into the core's options struct: `undefined` and `null` give
+/// the defaults, a field set to `undefined` is left out, a name the struct does not read (nor one
+/// of `extra`, which the caller takes apart) is an error naming it, a wrong type or value an
+/// error naming the field.
+pub(crate) fn options<T: DeserializeOwned + Default>(value: JsValue, what: &str, extra: &[&str]) -> Result<T, JsError> {
+    if value.is_undefined() || value.is_null() {
+        return Ok(T::default());
+    }
+    check_fields(&value, what, &[field_names::<T>(), extra].concat())?;
+    let clean = js_sys::Object::new();
+    for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
+        let field = js_sys::Reflect::get(&value, &key).unwrap_or(JsValue::UNDEFINED);
+        if !field.is_undefined() && !extra.contains(&key.as_string().unwrap_or_default().as_str()) {
+            js_sys::Reflect::set(&clean, &key, &field).map_err(|_| JsError::new(&format!("{what}: unreadable")))?;
+        }
+    }
+    let value: JsValue = clean.into();
+    serde_wasm_bindgen::from_value(value.clone()).map_err(|e| {
+        // Name the field: read each one alone until one fails.
+        for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
+            let single = js_sys::Object::new();
+            let field = js_sys::Reflect::get(&value, &key).unwrap_or(JsValue::UNDEFINED);
+            if js_sys::Reflect::set(&single, &key, &field).is_ok() {
+                if let Err(e) = serde_wasm_bindgen::from_value::<T>(single.into()) {
+                    return serde_error(&format!("{what}.{}", key.as_string().unwrap_or_default()), e);
+                }
+            }
+        }
+        serde_error(what, e)
+    })
+}
+
+/// Rejects a value that is not an object, or an object with a field outside `allowed`.
+pub(crate) fn check_fields(value: &JsValue, what: &str, allowed: &[&str]) -> Result<(), JsError> {
+    if !value.is_object() || js_sys::Array::is_array(value) {
+        return Err(JsError::new(&format!("{what}: expected an object")));
+    }
+    for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
+        let key = key.as_string().unwrap_or_default();
+        if !allowed.contains(&key.as_str()) {
+            let expected = if allowed.is_empty() {
+                "this function takes no options".to_string()
+            } else {
+                format!("expected one of {}", allowed.join(", "))
+            };
+            return Err(JsError::new(&format!("{what}: unknown field `{key}`, {expected}")));
+        }
+    }
+    Ok(())
+}
+
+pub(crate) fn serde_error(what: &str, e: serde_wasm_bindgen::Error) -> JsError {
+    JsError::new(&format!("{what}: {}", e.to_string().trim_start_matches("Error: ")))
+}
+
+/// A result converted to a plain JS object (camelCase fields).
+pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> {
+    serde_wasm_bindgen::to_value(value).map_err(|e| JsError::new(&e.to_string()))
 }
 
 // ---- Panics: recorded, so the package can say what went wrong after the trap ----
@@ -110,24 +231,14 @@ pub struct RawTriangulation {
     hull: Vec<u32>,
 }
 
-#[wasm_bindgen]
-impl RawTriangulation {
+takes!(RawTriangulation {
     /// Three point ids per triangle, Delaunator's order.
-    #[wasm_bindgen(js_name = takeTriangles)]
-    pub fn take_triangles(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.triangles)
-    }
+    takeTriangles triangles: Vec<u32>;
     /// Opposite halfedge per halfedge, -1 on the hull.
-    #[wasm_bindgen(js_name = takeHalfedges)]
-    pub fn take_halfedges(&mut self) -> Vec<i32> {
-        std::mem::take(&mut self.halfedges)
-    }
+    takeHalfedges halfedges: Vec<i32>;
     /// Hull point ids, Delaunator's order.
-    #[wasm_bindgen(js_name = takeHull)]
-    pub fn take_hull(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.hull)
-    }
-}
+    takeHull hull: Vec<u32>;
+});
 
 /// Delaunay triangulation of `coords` (x0, y0, x1, y1, ...), in Delaunator's order.
 #[wasm_bindgen]
@@ -162,24 +273,14 @@ pub struct RawVoronoi {
     offsets: Vec<u32>,
 }
 
-#[wasm_bindgen]
-impl RawVoronoi {
+takes!(RawVoronoi {
     /// x, y of the circumcentre of each triangle.
-    #[wasm_bindgen(js_name = takeCircumcenters)]
-    pub fn take_circumcenters(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.circumcenters)
-    }
+    takeCircumcenters circumcenters: Vec<f64>;
     /// Corners of all cells, flat.
-    #[wasm_bindgen(js_name = takeCellCoords)]
-    pub fn take_cell_coords(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.cell_coords)
-    }
+    takeCellCoords cell_coords: Vec<f64>;
     /// Corner offsets per cell (n + 1).
-    #[wasm_bindgen(js_name = takeOffsets)]
-    pub fn take_offsets(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.offsets)
-    }
-}
+    takeOffsets offsets: Vec<u32>;
+});
 
 /// Exact orientation in the JS convention (npm `robust-predicates`): positive when a, b, c are
 /// counter-clockwise on a y-down screen (clockwise with y up).

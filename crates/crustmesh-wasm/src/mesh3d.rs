@@ -4,145 +4,20 @@
 //! convention, tetrahedra are positively oriented, boundary faces counter-clockwise seen from
 //! outside. The report crosses as a plain object (camelCase fields). Options are parsed strictly.
 
-use crate::js_error;
-use crate::reconstruct::options;
+use crate::{js_error, option_error, options, surface_error};
 use crustmesh::mesh3d::{Mesh3d, Mesh3dOptions, Mesh3dReport, TetQuality};
 use crustmesh::polyhedron::Polyhedron;
 use crustmesh::Error;
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use wasm_bindgen::prelude::*;
-
-/// The option names, as JS writes them (also the names the core's errors are translated to).
-const MESH3D_FIELDS: &[&str] = &[
-    "radiusEdge",
-    "maxVolume",
-    "maxSteiner",
-    "maxPasses",
-    "odtIterations",
-    "perturbationRounds",
-    "exudationRounds",
-    "exudationWeightRatio",
-    "targetAngle",
-    "sliverAngle",
-    "protectBelowDegrees",
-    "encroachmentMargin",
-    "splitEncroachedSubfaces",
-    "mergeCoplanar",
-    "boundarySliverAngle",
-];
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsMesh3dOptions {
-    radius_edge: f64,
-    max_volume: f64,
-    max_steiner: f64,
-    max_passes: f64,
-    odt_iterations: f64,
-    perturbation_rounds: f64,
-    exudation_rounds: f64,
-    exudation_weight_ratio: f64,
-    target_angle: f64,
-    sliver_angle: f64,
-    protect_below_degrees: f64,
-    encroachment_margin: f64,
-    split_encroached_subfaces: bool,
-    merge_coplanar: bool,
-    boundary_sliver_angle: f64,
-}
-
-impl Default for JsMesh3dOptions {
-    fn default() -> Self {
-        let d = Mesh3dOptions::default();
-        JsMesh3dOptions {
-            radius_edge: d.radius_edge,
-            max_volume: d.max_volume,
-            max_steiner: d.max_steiner as f64,
-            max_passes: d.max_passes as f64,
-            odt_iterations: d.slivers.odt_iterations as f64,
-            perturbation_rounds: d.slivers.perturbation_rounds as f64,
-            exudation_rounds: d.slivers.exudation_rounds as f64,
-            exudation_weight_ratio: d.slivers.exudation_weight_ratio,
-            target_angle: d.slivers.target_angle,
-            sliver_angle: d.sliver_angle,
-            protect_below_degrees: d.conform.protect_below_degrees,
-            encroachment_margin: d.conform.encroachment_margin,
-            split_encroached_subfaces: d.conform.split_encroached_subfaces,
-            merge_coplanar: d.conform.merge_coplanar,
-            boundary_sliver_angle: d.boundary_sliver_angle,
-        }
-    }
-}
-
-/// `options.<name>`: a non-negative integer, or Infinity for "no limit" (a fraction would be
-/// truncated silently).
-fn whole(v: f64, name: &str) -> Result<usize, JsError> {
-    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
-        return Err(JsError::new(&format!("options.{name}: {v}: expected a non-negative integer")));
-    }
-    Ok(v.min(u32::MAX as f64) as usize)
-}
-
-fn mesh3d_options(value: JsValue) -> Result<Mesh3dOptions, JsError> {
-    let o: JsMesh3dOptions = options(value, "options", MESH3D_FIELDS)?;
-    let mut m = Mesh3dOptions {
-        radius_edge: o.radius_edge,
-        max_volume: o.max_volume,
-        max_steiner: whole(o.max_steiner, "maxSteiner")?,
-        max_passes: whole(o.max_passes, "maxPasses")?,
-        sliver_angle: o.sliver_angle,
-        boundary_sliver_angle: o.boundary_sliver_angle,
-        ..Mesh3dOptions::default()
-    };
-    m.slivers.odt_iterations = whole(o.odt_iterations, "odtIterations")?;
-    m.slivers.perturbation_rounds = whole(o.perturbation_rounds, "perturbationRounds")?;
-    m.slivers.exudation_rounds = whole(o.exudation_rounds, "exudationRounds")?;
-    m.slivers.exudation_weight_ratio = o.exudation_weight_ratio;
-    m.slivers.target_angle = o.target_angle;
-    m.conform.protect_below_degrees = o.protect_below_degrees;
-    m.conform.encroachment_margin = o.encroachment_margin;
-    m.conform.split_encroached_subfaces = o.split_encroached_subfaces;
-    m.conform.merge_coplanar = o.merge_coplanar;
-    Ok(m)
-}
-
-/// `radius_edge` -> `radiusEdge`.
-fn camel(snake: &str) -> String {
-    let mut out = String::with_capacity(snake.len());
-    let mut upper = false;
-    for c in snake.chars() {
-        if c == '_' {
-            upper = true;
-        } else if upper {
-            out.push(c.to_ascii_uppercase());
-            upper = false;
-        } else {
-            out.push(c);
-        }
-    }
-    out
-}
 
 /// A core error with the names the JS caller wrote: `options.radiusEdge`, `surface.vertices[4]`,
 /// `surface.triangles`.
 fn mesh3d_error(e: Error) -> JsError {
-    let surface = match &e {
-        Error::OddLength { argument, .. }
-        | Error::NonFinite { argument, .. }
-        | Error::OutOfRange { argument, .. }
-        | Error::InvalidArgument { argument, .. } => matches!(*argument, "vertices" | "triangles"),
-        _ => false,
-    };
-    if surface {
-        return JsError::new(&format!("surface.{e}"));
+    if crate::is_surface_error(&e) {
+        return surface_error(e);
     }
-    if let Error::InvalidArgument { argument, message } = &e {
-        let name = camel(argument);
-        if MESH3D_FIELDS.contains(&name.as_str()) {
-            return JsError::new(&format!("options.{name}: {message}"));
-        }
-    }
-    js_error(e)
+    option_error::<Mesh3dOptions>("options")(e)
 }
 
 #[derive(Serialize)]
@@ -269,44 +144,26 @@ pub struct RawMesh3d {
     report: JsMesh3dReport,
 }
 
-#[wasm_bindgen]
-impl RawMesh3d {
+takes!(RawMesh3d {
     /// x, y, z per vertex: the surface's vertices (same ids), then the Steiner points.
-    #[wasm_bindgen(js_name = takeVertices)]
-    pub fn take_vertices(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.vertices)
-    }
+    takeVertices vertices: Vec<f64>;
     /// Four vertex ids per tetrahedron, positively oriented.
-    #[wasm_bindgen(js_name = takeTetrahedra)]
-    pub fn take_tetrahedra(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.tetrahedra)
-    }
+    takeTetrahedra tetrahedra: Vec<u32>;
     /// Per vertex, its weight (exudation's; all zero without it).
-    #[wasm_bindgen(js_name = takeWeights)]
-    pub fn take_weights(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.weights)
-    }
+    takeWeights weights: Vec<f64>;
     /// Entry 4 t + k: the tetrahedron across the face opposite vertex k of t, or -1 on the boundary.
-    #[wasm_bindgen(js_name = takeNeighbors)]
-    pub fn take_neighbors(&mut self) -> Vec<i32> {
-        std::mem::take(&mut self.neighbors)
-    }
+    takeNeighbors neighbors: Vec<i32>;
     /// The boundary faces, three vertex ids each, counter-clockwise seen from outside.
-    #[wasm_bindgen(js_name = takeBoundary)]
-    pub fn take_boundary(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.boundary)
-    }
+    takeBoundary boundary: Vec<u32>;
     /// Per boundary face, the facet it lies in (0xffffffff: none, an incomplete mesh).
-    #[wasm_bindgen(js_name = takeBoundaryFaces)]
-    pub fn take_boundary_faces(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.boundary_faces)
-    }
+    takeBoundaryFaces boundary_faces: Vec<u32>;
     /// Per input triangle, its facet (exactly coplanar neighbours merged unless `mergeCoplanar`
     /// is false).
-    #[wasm_bindgen(js_name = takeTriangleFacets)]
-    pub fn take_triangle_facets(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.triangle_facets)
-    }
+    takeTriangleFacets triangle_facets: Vec<u32>;
+});
+
+#[wasm_bindgen]
+impl RawMesh3d {
     /// The report as a plain object (camelCase fields; each stage's quality beside its name).
     pub fn report(&self) -> Result<JsValue, JsError> {
         serde_wasm_bindgen::to_value(&self.report).map_err(|e| JsError::new(&format!("report: {e}")))
@@ -329,7 +186,7 @@ pub fn mesh3d(
     options_value: JsValue,
     on_progress: Option<js_sys::Function>,
 ) -> Result<RawMesh3d, JsValue> {
-    let o = mesh3d_options(options_value)?;
+    let o: Mesh3dOptions = options(options_value, "options", &[])?;
     // `mesh3d` validates the polyhedron itself (once).
     let poly = Polyhedron { vertices: vertices.to_vec(), triangles: triangles.to_vec() };
     let mut thrown: Option<JsValue> = None;
@@ -356,16 +213,4 @@ pub fn mesh3d(
     }
     let Mesh3d { vertices, tetrahedra, weights, boundary, boundary_faces, .. } = m;
     Ok(RawMesh3d { vertices, tetrahedra, weights, neighbors, boundary, boundary_faces, triangle_facets, report })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn option_names_in_camel_case() {
-        assert_eq!(camel("radius_edge"), "radiusEdge");
-        assert_eq!(camel("protect_below_degrees"), "protectBelowDegrees");
-        assert_eq!(camel("slivers"), "slivers");
-    }
 }

@@ -3,11 +3,11 @@
 //! crosses as its four flat arrays; a mesh leaves as flat arrays with its triangles in Delaunator's
 //! order (API.md), taken once each.
 
-use crate::js_error;
-use crate::reconstruct::{check_fields, options};
+use crate::{js_error, option_error, options};
 use crustmesh::mesh::{Mesh2D, Unfixed};
 use crustmesh::pslg::Pslg;
-use crustmesh::ruppert::{Encroachment, Event, Order, RefineOptions, Refiner};
+use crustmesh::ruppert::{Event, RefineOptions, Refiner};
+use crustmesh::Orientation;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -33,20 +33,18 @@ pub struct RawMesh {
 }
 
 impl RawMesh {
-    pub(crate) fn new(mut m: Mesh2D) -> RawMesh {
-        for t in m.triangles.chunks_exact_mut(3) {
-            t.swap(1, 2);
-        }
+    pub(crate) fn new(m: Mesh2D) -> RawMesh {
+        let triangles = m.oriented_triangles(Orientation::Clockwise);
         let s = m.stats;
         RawMesh {
             vertices: m.vertices,
-            triangles: m.triangles,
+            triangles,
             segments: m.segments,
             segment_sources: m.segment_sources,
             attributes: m.triangle_attributes,
             histogram: s.angle_histogram,
             unfixed: s.unfixed.iter().map(|u| u.0).collect(),
-            unfixed_reasons: s.unfixed.iter().map(|u| reason_code(u.1)).collect(),
+            unfixed_reasons: s.unfixed.iter().map(|u| u.1 as u8).collect(),
             complete: s.complete,
             min_angle: s.min_angle,
             max_angle: s.max_angle,
@@ -54,15 +52,6 @@ impl RawMesh {
             segment_splits: s.segment_splits as u32,
             rejected: s.rejected as u32,
         }
-    }
-}
-
-/// 0: small input angle, 1: budget, 2: no place for the Steiner point.
-fn reason_code(u: Unfixed) -> u8 {
-    match u {
-        Unfixed::SmallInputAngle => 0,
-        Unfixed::Budget => 1,
-        Unfixed::NoPlace => 2,
     }
 }
 
@@ -74,204 +63,103 @@ fn reason_name(u: Unfixed) -> &'static str {
     }
 }
 
-#[wasm_bindgen]
-impl RawMesh {
+takes!(RawMesh {
     /// x, y per vertex: the input's, then the Steiner points.
-    #[wasm_bindgen(js_name = takeVertices)]
-    pub fn take_vertices(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.vertices)
-    }
+    takeVertices vertices: Vec<f64>;
     /// Three vertex ids per triangle, Delaunator's order.
-    #[wasm_bindgen(js_name = takeTriangles)]
-    pub fn take_triangles(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.triangles)
-    }
+    takeTriangles triangles: Vec<u32>;
     /// Mesh edges on input segments, pairs of vertex ids.
-    #[wasm_bindgen(js_name = takeSegments)]
-    pub fn take_segments(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.segments)
-    }
+    takeSegments segments: Vec<u32>;
     /// For each segment edge, the input segment it lies on (2^32 - 1: unknown).
-    #[wasm_bindgen(js_name = takeSegmentSources)]
-    pub fn take_segment_sources(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.segment_sources)
-    }
+    takeSegmentSources segment_sources: Vec<u32>;
     /// Region attribute per triangle.
-    #[wasm_bindgen(js_name = takeAttributes)]
-    pub fn take_attributes(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.attributes)
-    }
+    takeAttributes attributes: Vec<f64>;
     /// Angles per one-degree bin.
-    #[wasm_bindgen(js_name = takeHistogram)]
-    pub fn take_histogram(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.histogram)
-    }
+    takeHistogram histogram: Vec<u32>;
     /// Triangles that miss the angle bound.
-    #[wasm_bindgen(js_name = takeUnfixed)]
-    pub fn take_unfixed(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.unfixed)
-    }
+    takeUnfixed unfixed: Vec<u32>;
     /// Why, per unfixed triangle (0 small input angle, 1 budget, 2 no place).
-    #[wasm_bindgen(js_name = takeUnfixedReasons)]
-    pub fn take_unfixed_reasons(&mut self) -> Vec<u8> {
-        std::mem::take(&mut self.unfixed_reasons)
-    }
+    takeUnfixedReasons unfixed_reasons: Vec<u8>;
+});
+
+gets!(RawMesh {
     /// False when the budget ended the work.
-    pub fn complete(&self) -> bool {
-        self.complete
-    }
+    complete complete: bool;
     /// Smallest angle, degrees.
-    #[wasm_bindgen(js_name = minAngle)]
-    pub fn min_angle(&self) -> f64 {
-        self.min_angle
-    }
+    minAngle min_angle: f64;
     /// Largest angle, degrees.
-    #[wasm_bindgen(js_name = maxAngle)]
-    pub fn max_angle(&self) -> f64 {
-        self.max_angle
-    }
+    maxAngle max_angle: f64;
     /// Vertices added.
-    #[wasm_bindgen(js_name = steinerPoints)]
-    pub fn steiner_points(&self) -> u32 {
-        self.steiner_points
-    }
+    steinerPoints steiner_points: u32;
     /// Segment splits among them.
-    #[wasm_bindgen(js_name = segmentSplits)]
-    pub fn segment_splits(&self) -> u32 {
-        self.segment_splits
-    }
+    segmentSplits segment_splits: u32;
     /// Candidates rejected for encroaching.
-    pub fn rejected(&self) -> u32 {
-        self.rejected
-    }
-}
+    rejected rejected: u32;
+});
 
 pub(crate) fn pslg(vertices: &[f64], segments: &[u32], holes: &[f64], regions: &[f64]) -> Pslg {
     Pslg { vertices: vertices.to_vec(), segments: segments.to_vec(), holes: holes.to_vec(), regions: regions.to_vec() }
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsRefineOptions {
-    min_angle: f64,
-    max_area: f64,
-    off_centers: bool,
-    max_steiner: f64,
-    encroachment: JsEncroachment,
-    order: JsOrder,
-}
+/// A size function's first failure (it threw or returned a non-number).
+pub(crate) type Failure = Rc<RefCell<Option<String>>>;
 
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
-enum JsOrder {
-    #[default]
-    ShortestEdge,
-    WorstFirst,
-}
-
-#[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
-enum JsEncroachment {
-    #[default]
-    Lens,
-    Circle,
-}
-
-impl Default for JsRefineOptions {
-    fn default() -> Self {
-        let d = RefineOptions::default();
-        JsRefineOptions {
-            min_angle: d.min_angle,
-            max_area: d.max_area,
-            off_centers: d.off_centers,
-            max_steiner: d.max_steiner as f64,
-            encroachment: JsEncroachment::Lens,
-            order: JsOrder::ShortestEdge,
-        }
-    }
-}
-
-const REFINE_FIELDS: &[&str] = &["minAngle", "maxArea", "offCenters", "maxSteiner", "size", "encroachment", "order"];
-
-/// Reads refinement options; `size` (a function (x, y) -> largest area) is taken apart from serde.
-/// A size function that throws or returns a non-number records the error in `failure`.
-pub(crate) fn refine_options(value: JsValue, failure: Rc<RefCell<Option<String>>>) -> Result<RefineOptions, JsError> {
+/// Reads refinement options into the core's struct; `size` (a function (x, y) -> largest area)
+/// becomes the core's size function, a failure of which is recorded in `failure`.
+pub(crate) fn refine_options(value: JsValue, what: &str, failure: Failure) -> Result<RefineOptions, JsError> {
     let mut size = None;
-    let value = if value.is_object() && !js_sys::Array::is_array(&value) {
-        check_fields(&value, "options", REFINE_FIELDS)?;
+    if value.is_object() && !js_sys::Array::is_array(&value) {
         let s = js_sys::Reflect::get(&value, &JsValue::from_str("size")).unwrap_or(JsValue::UNDEFINED);
         if !s.is_undefined() && !s.is_null() {
-            let f: js_sys::Function =
-                s.dyn_into().map_err(|_| JsError::new("options.size: expected a function (x, y) => largest area"))?;
+            let f: js_sys::Function = s
+                .dyn_into()
+                .map_err(|_| JsError::new(&format!("{what}.size: expected a function (x, y) => largest area")))?;
             size = Some(f);
         }
-        // A copy without `size`, for serde.
-        let copy = js_sys::Object::assign(&js_sys::Object::new(), &js_sys::Object::from(value));
-        let _ = js_sys::Reflect::delete_property(&copy, &JsValue::from_str("size"));
-        JsValue::from(copy)
-    } else {
-        value
-    };
-    let o: JsRefineOptions = options(value, "options", REFINE_FIELDS)?;
-    let max_steiner = budget(o.max_steiner)?;
-    let size: Option<Rc<dyn Fn([f64; 2]) -> f64>> = size.map(|f| {
-        Rc::new(move |p: [f64; 2]| match f.call2(&JsValue::NULL, &JsValue::from_f64(p[0]), &JsValue::from_f64(p[1])) {
-            Ok(v) => match v.as_f64() {
-                Some(a) if !a.is_nan() => a,
-                _ => {
-                    failure.borrow_mut().get_or_insert_with(|| {
-                        let shown = if v.as_f64().is_some() {
-                            "NaN".to_string()
-                        } else {
-                            js_sys::JSON::stringify(&v)
-                                .ok()
-                                .and_then(|s| s.as_string())
-                                .unwrap_or_else(|| "a value that is not a number".into())
-                        };
-                        format!("options.size returned {shown}: expected a number")
-                    });
-                    f64::INFINITY
-                }
-            },
-            Err(e) => {
-                failure.borrow_mut().get_or_insert_with(|| {
-                    let message = e
-                        .dyn_ref::<js_sys::Error>()
-                        .map(|x| String::from(x.message()))
-                        .or_else(|| e.as_string())
-                        .unwrap_or_else(|| "a value that is not an Error".into());
-                    format!("options.size threw: {message}")
-                });
-                f64::INFINITY
-            }
-        }) as Rc<dyn Fn([f64; 2]) -> f64>
-    });
-    let encroachment = match o.encroachment {
-        JsEncroachment::Lens => Encroachment::Lens,
-        JsEncroachment::Circle => Encroachment::Circle,
-    };
-    let order = match o.order {
-        JsOrder::ShortestEdge => Order::ShortestEdgeFirst,
-        JsOrder::WorstFirst => Order::WorstFirst,
-    };
-    Ok(RefineOptions {
-        min_angle: o.min_angle,
-        max_area: o.max_area,
-        off_centers: o.off_centers,
-        max_steiner,
-        size,
-        encroachment,
-        order,
-    })
+    }
+    let mut o: RefineOptions = options(value, what, &["size"])?;
+    o.size = size.map(|f| Rc::new(move |p: [f64; 2]| call_size(&f, p, &failure)) as Rc<dyn Fn([f64; 2]) -> f64>);
+    Ok(o)
 }
 
-/// A Steiner budget from JS: a non-negative number (Infinity: none).
-fn budget(v: f64) -> Result<usize, JsError> {
-    // A fraction would be truncated silently; Infinity means no budget.
-    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
-        return Err(JsError::new(&format!("options.maxSteiner: {v}: expected a non-negative integer")));
+/// The size function at `p`; on a failure, Infinity (no bound) and the failure recorded.
+fn call_size(f: &js_sys::Function, p: [f64; 2], failure: &Failure) -> f64 {
+    let v = match f.call2(&JsValue::NULL, &JsValue::from_f64(p[0]), &JsValue::from_f64(p[1])) {
+        Ok(v) => v,
+        Err(e) => {
+            failure.borrow_mut().get_or_insert_with(|| {
+                let message = e
+                    .dyn_ref::<js_sys::Error>()
+                    .map(|x| String::from(x.message()))
+                    .or_else(|| e.as_string())
+                    .unwrap_or_else(|| "a value that is not an Error".into());
+                format!("options.size threw: {message}")
+            });
+            return f64::INFINITY;
+        }
+    };
+    match v.as_f64() {
+        Some(a) if !a.is_nan() => a,
+        _ => {
+            failure.borrow_mut().get_or_insert_with(|| {
+                let shown = if v.as_f64().is_some() {
+                    "NaN".to_string()
+                } else {
+                    js_sys::JSON::stringify(&v)
+                        .ok()
+                        .and_then(|s| s.as_string())
+                        .unwrap_or_else(|| "a value that is not a number".into())
+                };
+                format!("options.size returned {shown}: expected a number")
+            });
+            f64::INFINITY
+        }
     }
-    Ok(v.min(u32::MAX as f64) as usize)
+}
+
+/// The recorded failure of the size function, as the error.
+pub(crate) fn failed(failure: &Failure) -> Result<(), JsError> {
+    failure.borrow().as_ref().map_or(Ok(()), |m| Err(JsError::new(m)))
 }
 
 /// Ruppert refinement of a PSLG.
@@ -281,16 +169,12 @@ pub fn refine(
     segments: &[u32],
     holes: &[f64],
     regions: &[f64],
-    options_value: JsValue,
+    o: JsValue,
 ) -> Result<RawMesh, JsError> {
-    let failure = Rc::new(RefCell::new(None));
-    let o = refine_options(options_value, failure.clone())?;
-    let mut r = Refiner::new(&pslg(vertices, segments, holes, regions), o).map_err(js_error)?;
-    r.run();
-    if let Some(message) = failure.borrow_mut().take() {
-        return Err(JsError::new(&message));
-    }
-    Ok(RawMesh::new(r.mesh()))
+    let mut r = RawRefiner::new(vertices, segments, holes, regions, o)?;
+    r.refiner.run();
+    failed(&r.failure)?;
+    Ok(RawMesh::new(r.refiner.mesh()))
 }
 
 /// The constrained Delaunay triangulation of a PSLG's domain, no new points.
@@ -299,15 +183,17 @@ pub fn constrained(vertices: &[f64], segments: &[u32], holes: &[f64], regions: &
     Ok(RawMesh::new(crustmesh::ruppert::constrained(&pslg(vertices, segments, holes, regions)).map_err(js_error)?))
 }
 
+/// The options of `conforming`: the refinement's budget alone.
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields, rename_all = "camelCase", default)]
 struct ConformingOptions {
-    max_steiner: f64,
+    #[serde(deserialize_with = "crustmesh::options::count")]
+    max_steiner: usize,
 }
 
 impl Default for ConformingOptions {
     fn default() -> Self {
-        ConformingOptions { max_steiner: RefineOptions::default().max_steiner as f64 }
+        ConformingOptions { max_steiner: RefineOptions::default().max_steiner }
     }
 }
 
@@ -318,11 +204,11 @@ pub fn conforming(
     segments: &[u32],
     holes: &[f64],
     regions: &[f64],
-    options_value: JsValue,
+    o: JsValue,
 ) -> Result<RawMesh, JsError> {
-    let o: ConformingOptions = options(options_value, "options", &["maxSteiner"])?;
-    let max_steiner = budget(o.max_steiner)?;
-    let m = crustmesh::ruppert::conforming(&pslg(vertices, segments, holes, regions), max_steiner).map_err(js_error)?;
+    let o: ConformingOptions = options(o, "options", &[])?;
+    let m =
+        crustmesh::ruppert::conforming(&pslg(vertices, segments, holes, regions), o.max_steiner).map_err(js_error)?;
     Ok(RawMesh::new(m))
 }
 
@@ -334,8 +220,7 @@ pub fn triangulate_polygon(coords: &[f64], hole_indices: &[u32]) -> Result<RawMe
 }
 
 /// One refinement step, for JS.
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
+#[derive(Serialize, Default)]
 struct JsEvent {
     #[serde(rename = "type")]
     kind: &'static str,
@@ -355,49 +240,28 @@ struct JsEvent {
     complete: Option<bool>,
 }
 
-impl JsEvent {
-    fn new(kind: &'static str) -> JsEvent {
-        JsEvent {
-            kind,
-            segment: None,
-            triangle: None,
-            point: None,
-            shell: None,
-            encroached: None,
-            reason: None,
-            complete: None,
-        }
-    }
-}
-
-/// Triangles in Delaunator's order: the second and third vertex swapped.
-fn js_triangle(t: [u32; 3]) -> [u32; 3] {
-    [t[0], t[2], t[1]]
-}
-
 fn js_event(e: Event) -> JsEvent {
-    match e {
+    let none = |kind| JsEvent { kind, ..JsEvent::default() };
+    match e.in_orientation(Orientation::Clockwise) {
         Event::SplitSegment { segment, point, shell } => {
-            JsEvent { segment: Some(segment), point: Some(point), shell: Some(shell), ..JsEvent::new("splitSegment") }
+            JsEvent { segment: Some(segment), point: Some(point), shell: Some(shell), ..none("splitSegment") }
         }
         Event::InsertCircumcenter { triangle, point } => {
-            JsEvent { triangle: Some(js_triangle(triangle)), point: Some(point), ..JsEvent::new("insertCircumcenter") }
+            JsEvent { triangle: Some(triangle), point: Some(point), ..none("insertCircumcenter") }
         }
         Event::InsertOffCenter { triangle, point } => {
-            JsEvent { triangle: Some(js_triangle(triangle)), point: Some(point), ..JsEvent::new("insertOffCenter") }
+            JsEvent { triangle: Some(triangle), point: Some(point), ..none("insertOffCenter") }
         }
         Event::RejectCandidate { triangle, candidate, encroached } => JsEvent {
-            triangle: Some(js_triangle(triangle)),
+            triangle: Some(triangle),
             point: Some(candidate),
             encroached: Some(encroached.into_iter().flatten().collect()),
-            ..JsEvent::new("rejectCandidate")
+            ..none("rejectCandidate")
         },
-        Event::SkipTriangle { triangle, reason } => JsEvent {
-            triangle: Some(js_triangle(triangle)),
-            reason: Some(reason_name(reason)),
-            ..JsEvent::new("skipTriangle")
-        },
-        Event::Done { complete } => JsEvent { complete: Some(complete), ..JsEvent::new("done") },
+        Event::SkipTriangle { triangle, reason } => {
+            JsEvent { triangle: Some(triangle), reason: Some(reason_name(reason)), ..none("skipTriangle") }
+        }
+        Event::Done { complete } => JsEvent { complete: Some(complete), ..none("done") },
     }
 }
 
@@ -405,7 +269,7 @@ fn js_event(e: Event) -> JsEvent {
 #[wasm_bindgen]
 pub struct RawRefiner {
     refiner: Refiner,
-    failure: Rc<RefCell<Option<String>>>,
+    failure: Failure,
 }
 
 #[wasm_bindgen]
@@ -417,29 +281,24 @@ impl RawRefiner {
         segments: &[u32],
         holes: &[f64],
         regions: &[f64],
-        options_value: JsValue,
+        o: JsValue,
     ) -> Result<RawRefiner, JsError> {
-        let failure = Rc::new(RefCell::new(None));
-        let o = refine_options(options_value, failure.clone())?;
-        let refiner = Refiner::new(&pslg(vertices, segments, holes, regions), o).map_err(js_error)?;
+        let failure = Failure::default();
+        let o = refine_options(o, "options", failure.clone())?;
+        let refiner = Refiner::new(&pslg(vertices, segments, holes, regions), o)
+            .map_err(option_error::<RefineOptions>("options"))?;
         // The initial queue already asked the size function.
-        if let Some(message) = failure.borrow().clone() {
-            return Err(JsError::new(&message));
-        }
+        failed(&failure)?;
         Ok(RawRefiner { refiner, failure })
     }
 
     /// One operation; the event as an object `{ type, ... }`. Once the size function has failed,
     /// every later step throws the same error (the mesh is no longer refined to the bound asked).
     pub fn step(&mut self) -> Result<JsValue, JsError> {
-        if let Some(message) = self.failure.borrow().clone() {
-            return Err(JsError::new(&message));
-        }
+        failed(&self.failure)?;
         let e = self.refiner.step();
-        if let Some(message) = self.failure.borrow().clone() {
-            return Err(JsError::new(&message));
-        }
-        serde_wasm_bindgen::to_value(&js_event(e)).map_err(|e| JsError::new(&e.to_string()))
+        failed(&self.failure)?;
+        crate::to_js(&js_event(e))
     }
 
     /// Whether the work is over.

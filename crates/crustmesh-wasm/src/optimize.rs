@@ -2,16 +2,15 @@
 //! the clipped Voronoi cells (for the course's Lloyd lesson). Meshes arrive as flat arrays with
 //! triangles in Delaunator's order and are flipped back here, once, before the core checks them.
 
-use crate::js_error;
-use crate::meshing::{pslg, refine_options, RawMesh};
-use crate::reconstruct::options;
+use crate::meshing::{failed, pslg, refine_options, Failure, RawMesh};
+use crate::{js_error, option_error, options};
 use crustmesh::lloyd::cvt_cells;
-use crustmesh::optimize::{OptimizeOptions, Phase, Smoothing};
+use crustmesh::optimize::{OptimizeOptions, Phase};
+use crustmesh::options::field_names;
 use crustmesh::quality::Spread;
-use crustmesh::smoothing::{Boundary, Density, History, SmoothOptions};
-use crustmesh::{Mesh2D, Orientation};
-use serde::{Deserialize, Serialize};
-use std::cell::RefCell;
+use crustmesh::smoothing::{Density, History, SmoothOptions};
+use crustmesh::{Error, Mesh2D, Orientation, RefineOptions};
+use serde::Serialize;
 use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
@@ -34,73 +33,9 @@ fn mesh_from_js(
     Ok(m)
 }
 
-#[derive(Deserialize, Default, Clone, Copy)]
-#[serde(rename_all = "camelCase")]
-enum JsBoundary {
-    #[default]
-    Fixed,
-    Slide,
-}
-
-#[derive(Deserialize, Default, Clone, Copy)]
-#[serde(rename_all = "camelCase")]
-enum JsDensity {
-    #[default]
-    MeshSize,
-    Uniform,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsSmoothOptions {
-    iterations: f64,
-    tolerance: f64,
-    boundary: JsBoundary,
-    keep_angle_range: bool,
-    collinear_tolerance: f64,
-    density: JsDensity,
-    time_limit: f64,
-}
-
-impl Default for JsSmoothOptions {
-    fn default() -> Self {
-        let d = SmoothOptions::default();
-        JsSmoothOptions {
-            iterations: d.iterations as f64,
-            tolerance: d.tolerance,
-            boundary: JsBoundary::Fixed,
-            keep_angle_range: d.keep_angle_range,
-            collinear_tolerance: d.collinear_tolerance,
-            density: JsDensity::MeshSize,
-            time_limit: 0.0,
-        }
-    }
-}
-
-const SMOOTH_FIELDS: &[&str] =
-    &["iterations", "tolerance", "boundary", "keepAngleRange", "collinearTolerance", "density", "timeLimit"];
-
 fn smooth_options(value: JsValue, what: &str) -> Result<SmoothOptions, JsError> {
-    let o: JsSmoothOptions = options(value, what, SMOOTH_FIELDS)?;
-    if o.iterations.is_nan() || o.iterations < 0.0 {
-        return Err(JsError::new(&format!("{what}.iterations: {}: expected a number >= 0", o.iterations)));
-    }
-    Ok(SmoothOptions {
-        iterations: o.iterations.min(u32::MAX as f64) as usize,
-        tolerance: o.tolerance,
-        boundary: match o.boundary {
-            JsBoundary::Fixed => Boundary::Fixed,
-            JsBoundary::Slide => Boundary::Slide,
-        },
-        keep_angle_range: o.keep_angle_range,
-        collinear_tolerance: o.collinear_tolerance,
-        density: match o.density {
-            JsDensity::MeshSize => Density::MeshSize,
-            JsDensity::Uniform => Density::Uniform,
-        },
-        time_limit_ms: o.time_limit,
-        clock: Some(Rc::new(js_sys::Date::now)),
-    })
+    let o: SmoothOptions = options(value, what, &[])?;
+    Ok(SmoothOptions { clock: Some(Rc::new(js_sys::Date::now)), ..o })
 }
 
 /// A smoothed mesh and its history.
@@ -110,13 +45,13 @@ pub struct RawSmoothed {
     history: History,
 }
 
+takes!(RawSmoothed {
+    /// The mesh (once).
+    takeMesh mesh: Option<RawMesh>;
+});
+
 #[wasm_bindgen]
 impl RawSmoothed {
-    /// The mesh (once).
-    #[wasm_bindgen(js_name = takeMesh)]
-    pub fn take_mesh(&mut self) -> Option<RawMesh> {
-        self.mesh.take()
-    }
     /// The energy of the input, then after each iteration.
     #[wasm_bindgen(js_name = takeEnergy)]
     pub fn take_energy(&mut self) -> Vec<f64> {
@@ -163,7 +98,7 @@ fn smooth(
 ) -> Result<RawSmoothed, JsError> {
     let o = smooth_options(options_value, "options")?;
     let mesh = mesh_from_js(vertices, triangles, segments, sources, attributes)?;
-    let (m, history) = f(&mesh, &o).map_err(js_error)?;
+    let (m, history) = f(&mesh, &o).map_err(option_error::<SmoothOptions>("options"))?;
     Ok(RawSmoothed { mesh: Some(RawMesh::new(m)), history })
 }
 
@@ -200,13 +135,13 @@ pub struct RawOptimized {
     phases: Vec<crustmesh::optimize::PhaseQuality>,
 }
 
+takes!(RawOptimized {
+    /// The mesh (once).
+    takeMesh mesh: Option<RawMesh>;
+});
+
 #[wasm_bindgen]
 impl RawOptimized {
-    /// The mesh (once).
-    #[wasm_bindgen(js_name = takeMesh)]
-    pub fn take_mesh(&mut self) -> Option<RawMesh> {
-        self.mesh.take()
-    }
     /// Per phase: 0 refinement, 1 smoothing step.
     pub fn kinds(&self) -> Vec<u8> {
         self.phases.iter().map(|p| u8::from(p.phase == Phase::Smooth)).collect()
@@ -239,29 +174,6 @@ impl RawOptimized {
     }
 }
 
-#[derive(Deserialize, Default, Clone, Copy)]
-#[serde(rename_all = "camelCase")]
-enum JsSmoothing {
-    #[default]
-    Lloyd,
-    Odt,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsOptimizeOptions {
-    smoothing: JsSmoothing,
-    steps: f64,
-    rounds: f64,
-}
-
-impl Default for JsOptimizeOptions {
-    fn default() -> Self {
-        let d = OptimizeOptions::default();
-        JsOptimizeOptions { smoothing: JsSmoothing::Lloyd, steps: d.steps as f64, rounds: d.rounds as f64 }
-    }
-}
-
 /// Refinement alternating with smoothing. `refine` and `smooth` are the two option objects.
 #[wasm_bindgen]
 pub fn optimize(
@@ -273,30 +185,20 @@ pub fn optimize(
     refine_value: JsValue,
     smooth_value: JsValue,
 ) -> Result<RawOptimized, JsError> {
-    let o: JsOptimizeOptions = options(options_value, "options", &["smoothing", "steps", "rounds"])?;
-    for (name, v) in [("steps", o.steps), ("rounds", o.rounds)] {
-        if v.is_nan() || v < 0.0 {
-            return Err(JsError::new(&format!("options.{name}: {v}: expected a number >= 0")));
-        }
-    }
-    let failure = Rc::new(RefCell::new(None));
-    let refine = refine_options(refine_value, failure.clone())?;
-    let smooth = smooth_options(smooth_value, "options.smooth")?;
+    let failure = Failure::default();
     let options = OptimizeOptions {
-        refine,
-        smoothing: match o.smoothing {
-            JsSmoothing::Lloyd => Smoothing::Lloyd,
-            JsSmoothing::Odt => Smoothing::Odt,
-        },
-        steps: o.steps.min(1e6) as usize,
-        rounds: o.rounds.min(1e6) as usize,
-        smooth,
+        refine: refine_options(refine_value, "options.refine", failure.clone())?,
+        smooth: smooth_options(smooth_value, "options.smooth")?,
+        ..options(options_value, "options", &[])?
     };
     let (mesh, phases) =
-        crustmesh::optimize::optimize(&pslg(vertices, segments, holes, regions), &options).map_err(js_error)?;
-    if let Some(message) = failure.borrow_mut().take() {
-        return Err(JsError::new(&message));
-    }
+        crustmesh::optimize::optimize(&pslg(vertices, segments, holes, regions), &options).map_err(|e| match e {
+            Error::InvalidArgument { argument, .. } if field_names::<SmoothOptions>().contains(&argument) => {
+                option_error::<SmoothOptions>("options.smooth")(e)
+            }
+            e => option_error::<RefineOptions>("options.refine")(e),
+        })?;
+    failed(&failure)?;
     Ok(RawOptimized { mesh: Some(RawMesh::new(mesh)), phases })
 }
 
@@ -360,7 +262,7 @@ pub fn quality(vertices: &[f64], triangles: &[u32], target: &[f64]) -> Result<js
         below20: q.below_20,
         above120: q.above_120,
     };
-    let value = serde_wasm_bindgen::to_value(&report).map_err(|e| JsError::new(&e.to_string()))?;
+    let value = crate::to_js(&report)?;
     let out = js_sys::Array::new();
     out.push(&value);
     out.push(&js_sys::Uint32Array::from(q.angle_histogram.as_slice()));
@@ -378,34 +280,18 @@ pub struct RawCells {
     areas: Vec<f64>,
 }
 
-#[wasm_bindgen]
-impl RawCells {
+takes!(RawCells {
     /// Piece starts (in points), one more than the pieces.
-    #[wasm_bindgen(js_name = takeOffsets)]
-    pub fn take_offsets(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.offsets)
-    }
+    takeOffsets offsets: Vec<u32>;
     /// The vertex of each piece.
-    #[wasm_bindgen(js_name = takeOwners)]
-    pub fn take_owners(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.owners)
-    }
+    takeOwners owners: Vec<u32>;
     /// x, y of the pieces' corners.
-    #[wasm_bindgen(js_name = takeCoords)]
-    pub fn take_coords(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.coords)
-    }
+    takeCoords coords: Vec<f64>;
     /// x, y of each vertex's centroid.
-    #[wasm_bindgen(js_name = takeCentroids)]
-    pub fn take_centroids(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.centroids)
-    }
+    takeCentroids centroids: Vec<f64>;
     /// Each vertex's cell area.
-    #[wasm_bindgen(js_name = takeAreas)]
-    pub fn take_areas(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.areas)
-    }
-}
+    takeAreas areas: Vec<f64>;
+});
 
 /// Lloyd's cells of a mesh.
 #[wasm_bindgen(js_name = cvtCells)]

@@ -3,73 +3,13 @@
 //! a closed flag per curve); options objects are parsed strictly (an unknown or mistyped field is
 //! an error naming it).
 
-use crate::js_error;
+use crate::{check_fields, js_error, option_error, options, serde_error};
 use crustmesh::curve::{Curve, Shape};
 use crustmesh::lfs::FeatureSize;
 use crustmesh::sampling::{epsilon_sample_with, sampling_epsilon_with, SampleOptions};
-use crustmesh::Reconstruction;
+use crustmesh::{Orientation, Reconstruction};
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
-
-/// Reads an options object strictly: `undefined` and `null` give the defaults, a field not in
-/// `allowed` is an error naming it, a wrong type is an error naming the field and the type.
-pub(crate) fn options<T: for<'de> Deserialize<'de> + Default>(
-    value: JsValue,
-    what: &str,
-    allowed: &[&str],
-) -> Result<T, JsError> {
-    if value.is_undefined() || value.is_null() {
-        return Ok(T::default());
-    }
-    check_fields(&value, what, allowed)?;
-    // A field set to `undefined` is a field left out (TypeScript's optional fields allow it).
-    let clean = js_sys::Object::new();
-    for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
-        let field = js_sys::Reflect::get(&value, &key).unwrap_or(JsValue::UNDEFINED);
-        if !field.is_undefined() {
-            js_sys::Reflect::set(&clean, &key, &field).map_err(|_| JsError::new(&format!("{what}: unreadable")))?;
-        }
-    }
-    let value: JsValue = clean.into();
-    serde_wasm_bindgen::from_value(value.clone()).map_err(|e| {
-        // Name the field: read each one alone until one fails.
-        for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
-            let single = js_sys::Object::new();
-            let field = js_sys::Reflect::get(&value, &key).unwrap_or(JsValue::UNDEFINED);
-            if js_sys::Reflect::set(&single, &key, &field).is_ok() {
-                if let Err(e) = serde_wasm_bindgen::from_value::<T>(single.into()) {
-                    return serde_error(&format!("{what}.{}", key.as_string().unwrap_or_default()), e);
-                }
-            }
-        }
-        serde_error(what, e)
-    })
-}
-
-/// Rejects an object with a field outside `allowed` (serde reads only the fields it knows, so an
-/// unknown or misspelt one would pass unnoticed).
-pub(crate) fn check_fields(value: &JsValue, what: &str, allowed: &[&str]) -> Result<(), JsError> {
-    if !value.is_object() || js_sys::Array::is_array(value) {
-        return Err(JsError::new(&format!("{what}: expected an object")));
-    }
-    for key in js_sys::Object::keys(&js_sys::Object::from(value.clone())).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !allowed.contains(&key.as_str()) {
-            let expected = if allowed.is_empty() {
-                "this function takes no options".to_string()
-            } else {
-                format!("expected one of {}", allowed.join(", "))
-            };
-            return Err(JsError::new(&format!("{what}: unknown field `{key}`, {expected}")));
-        }
-    }
-    Ok(())
-}
-
-pub(crate) fn serde_error(what: &str, e: serde_wasm_bindgen::Error) -> JsError {
-    let text = e.to_string();
-    JsError::new(&format!("{what}: {}", text.trim_start_matches("Error: ")))
-}
 
 /// Curves from the three flat arrays the JS side sends.
 fn curves(points: &[f64], offsets: &[u32], closed: &[u8]) -> Result<Vec<Curve>, JsError> {
@@ -116,8 +56,8 @@ struct DelaunayPart {
 }
 
 impl DelaunayPart {
-    fn new(mut t: crustmesh::Triangulation, voronoi_vertices: Vec<f64>) -> DelaunayPart {
-        t.reverse_orientation();
+    fn new(t: crustmesh::Triangulation, voronoi_vertices: Vec<f64>) -> DelaunayPart {
+        let t = t.into_orientation(Orientation::Clockwise);
         DelaunayPart { triangles: t.triangles, halfedges: t.halfedges, hull: t.hull, voronoi_vertices }
     }
 }
@@ -155,30 +95,21 @@ impl RawReconstruction {
     }
 }
 
+gets!(RawReconstruction {
+    /// Pairs of sample ids.
+    edges edges: Vec<u32>;
+    /// All chains' sample ids, one after the other.
+    chainIds chain_ids: Vec<u32>;
+    /// Where each chain starts in `chainIds` (one more than the chains).
+    chainOffsets chain_offsets: Vec<u32>;
+    /// 1 per closed chain.
+    closed closed: Vec<u8>;
+    /// 1 per manifold chain.
+    manifold manifold: Vec<u8>;
+});
+
 #[wasm_bindgen]
 impl RawReconstruction {
-    /// Pairs of sample ids.
-    pub fn edges(&self) -> Vec<u32> {
-        self.edges.clone()
-    }
-    /// All chains' sample ids, one after the other.
-    #[wasm_bindgen(js_name = chainIds)]
-    pub fn chain_ids(&self) -> Vec<u32> {
-        self.chain_ids.clone()
-    }
-    /// Where each chain starts in `chainIds` (one more than the chains).
-    #[wasm_bindgen(js_name = chainOffsets)]
-    pub fn chain_offsets(&self) -> Vec<u32> {
-        self.chain_offsets.clone()
-    }
-    /// 1 per closed chain.
-    pub fn closed(&self) -> Vec<u8> {
-        self.closed.clone()
-    }
-    /// 1 per manifold chain.
-    pub fn manifold(&self) -> Vec<u8> {
-        self.manifold.clone()
-    }
     /// Whether the stages were computed.
     #[wasm_bindgen(js_name = hasStages)]
     pub fn has_stages(&self) -> bool {
@@ -256,7 +187,7 @@ struct NoOptions {}
 /// The crust of samples; with `{ stages: true }` the two-step stages as well.
 #[wasm_bindgen]
 pub fn crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction, JsError> {
-    let o: CrustOptions = options(options_value, "options", &["stages", "delaunay"])?;
+    let o: CrustOptions = options(options_value, "options", &[])?;
     if !o.stages {
         if o.delaunay {
             let c = crustmesh::crust_with_delaunay(coords).map_err(js_error)?;
@@ -267,8 +198,7 @@ pub fn crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction
     }
     let s = crustmesh::crust_stages(coords).map_err(js_error)?;
     let d = o.delaunay.then(|| DelaunayPart::new(s.delaunay, s.voronoi_vertices.clone()));
-    let mut combined = s.combined;
-    combined.reverse_orientation();
+    let combined = s.combined.into_orientation(Orientation::Clockwise);
     let stages = Stages {
         voronoi_vertices: s.voronoi_vertices,
         combined_points: s.combined_points,
@@ -294,25 +224,6 @@ pub struct RawFeatureSize {
     f: FeatureSize,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase")]
-struct SampleOptionsJs {
-    #[serde(default)]
-    min_spacing: f64,
-    #[serde(default = "default_safety")]
-    safety: f64,
-}
-
-fn default_safety() -> f64 {
-    SampleOptions::default().safety
-}
-
-impl Default for SampleOptionsJs {
-    fn default() -> Self {
-        SampleOptionsJs { min_spacing: 0.0, safety: default_safety() }
-    }
-}
-
 /// An epsilon-sample's arrays.
 #[wasm_bindgen]
 pub struct RawSample {
@@ -322,25 +233,16 @@ pub struct RawSample {
     complete: bool,
 }
 
-#[wasm_bindgen]
-impl RawSample {
+gets!(RawSample {
     /// x, y per sample.
-    pub fn points(&self) -> Vec<f64> {
-        self.points.clone()
-    }
+    points points: Vec<f64>;
     /// The curve of each sample.
-    pub fn curve(&self) -> Vec<u32> {
-        self.curve.clone()
-    }
+    curve curve: Vec<u32>;
     /// The curve vertex of each sample.
-    pub fn vertex(&self) -> Vec<u32> {
-        self.vertex.clone()
-    }
+    vertex vertex: Vec<u32>;
     /// False when the minimum spacing kept the bound from holding somewhere.
-    pub fn complete(&self) -> bool {
-        self.complete
-    }
-}
+    complete complete: bool;
+});
 
 /// A medial axis's arrays.
 #[wasm_bindgen]
@@ -351,25 +253,16 @@ pub struct RawMedialAxis {
     radius: Vec<f64>,
 }
 
-#[wasm_bindgen]
-impl RawMedialAxis {
+gets!(RawMedialAxis {
     /// x, y per medial-axis point.
-    pub fn vertices(&self) -> Vec<f64> {
-        self.vertices.clone()
-    }
+    vertices vertices: Vec<f64>;
     /// Pairs of vertex ids.
-    pub fn edges(&self) -> Vec<u32> {
-        self.edges.clone()
-    }
+    edges edges: Vec<u32>;
     /// 1 per inner vertex.
-    pub fn inner(&self) -> Vec<u8> {
-        self.inner.clone()
-    }
+    inner inner: Vec<u8>;
     /// Radius of each vertex's empty disk.
-    pub fn radius(&self) -> Vec<f64> {
-        self.radius.clone()
-    }
-}
+    radius radius: Vec<f64>;
+});
 
 #[wasm_bindgen]
 impl RawFeatureSize {
@@ -403,14 +296,9 @@ impl RawFeatureSize {
 
     /// An epsilon-sample of the curves.
     pub fn sample(&self, epsilon: f64, options_value: JsValue) -> Result<RawSample, JsError> {
-        let o: SampleOptionsJs = options(options_value, "options", &["minSpacing", "safety"])?;
-        let s = epsilon_sample_with(
-            &self.curves,
-            epsilon,
-            &SampleOptions { min_spacing: o.min_spacing, safety: o.safety },
-            &self.f,
-        )
-        .map_err(js_error)?;
+        let o: SampleOptions = options(options_value, "options", &[])?;
+        let s = epsilon_sample_with(&self.curves, epsilon, &o, &self.f)
+            .map_err(option_error::<SampleOptions>("options"))?;
         Ok(RawSample { points: s.points, curve: s.curve, vertex: s.vertex, complete: s.complete })
     }
 
@@ -431,16 +319,6 @@ impl RawFeatureSize {
             radius: m.radius.clone(),
         }
     }
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", tag = "kind")]
-enum ShapeJs {
-    Ellipse { a: f64, b: f64 },
-    Superellipse { a: f64, b: f64, p: f64 },
-    Rose { a: f64, k: u32 },
-    SpiralBand { turns: f64, width: f64 },
-    Neck { neck: f64 },
 }
 
 /// `n` vertices (evenly spaced) of one of the course's parametric curves, described by an object
@@ -466,58 +344,12 @@ pub fn parametric_curve(shape: JsValue, n: u32) -> Result<Vec<f64>, JsError> {
         None => &["kind"],
     };
     check_fields(&shape, "shape", allowed)?;
-    let s: ShapeJs = serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))?;
-    let positive = |name: &str, v: f64| {
-        if v.is_finite() && v > 0.0 {
-            Ok(())
-        } else {
-            Err(JsError::new(&format!("shape: {name} = {v} must be a positive number")))
-        }
-    };
-    let shape = match s {
-        ShapeJs::Ellipse { a, b } => {
-            positive("a", a)?;
-            positive("b", b)?;
-            Shape::Ellipse { a, b }
-        }
-        ShapeJs::Superellipse { a, b, p } => {
-            positive("a", a)?;
-            positive("b", b)?;
-            if !(p > 1.0 && p.is_finite()) {
-                return Err(JsError::new(&format!("shape: p = {p} must be above 1 for a smooth curve")));
-            }
-            Shape::Superellipse { a, b, p }
-        }
-        ShapeJs::Rose { a, k } => {
-            if !(0.0..1.0).contains(&a) || k == 0 {
-                return Err(JsError::new("shape: a rose needs 0 <= a < 1 (simple) and k >= 1"));
-            }
-            Shape::Rose { a, k }
-        }
-        ShapeJs::SpiralBand { turns, width } => {
-            if !(turns > 0.0 && turns <= 20.0 && width > 0.0 && width < 1.0) {
-                return Err(JsError::new("shape: a spiral band needs 0 < turns <= 20 and 0 < width < 1"));
-            }
-            Shape::SpiralBand { turns, width }
-        }
-        ShapeJs::Neck { neck } => {
-            if !(neck > 0.0 && neck < 1.0) {
-                return Err(JsError::new("shape: neck must be in (0, 1)"));
-            }
-            Shape::Neck { neck }
-        }
-    };
-    if !(3..=1_000_000).contains(&n) {
-        return Err(JsError::new(&format!("n: {n} vertices; between 3 and 1000000")));
-    }
-    Ok(Curve::parametric(shape, n as usize).points)
+    let s: Shape = serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))?;
+    Ok(Curve::parametric_checked(s, n as usize).map_err(js_error)?.points)
 }
 
 /// A freehand stroke smoothed (`passes` rounds) and resampled to `n` vertices.
 #[wasm_bindgen(js_name = freehandCurve)]
 pub fn freehand_curve(points: &[f64], closed: bool, passes: u32, n: u32) -> Result<Vec<f64>, JsError> {
-    if passes > 1000 || !(3..=1_000_000).contains(&n) {
-        return Err(JsError::new("freehand: passes must be at most 1000 and n between 3 and 1000000"));
-    }
     Ok(Curve::freehand(points, closed, passes as usize, n as usize).map_err(js_error)?.points)
 }

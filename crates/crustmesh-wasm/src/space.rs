@@ -4,27 +4,15 @@
 //! passed through as the core orients them (outward by the right-hand rule: 3D has no y-down
 //! convention to convert to). Options objects are parsed strictly.
 
-use crate::js_error;
-use crate::reconstruct::{check_fields, options, serde_error};
+use crate::{check_fields, js_error, option_error, options, serde_error, surface_error};
 use crustmesh::cocone::CoconeOptions;
 use crustmesh::crust3d::{Crust3dOptions, Reconstruction3d};
 use crustmesh::formats::points3d::{self, Surface};
-use crustmesh::manifold::SHARP_ANGLE;
 use crustmesh::poles::Poles;
 use crustmesh::sampling3d::Shape;
 use crustmesh::Error;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
-
-/// A core error, with the option fields named as the JS caller wrote them (`options.theta`).
-fn space_error(e: Error) -> JsError {
-    match e {
-        Error::InvalidArgument { argument, message } if matches!(argument, "normalAngle" | "sharpAngle" | "theta") => {
-            JsError::new(&format!("options.{argument}: {message}"))
-        }
-        e => js_error(e),
-    }
-}
 
 // ---- delaunay3d ----
 
@@ -38,34 +26,18 @@ pub struct RawTetMesh {
     circumcenters: Vec<f64>,
 }
 
-#[wasm_bindgen]
-impl RawTetMesh {
+takes!(RawTetMesh {
     /// x, y, z per point (a copy of the input).
-    #[wasm_bindgen(js_name = takeVertices)]
-    pub fn take_vertices(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.vertices)
-    }
+    takeVertices vertices: Vec<f64>;
     /// Four vertex ids per tetrahedron, positively oriented.
-    #[wasm_bindgen(js_name = takeTetrahedra)]
-    pub fn take_tetrahedra(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.tetrahedra)
-    }
+    takeTetrahedra tetrahedra: Vec<u32>;
     /// Entry 4 t + k: the tetrahedron across the face opposite vertex k of t, or -1 on the hull.
-    #[wasm_bindgen(js_name = takeNeighbors)]
-    pub fn take_neighbors(&mut self) -> Vec<i32> {
-        std::mem::take(&mut self.neighbors)
-    }
+    takeNeighbors neighbors: Vec<i32>;
     /// Hull triangles, outward by the right-hand rule.
-    #[wasm_bindgen(js_name = takeHull)]
-    pub fn take_hull(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.hull)
-    }
+    takeHull hull: Vec<u32>;
     /// x, y, z of the circumcentre per tetrahedron.
-    #[wasm_bindgen(js_name = takeCircumcenters)]
-    pub fn take_circumcenters(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.circumcenters)
-    }
-}
+    takeCircumcenters circumcenters: Vec<f64>;
+});
 
 /// The 3D Delaunay tetrahedralization of `coords` (x, y, z per point).
 #[wasm_bindgen]
@@ -102,34 +74,18 @@ impl RawPoles {
     }
 }
 
-#[wasm_bindgen]
-impl RawPoles {
+takes!(RawPoles {
     /// p+ per sample.
-    #[wasm_bindgen(js_name = takePositive)]
-    pub fn take_positive(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.positive)
-    }
+    takePositive positive: Vec<f64>;
     /// p- per sample.
-    #[wasm_bindgen(js_name = takeNegative)]
-    pub fn take_negative(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.negative)
-    }
+    takeNegative negative: Vec<f64>;
     /// The unit pole vector per sample.
-    #[wasm_bindgen(js_name = takeNormals)]
-    pub fn take_normals(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.normals)
-    }
+    takeNormals normals: Vec<f64>;
     /// 1 per sample on the convex hull.
-    #[wasm_bindgen(js_name = takeAtInfinity)]
-    pub fn take_at_infinity(&mut self) -> Vec<u8> {
-        std::mem::take(&mut self.at_infinity)
-    }
+    takeAtInfinity at_infinity: Vec<u8>;
     /// The pole set (the medial-axis approximation), x, y, z per pole.
-    #[wasm_bindgen(js_name = takePoleSet)]
-    pub fn take_pole_set(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.pole_set)
-    }
-}
+    takePoleSet pole_set: Vec<f64>;
+});
 
 /// The poles of the samples `coords`.
 #[wasm_bindgen]
@@ -202,33 +158,36 @@ impl RawSurface3d {
     }
 }
 
+takes!(RawSurface3d {
+    /// x, y, z per sample (a copy of the input).
+    takeVertices vertices: Vec<f64>;
+    /// Three sample ids per triangle, outward by the right-hand rule on closed components.
+    takeTriangles triangles: Vec<u32>;
+    /// Sample ids in no triangle.
+    takeUnused unused: Vec<u32>;
+    /// All boundary loops' vertex ids, one loop after the other.
+    takeLoopIds loop_ids: Vec<u32>;
+    /// Where each loop starts in the loop ids (one more than the loops).
+    takeLoopOffsets loop_offsets: Vec<u32>;
+    /// Candidate triangles.
+    takeCandidates candidates: Vec<u32>;
+    /// Candidates past the normal filter.
+    takeFiltered filtered: Vec<u32>;
+    /// What pruning sharp edges left.
+    takePruned pruned: Vec<u32>;
+});
+
+gets!(getter RawSurface3d {
+    /// A closed, consistently oriented 2-manifold.
+    closed closed: bool;
+    /// A consistently oriented 2-manifold, possibly with boundary.
+    orientedManifold oriented_manifold: bool;
+    /// Whether the stages were kept.
+    hasStages has_stages: bool;
+});
+
 #[wasm_bindgen]
 impl RawSurface3d {
-    /// x, y, z per sample (a copy of the input).
-    #[wasm_bindgen(js_name = takeVertices)]
-    pub fn take_vertices(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.vertices)
-    }
-    /// Three sample ids per triangle, outward by the right-hand rule on closed components.
-    #[wasm_bindgen(js_name = takeTriangles)]
-    pub fn take_triangles(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.triangles)
-    }
-    /// Sample ids in no triangle.
-    #[wasm_bindgen(js_name = takeUnused)]
-    pub fn take_unused(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.unused)
-    }
-    /// A closed, consistently oriented 2-manifold.
-    #[wasm_bindgen(getter)]
-    pub fn closed(&self) -> bool {
-        self.closed
-    }
-    /// A consistently oriented 2-manifold, possibly with boundary.
-    #[wasm_bindgen(getter, js_name = orientedManifold)]
-    pub fn oriented_manifold(&self) -> bool {
-        self.oriented_manifold
-    }
     /// Connected components through shared edges.
     #[wasm_bindgen(getter)]
     pub fn components(&self) -> f64 {
@@ -254,72 +213,10 @@ impl RawSurface3d {
     pub fn non_manifold_vertices(&self) -> f64 {
         self.non_manifold_vertices as f64
     }
-    /// All boundary loops' vertex ids, one loop after the other.
-    #[wasm_bindgen(js_name = takeLoopIds)]
-    pub fn take_loop_ids(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.loop_ids)
-    }
-    /// Where each loop starts in the loop ids (one more than the loops).
-    #[wasm_bindgen(js_name = takeLoopOffsets)]
-    pub fn take_loop_offsets(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.loop_offsets)
-    }
-    /// Whether the stages were kept.
-    #[wasm_bindgen(getter, js_name = hasStages)]
-    pub fn has_stages(&self) -> bool {
-        self.has_stages
-    }
     /// The stages' poles (taken once; undefined without stages).
     #[wasm_bindgen(js_name = takePoles)]
     pub fn take_poles(&mut self) -> Option<RawPoles> {
         self.poles.take()
-    }
-    /// Candidate triangles.
-    #[wasm_bindgen(js_name = takeCandidates)]
-    pub fn take_candidates(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.candidates)
-    }
-    /// Candidates past the normal filter.
-    #[wasm_bindgen(js_name = takeFiltered)]
-    pub fn take_filtered(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.filtered)
-    }
-    /// What pruning sharp edges left.
-    #[wasm_bindgen(js_name = takePruned)]
-    pub fn take_pruned(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.pruned)
-    }
-}
-
-const CRUST_FIELDS: &[&str] = &["normalAngle", "sharpAngle", "closeHoles", "stages"];
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsCrust3dOptions {
-    normal_angle: f64,
-    sharp_angle: f64,
-    close_holes: f64,
-    stages: bool,
-}
-
-impl Default for JsCrust3dOptions {
-    fn default() -> Self {
-        let d = Crust3dOptions::default();
-        JsCrust3dOptions {
-            normal_angle: d.normal_angle,
-            sharp_angle: d.sharp_angle,
-            close_holes: d.close_holes as f64,
-            stages: d.stages,
-        }
-    }
-}
-
-/// `options.closeHoles`: a non-negative integer (the longest boundary loop closed).
-fn close_holes(v: f64) -> Result<usize, JsError> {
-    if v.is_finite() && v >= 0.0 && v.fract() == 0.0 {
-        Ok(v.min(u32::MAX as f64) as usize)
-    } else {
-        Err(JsError::new(&format!("options.closeHoles: {v}: expected a non-negative integer (edges)")))
     }
 }
 
@@ -327,52 +224,17 @@ fn close_holes(v: f64) -> Result<usize, JsError> {
 /// (radians; edges).
 #[wasm_bindgen]
 pub fn crust3d(coords: &[f64], options_value: JsValue) -> Result<RawSurface3d, JsError> {
-    let o: JsCrust3dOptions = options(options_value, "options", CRUST_FIELDS)?;
-    let o = Crust3dOptions {
-        normal_angle: o.normal_angle,
-        sharp_angle: o.sharp_angle,
-        close_holes: close_holes(o.close_holes)?,
-        stages: o.stages,
-    };
-    let r = crustmesh::crust3d::crust3d(coords, &o).map_err(space_error)?;
+    let o: Crust3dOptions = options(options_value, "options", &[])?;
+    let r = crustmesh::crust3d::crust3d(coords, &o).map_err(option_error::<Crust3dOptions>("options"))?;
     Ok(RawSurface3d::new(r, coords))
-}
-
-const COCONE_FIELDS: &[&str] = &["theta", "sharpAngle", "closeHoles", "stages"];
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsCoconeOptions {
-    theta: f64,
-    sharp_angle: f64,
-    close_holes: f64,
-    stages: bool,
-}
-
-impl Default for JsCoconeOptions {
-    fn default() -> Self {
-        let d = CoconeOptions::default();
-        JsCoconeOptions {
-            theta: d.theta,
-            sharp_angle: SHARP_ANGLE,
-            close_holes: d.close_holes as f64,
-            stages: d.stages,
-        }
-    }
 }
 
 /// The cocone surface of `coords`; options `{ theta?, sharpAngle?, closeHoles?, stages? }`
 /// (radians; edges).
 #[wasm_bindgen]
 pub fn cocone(coords: &[f64], options_value: JsValue) -> Result<RawSurface3d, JsError> {
-    let o: JsCoconeOptions = options(options_value, "options", COCONE_FIELDS)?;
-    let o = CoconeOptions {
-        theta: o.theta,
-        sharp_angle: o.sharp_angle,
-        close_holes: close_holes(o.close_holes)?,
-        stages: o.stages,
-    };
-    let r = crustmesh::cocone::cocone(coords, &o).map_err(space_error)?;
+    let o: CoconeOptions = options(options_value, "options", &[])?;
+    let r = crustmesh::cocone::cocone(coords, &o).map_err(option_error::<CoconeOptions>("options"))?;
     Ok(RawSurface3d::new(r, coords))
 }
 
@@ -467,19 +329,12 @@ pub struct RawSurface {
     triangles: Vec<u32>,
 }
 
-#[wasm_bindgen]
-impl RawSurface {
+takes!(RawSurface {
     /// x, y, z per vertex.
-    #[wasm_bindgen(js_name = takeVertices)]
-    pub fn take_vertices(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.vertices)
-    }
+    takeVertices vertices: Vec<f64>;
     /// Three vertex ids per triangle, as the file orients them.
-    #[wasm_bindgen(js_name = takeTriangles)]
-    pub fn take_triangles(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.triangles)
-    }
-}
+    takeTriangles triangles: Vec<u32>;
+});
 
 /// Reads `bytes` as `format` ("xyz", "ply", "off" or "obj").
 #[wasm_bindgen(js_name = readSurface)]
@@ -501,39 +356,11 @@ pub fn read_surface(bytes: &[u8], format: &str) -> Result<RawSurface, JsError> {
 /// Writes a surface as `format` ("off", "ply" (ASCII) or "obj").
 #[wasm_bindgen(js_name = writeSurface)]
 pub fn write_surface(vertices: &[f64], triangles: &[u32], format: &str) -> Result<String, JsError> {
-    if !vertices.len().is_multiple_of(3) {
-        return Err(JsError::new(&format!(
-            "surface.vertices: length {} is not a multiple of 3 (expected x, y, z per point)",
-            vertices.len()
-        )));
-    }
-    if !triangles.len().is_multiple_of(3) {
-        return Err(JsError::new(&format!(
-            "surface.triangles: length {} is not a multiple of 3 (expected three vertex ids per triangle)",
-            triangles.len()
-        )));
-    }
-    if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
-        let shown = match vertices[i] {
-            f64::INFINITY => "Infinity".to_string(),
-            f64::NEG_INFINITY => "-Infinity".to_string(),
-            v => v.to_string(),
-        };
-        return Err(JsError::new(&format!(
-            "surface.vertices[{i}] is {shown}: every coordinate must be a finite number"
-        )));
-    }
-    let n = vertices.len() / 3;
-    if let Some(k) = triangles.iter().position(|&v| v as usize >= n) {
-        return Err(JsError::new(&format!(
-            "surface.triangles[{k}] = {}: out of range, there are {n} vertices",
-            triangles[k]
-        )));
-    }
-    match format {
-        "off" => Ok(points3d::write_off(vertices, triangles)),
-        "ply" => Ok(points3d::write_ply(vertices, triangles)),
-        "obj" => Ok(points3d::write_obj(vertices, triangles)),
-        other => Err(JsError::new(&format!("format: {other:?}: expected \"off\", \"ply\" or \"obj\""))),
-    }
+    let format = match format {
+        "off" => points3d::Format::Off,
+        "ply" => points3d::Format::Ply,
+        "obj" => points3d::Format::Obj,
+        other => return Err(JsError::new(&format!("format: {other:?}: expected \"off\", \"ply\" or \"obj\""))),
+    };
+    points3d::write(vertices, triangles, format).map_err(surface_error)
 }

@@ -2,54 +2,12 @@
 //! front (with its steps, for the lesson's replay) and a quadtree (with its cells). A shape crosses
 //! as a PSLG's flat arrays; meshes leave as [`RawMesh`] (triangles in Delaunator's order).
 
-use crate::js_error;
 use crate::meshing::RawMesh;
-use crate::reconstruct::options;
+use crate::{option_error, options};
 use crustmesh::pslg::Pslg;
-use crustmesh::structured::{Apex, StructuredKind, StructuredOptions, DEFAULT_MAX_TRIANGLES};
-use serde::Deserialize;
+use crustmesh::structured::{Apex, StructuredKind, StructuredOptions};
+use crustmesh::Orientation;
 use wasm_bindgen::prelude::*;
-
-const FIELDS: &[&str] = &["size", "maxTriangles"];
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsStructuredOptions {
-    size: f64,
-    max_triangles: f64,
-}
-
-impl Default for JsStructuredOptions {
-    fn default() -> Self {
-        JsStructuredOptions { size: 0.0, max_triangles: DEFAULT_MAX_TRIANGLES as f64 }
-    }
-}
-
-fn structured_options(value: JsValue) -> Result<StructuredOptions, JsError> {
-    let o: JsStructuredOptions = options(value, "options", FIELDS)?;
-    if o.max_triangles.is_nan() || o.max_triangles < 1.0 {
-        return Err(JsError::new(&format!(
-            "options.maxTriangles: {}: expected a positive number",
-            js_number(o.max_triangles)
-        )));
-    }
-    if !o.size.is_finite() {
-        return Err(JsError::new(&format!(
-            "options.size: {}: expected a finite number (0: automatic)",
-            js_number(o.size)
-        )));
-    }
-    Ok(StructuredOptions { size: o.size, max_triangles: o.max_triangles.min(u32::MAX as f64) as usize })
-}
-
-/// A number as JS prints it (Rust prints infinity as `inf`).
-fn js_number(v: f64) -> String {
-    match v {
-        f64::INFINITY => "Infinity".into(),
-        f64::NEG_INFINITY => "-Infinity".into(),
-        _ => v.to_string(),
-    }
-}
 
 fn shape(vertices: &[f64], segments: &[u32], holes: &[f64]) -> Pslg {
     Pslg::new(vertices.to_vec(), segments.to_vec()).with_holes(holes.to_vec())
@@ -78,8 +36,9 @@ pub fn structured_mesh(
     options_value: JsValue,
 ) -> Result<RawMesh, JsError> {
     let k = kind(kind_name)?;
-    let o = structured_options(options_value)?;
-    let mesh = crustmesh::structured::structured_mesh(&shape(vertices, segments, holes), k, &o).map_err(js_error)?;
+    let o: StructuredOptions = options(options_value, "options", &[])?;
+    let mesh = crustmesh::structured::structured_mesh(&shape(vertices, segments, holes), k, &o)
+        .map_err(option_error::<StructuredOptions>("options"))?;
     Ok(RawMesh::new(mesh))
 }
 
@@ -91,22 +50,19 @@ pub struct RawFront {
     apex: Vec<u8>,
 }
 
+takes!(RawFront {
+    /// Three vertex ids per step, in step order, Delaunator's order.
+    takeTriangles triangles: Vec<u32>;
+    /// One flag per step: 0 existing front vertex, 1 new vertex, 2 closing triangulation.
+    takeApex apex: Vec<u8>;
+});
+
 #[wasm_bindgen]
 impl RawFront {
     /// The mesh (taken once; triangle k is step k).
     #[wasm_bindgen(js_name = takeMesh)]
     pub fn take_mesh(&mut self) -> Result<RawMesh, JsError> {
         self.mesh.take().ok_or_else(|| JsError::new("RawFront: the mesh was already taken"))
-    }
-    /// Three vertex ids per step, in step order, Delaunator's order.
-    #[wasm_bindgen(js_name = takeTriangles)]
-    pub fn take_triangles(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.triangles)
-    }
-    /// One flag per step: 0 existing front vertex, 1 new vertex, 2 closing triangulation.
-    #[wasm_bindgen(js_name = takeApex)]
-    pub fn take_apex(&mut self) -> Vec<u8> {
-        std::mem::take(&mut self.apex)
     }
 }
 
@@ -118,12 +74,11 @@ pub fn advancing_front_steps(
     holes: &[f64],
     options_value: JsValue,
 ) -> Result<RawFront, JsError> {
-    let o = structured_options(options_value)?;
-    let (mesh, steps) =
-        crustmesh::structured::advancing_front_steps(&shape(vertices, segments, holes), &o).map_err(js_error)?;
+    let o: StructuredOptions = options(options_value, "options", &[])?;
+    let (mesh, steps) = crustmesh::structured::advancing_front_steps(&shape(vertices, segments, holes), &o)
+        .map_err(option_error::<StructuredOptions>("options"))?;
     let mesh = RawMesh::new(mesh);
-    // The same flip as RawMesh: the second and third vertex swapped.
-    let triangles = steps.iter().flat_map(|s| [s.triangle[0], s.triangle[2], s.triangle[1]]).collect();
+    let triangles = steps.iter().flat_map(|s| Orientation::Clockwise.triangle(s.triangle)).collect();
     let apex = steps
         .iter()
         .map(|s| match s.apex {
@@ -143,7 +98,8 @@ pub fn quadtree_cells(
     holes: &[f64],
     options_value: JsValue,
 ) -> Result<Vec<f64>, JsError> {
-    let o = structured_options(options_value)?;
-    let cells = crustmesh::structured::quadtree_cells(&shape(vertices, segments, holes), &o).map_err(js_error)?;
+    let o: StructuredOptions = options(options_value, "options", &[])?;
+    let cells = crustmesh::structured::quadtree_cells(&shape(vertices, segments, holes), &o)
+        .map_err(option_error::<StructuredOptions>("options"))?;
     Ok(cells.into_iter().flatten().collect())
 }

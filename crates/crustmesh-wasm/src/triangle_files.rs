@@ -17,29 +17,16 @@ pub struct RawPslgFile {
     regions: Vec<f64>,
 }
 
-#[wasm_bindgen]
-impl RawPslgFile {
+takes!(RawPslgFile {
     /// x, y per vertex.
-    #[wasm_bindgen(js_name = takeVertices)]
-    pub fn take_vertices(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.vertices)
-    }
+    takeVertices vertices: Vec<f64>;
     /// Pairs of 0-based vertex ids.
-    #[wasm_bindgen(js_name = takeSegments)]
-    pub fn take_segments(&mut self) -> Vec<u32> {
-        std::mem::take(&mut self.segments)
-    }
+    takeSegments segments: Vec<u32>;
     /// x, y per hole seed.
-    #[wasm_bindgen(js_name = takeHoles)]
-    pub fn take_holes(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.holes)
-    }
+    takeHoles holes: Vec<f64>;
     /// x, y, attribute, maximum area per region.
-    #[wasm_bindgen(js_name = takeRegions)]
-    pub fn take_regions(&mut self) -> Vec<f64> {
-        std::mem::take(&mut self.regions)
-    }
-}
+    takeRegions regions: Vec<f64>;
+});
 
 /// Reads `text` as `format`: "node", "poly" (its own vertices) or "xy" (`x y` lines).
 #[wasm_bindgen(js_name = readTriangle)]

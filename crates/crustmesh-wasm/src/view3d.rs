@@ -31,6 +31,13 @@ fn optional(color: u32) -> Option<Rgba> {
     (color != 0).then(|| Rgba::from_u32(color))
 }
 
+gets!(getter RawView3d {
+    /// Width in device pixels.
+    width width: u32;
+    /// Height in device pixels.
+    height height: u32;
+});
+
 #[wasm_bindgen]
 impl RawView3d {
     /// A view for a canvas of `width` x `height` device pixels.
@@ -43,18 +50,6 @@ impl RawView3d {
     pub fn resize(&mut self, width: u32, height: u32) {
         self.width = width;
         self.height = height;
-    }
-
-    /// Width in device pixels.
-    #[wasm_bindgen(getter)]
-    pub fn width(&self) -> u32 {
-        self.width
-    }
-
-    /// Height in device pixels.
-    #[wasm_bindgen(getter)]
-    pub fn height(&self) -> u32 {
-        self.height
     }
 
     /// Removes every item.

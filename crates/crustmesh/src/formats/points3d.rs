@@ -690,6 +690,41 @@ fn read_ply_binary(bytes: &[u8], header: &Header, layout: &Layout) -> Result<Sur
     Ok(Surface { vertices, triangles })
 }
 
+/// Writes a surface as `format` (`Off`, `Ply` in ASCII, or `Obj`) after checking it: `vertices`
+/// x, y, z each and finite, `triangles` three ids each, every id a vertex.
+///
+/// # Errors
+/// [`Error::OddLength`], [`Error::NonFinite`] naming `vertices` or `triangles`;
+/// [`Error::InvalidArgument`] naming `triangles` for an id that is not a vertex, `format` for
+/// [`Format::Xyz`] (a point format: no triangles).
+pub fn write(vertices: &[f64], triangles: &[u32], format: Format) -> Result<String> {
+    if vertices.len() % 3 != 0 {
+        return Err(Error::OddLength { argument: "vertices", len: vertices.len(), dim: 3 });
+    }
+    if triangles.len() % 3 != 0 {
+        return Err(Error::OddLength { argument: "triangles", len: triangles.len(), dim: 3 });
+    }
+    if let Some(index) = vertices.iter().position(|v| !v.is_finite()) {
+        return Err(Error::NonFinite { argument: "vertices", index, value: vertices[index] });
+    }
+    let n = vertices.len() / 3;
+    if let Some(k) = triangles.iter().position(|&v| v as usize >= n) {
+        return Err(Error::InvalidArgument {
+            argument: "triangles",
+            message: format!("vertex id {} at index {k} is out of range, there are {n} vertices", triangles[k]),
+        });
+    }
+    match format {
+        Format::Off => Ok(write_off(vertices, triangles)),
+        Format::Ply => Ok(write_ply(vertices, triangles)),
+        Format::Obj => Ok(write_obj(vertices, triangles)),
+        Format::Xyz => Err(Error::InvalidArgument {
+            argument: "format",
+            message: "xyz holds points only: expected off, ply or obj to write a surface".into(),
+        }),
+    }
+}
+
 /// Writes an `.off` file of `vertices` (x, y, z each) and `triangles` (three 0-based ids each).
 pub fn write_off(vertices: &[f64], triangles: &[u32]) -> String {
     let (nv, nt) = (vertices.len() / 3, triangles.len() / 3);

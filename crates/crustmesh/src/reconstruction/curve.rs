@@ -23,8 +23,11 @@ pub struct Curve {
     pub closed: bool,
 }
 
-/// The parametric families of the course.
+/// The parametric families of the course (checked by [`Shape::check`]; in options objects
+/// `{ kind: "ellipse", a, b }`, `"superellipse"`, `"rose"`, `"spiralBand"`, `"neck"`).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields))]
 pub enum Shape {
     /// x = a cos t, y = b sin t.
     Ellipse {
@@ -65,7 +68,73 @@ pub enum Shape {
     },
 }
 
+/// The most vertices of a parametric or freehand curve.
+pub const MAX_CURVE_VERTICES: usize = 1_000_000;
+
+/// The most smoothing passes of a freehand curve.
+pub const MAX_FREEHAND_PASSES: usize = 1000;
+
+impl Shape {
+    /// Checks the parameters: positive semi-axes, `p > 1` (a smooth superellipse), a simple rose
+    /// (`0 <= a < 1`, `k >= 1`), a spiral band with `0 < turns <= 20` and `0 < width < 1`, a neck in
+    /// (0, 1).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `shape`.
+    pub fn check(&self) -> Result<()> {
+        let bad = |message: String| Err(Error::InvalidArgument { argument: "shape", message });
+        let positive = |name: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                bad(format!("{name} = {v} must be a positive number"))
+            }
+        };
+        match *self {
+            Shape::Ellipse { a, b } => positive("a", a).and(positive("b", b)),
+            Shape::Superellipse { a, b, p } => {
+                positive("a", a)?;
+                positive("b", b)?;
+                if !(p > 1.0 && p.is_finite()) {
+                    return bad(format!("p = {p} must be above 1 for a smooth curve"));
+                }
+                Ok(())
+            }
+            Shape::Rose { a, k } if !(0.0..1.0).contains(&a) || k == 0 => {
+                bad("a rose needs 0 <= a < 1 (simple) and k >= 1".into())
+            }
+            Shape::SpiralBand { turns, width } if !(turns > 0.0 && turns <= 20.0 && width > 0.0 && width < 1.0) => {
+                bad("a spiral band needs 0 < turns <= 20 and 0 < width < 1".into())
+            }
+            Shape::Neck { neck } if !(neck > 0.0 && neck < 1.0) => bad("neck must be in (0, 1)".into()),
+            _ => Ok(()),
+        }
+    }
+}
+
+/// Checks a curve's vertex count `n` (3 to [`MAX_CURVE_VERTICES`]).
+fn check_vertex_count(n: usize) -> Result<()> {
+    if !(3..=MAX_CURVE_VERTICES).contains(&n) {
+        return Err(Error::InvalidArgument {
+            argument: "n",
+            message: format!("{n} vertices; between 3 and {MAX_CURVE_VERTICES}"),
+        });
+    }
+    Ok(())
+}
+
 impl Curve {
+    /// [`Curve::parametric`] after checking the shape ([`Shape::check`]) and `n` (3 to
+    /// [`MAX_CURVE_VERTICES`]).
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming `shape` or `n`.
+    pub fn parametric_checked(shape: Shape, n: usize) -> Result<Curve> {
+        shape.check()?;
+        check_vertex_count(n)?;
+        Ok(Curve::parametric(shape, n))
+    }
+
     /// A curve from flat coordinates, checked (finite, in range, at least two points, three for a
     /// closed curve).
     pub fn new(points: Vec<f64>, closed: bool) -> Result<Curve> {
@@ -159,7 +228,18 @@ impl Curve {
     /// A freehand stroke made smooth: `passes` rounds of Laplacian smoothing (each vertex moves half
     /// way to its neighbours' mean; the ends of an open stroke stay), then resampled to `n` vertices
     /// evenly spaced.
+    ///
+    /// # Errors
+    /// Those of [`Curve::new`]; [`Error::InvalidArgument`] naming `passes` (more than
+    /// [`MAX_FREEHAND_PASSES`]) or `n` (not 3 to [`MAX_CURVE_VERTICES`]).
     pub fn freehand(points: &[f64], closed: bool, passes: usize, n: usize) -> Result<Curve> {
+        if passes > MAX_FREEHAND_PASSES {
+            return Err(Error::InvalidArgument {
+                argument: "passes",
+                message: format!("{passes}: expected at most {MAX_FREEHAND_PASSES}"),
+            });
+        }
+        check_vertex_count(n)?;
         let mut c = Curve::new(points.to_vec(), closed)?;
         // Resample first so that smoothing acts evenly whatever the pointer's event rate was.
         c = c.resampled(n.max(c.len()));

@@ -118,7 +118,8 @@ impl StructuredOptions {
     /// [`crate::Error::InvalidArgument`] naming the option (camelCase).
     pub fn check(&self) -> Result<()> {
         if !self.size.is_finite() {
-            return Err(invalid("size", format!("{}: expected a finite number (0 or less: automatic)", self.size)));
+            let size = crate::options::js_number(self.size);
+            return Err(invalid("size", format!("{size}: expected a finite number (0 or less: automatic)")));
         }
         if self.max_triangles == 0 {
             return Err(invalid("maxTriangles", "0: expected a positive number of triangles".into()));
