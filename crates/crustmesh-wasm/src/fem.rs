@@ -33,18 +33,6 @@ impl RawPoisson {
     pub fn take_u(&mut self) -> Vec<f64> {
         std::mem::take(&mut self.solution.u)
     }
-    /// CG iterations.
-    pub fn iterations(&self) -> u32 {
-        self.solution.iterations as u32
-    }
-    /// Whether CG reached the tolerance.
-    pub fn converged(&self) -> bool {
-        self.solution.converged
-    }
-    /// Final relative residual.
-    pub fn residual(&self) -> f64 {
-        self.solution.residual
-    }
     /// L2 error (undefined without an exact solution).
     #[wasm_bindgen(js_name = l2Error)]
     pub fn l2_error(&self) -> Option<f64> {
@@ -60,43 +48,34 @@ impl RawPoisson {
     pub fn h1_error(&self) -> Option<f64> {
         self.solution.h1_error
     }
-    /// Condition estimate of the stiffness matrix.
-    pub fn condition(&self) -> f64 {
-        self.solution.condition
-    }
-    /// Smallest eigenvalue estimate.
-    #[wasm_bindgen(js_name = lambdaMin)]
-    pub fn lambda_min(&self) -> f64 {
-        self.solution.lambda_min
-    }
-    /// Largest eigenvalue estimate.
-    #[wasm_bindgen(js_name = lambdaMax)]
-    pub fn lambda_max(&self) -> f64 {
-        self.solution.lambda_max
-    }
-    /// Condition estimate of the preconditioned matrix.
-    #[wasm_bindgen(js_name = preconditionedCondition)]
-    pub fn preconditioned_condition(&self) -> f64 {
-        self.solution.preconditioned_condition
-    }
     /// The preconditioner that ran: 'incompleteCholesky', 'jacobi' or 'none'.
     pub fn preconditioner(&self) -> String {
         preconditioner_name(self.solution.preconditioner).to_string()
     }
-    /// Interior unknowns.
-    pub fn unknowns(&self) -> u32 {
-        self.solution.unknowns as u32
-    }
-    /// Boundary vertices.
-    #[wasm_bindgen(js_name = boundaryVertices)]
-    pub fn boundary_vertices(&self) -> u32 {
-        self.solution.boundary_vertices as u32
-    }
-    /// Stored nonzeros of the matrix.
-    pub fn nonzeros(&self) -> u32 {
-        self.solution.nonzeros as u32
-    }
 }
+
+gets!(RawPoisson.solution {
+    /// CG iterations.
+    iterations iterations: u32;
+    /// Whether CG reached the tolerance.
+    converged converged: bool;
+    /// Final relative residual.
+    residual residual: f64;
+    /// Condition estimate of the stiffness matrix.
+    condition condition: f64;
+    /// Smallest eigenvalue estimate.
+    lambdaMin lambda_min: f64;
+    /// Largest eigenvalue estimate.
+    lambdaMax lambda_max: f64;
+    /// Condition estimate of the preconditioned matrix.
+    preconditionedCondition preconditioned_condition: f64;
+    /// Interior unknowns.
+    unknowns unknowns: u32;
+    /// Boundary vertices.
+    boundaryVertices boundary_vertices: u32;
+    /// Stored nonzeros of the matrix.
+    nonzeros nonzeros: u32;
+});
 
 fn mesh(vertices: &[f64], triangles: &[u32]) -> Result<Mesh2D, JsError> {
     Mesh2D::from_parts_in(vertices.to_vec(), triangles.to_vec(), Vec::new(), crustmesh::Orientation::Clockwise)

@@ -18,8 +18,15 @@ macro_rules! takes {
 }
 
 /// Methods that return a copy of each field of a raw result: `gets!(RawX { /// doc
-/// minAngle min_angle: f64; ... })`; `gets!(getter RawX { ... })` makes them JS getters.
+/// minAngle min_angle: f64; ... })`; `gets!(getter RawX { ... })` makes them JS getters,
+/// `gets!(RawX.inner { ... })` reads the fields of `self.inner` (converted with `as`).
 macro_rules! gets {
+    ($raw:ident . $inner:ident { $($(#[$doc:meta])* $js:ident $field:ident: $ty:ty;)* }) => {
+        #[wasm_bindgen::prelude::wasm_bindgen]
+        impl $raw {
+            $($(#[$doc])* #[wasm_bindgen(js_name = $js)] pub fn $field(&self) -> $ty { self.$inner.$field as $ty })*
+        }
+    };
     ($raw:ident { $($(#[$doc:meta])* $js:ident $field:ident: $ty:ty;)* }) => {
         #[wasm_bindgen::prelude::wasm_bindgen]
         impl $raw {

@@ -5,7 +5,9 @@
 //! outside. The report crosses as a plain object (camelCase fields). Options are parsed strictly.
 
 use crate::{js_error, option_error, options, surface_error};
-use crustmesh::mesh3d::{Mesh3d, Mesh3dOptions, Mesh3dReport, TetQuality};
+use crustmesh::mesh3d::{
+    ConformReport, ExudationReport, Mesh3d, Mesh3dOptions, RefineReport, StageQuality, TetQuality,
+};
 use crustmesh::polyhedron::Polyhedron;
 use crustmesh::Error;
 use serde::Serialize;
@@ -20,115 +22,17 @@ fn mesh3d_error(e: Error) -> JsError {
     option_error::<Mesh3dOptions>("options")(e)
 }
 
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct JsTetQuality {
-    /// The stage's name, in `stages` (a field of its own rather than `serde(flatten)`, which
-    /// would serialize a JS `Map`).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    stage: Option<&'static str>,
-    tetrahedra: usize,
-    min_dihedral: f64,
-    max_dihedral: f64,
-    mean_min_dihedral: f64,
-    max_radius_edge: f64,
-    min_volume: f64,
-    total_volume: f64,
-    slivers: usize,
-    histogram: Vec<usize>,
-}
-
-impl JsTetQuality {
-    fn new(q: &TetQuality, stage: Option<&'static str>) -> Self {
-        JsTetQuality {
-            stage,
-            tetrahedra: q.tetrahedra,
-            min_dihedral: q.min_dihedral,
-            max_dihedral: q.max_dihedral,
-            mean_min_dihedral: q.mean_min_dihedral,
-            max_radius_edge: q.max_radius_edge,
-            min_volume: q.min_volume,
-            total_volume: q.total_volume,
-            slivers: q.slivers,
-            histogram: q.histogram.to_vec(),
-        }
-    }
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct JsConformReport {
-    complete: bool,
-    edge_points: usize,
-    face_points: usize,
-    bad_subsegments: usize,
-    bad_subfaces: usize,
-    missing_subfaces: usize,
-    inconsistent_faces: usize,
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct JsRefineReport {
-    complete: bool,
-    passes: usize,
-    interior_points: usize,
-    yielded: usize,
-    bad_left: usize,
-}
-
-#[derive(Serialize)]
-#[serde(rename_all = "camelCase")]
-struct JsExudationReport {
-    rounds: usize,
-    pumped: usize,
-    weighted: usize,
-}
-
+/// The report for JS: the core's, with the Steiner points counted.
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct JsMesh3dReport {
     complete: bool,
     steiner_points: usize,
-    conform: JsConformReport,
-    refine: JsRefineReport,
-    exudation: JsExudationReport,
-    stages: Vec<JsTetQuality>,
-    quality: JsTetQuality,
-}
-
-impl JsMesh3dReport {
-    fn new(r: &Mesh3dReport, steiner_points: usize) -> Self {
-        let c = &r.conform;
-        let q = &r.refine;
-        JsMesh3dReport {
-            complete: r.complete,
-            steiner_points,
-            conform: JsConformReport {
-                complete: c.complete,
-                edge_points: c.edge_points,
-                face_points: c.face_points,
-                bad_subsegments: c.bad_subsegments,
-                bad_subfaces: c.bad_subfaces,
-                missing_subfaces: c.missing_subfaces,
-                inconsistent_faces: c.inconsistent_faces,
-            },
-            refine: JsRefineReport {
-                complete: q.complete,
-                passes: q.passes,
-                interior_points: q.interior_points,
-                yielded: q.yielded,
-                bad_left: q.bad_left,
-            },
-            exudation: JsExudationReport {
-                rounds: r.exudation.rounds,
-                pumped: r.exudation.pumped,
-                weighted: r.exudation.weighted,
-            },
-            stages: r.stages.iter().map(|s| JsTetQuality::new(&s.quality, Some(s.stage))).collect(),
-            quality: JsTetQuality::new(&r.quality, None),
-        }
-    }
+    conform: ConformReport,
+    refine: RefineReport,
+    exudation: ExudationReport,
+    stages: Vec<StageQuality>,
+    quality: TetQuality,
 }
 
 /// A tetrahedral mesh of a polyhedron: its arrays, each taken once, and its report.
@@ -166,7 +70,9 @@ takes!(RawMesh3d {
 impl RawMesh3d {
     /// The report as a plain object (camelCase fields; each stage's quality beside its name).
     pub fn report(&self) -> Result<JsValue, JsError> {
-        serde_wasm_bindgen::to_value(&self.report).map_err(|e| JsError::new(&format!("report: {e}")))
+        // Maps as objects: each stage's quality is flattened beside its name.
+        let serializer = serde_wasm_bindgen::Serializer::new().serialize_maps_as_objects(true);
+        self.report.serialize(&serializer).map_err(|e| JsError::new(&format!("report: {e}")))
     }
 }
 
@@ -203,7 +109,10 @@ pub fn mesh3d(
         return Err(e);
     }
     let steiner = (m.vertices.len() / 3).saturating_sub(poly.vertex_count());
-    let report = JsMesh3dReport::new(&m.report, steiner);
+    let r = m.report.clone();
+    let (conform, refine, exudation, stages, quality) = (r.conform, r.refine, r.exudation, r.stages, r.quality);
+    let report =
+        JsMesh3dReport { complete: r.complete, steiner_points: steiner, conform, refine, exudation, stages, quality };
     let neighbors = crustmesh::mesh3d::tetrahedron_neighbors(&m.tetrahedra).map_err(js_error)?;
     let mut triangle_facets = vec![u32::MAX; poly.triangle_count()];
     for (f, ts) in m.facets.iter().enumerate() {

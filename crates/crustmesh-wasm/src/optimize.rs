@@ -67,23 +67,18 @@ impl RawSmoothed {
     pub fn take_max_angles(&mut self) -> Vec<f64> {
         std::mem::take(&mut self.history.max_angle)
     }
-    /// Iterations run.
-    pub fn iterations(&self) -> u32 {
-        self.history.iterations as u32
-    }
-    /// Moves taken back by the angle guard.
-    pub fn reverted(&self) -> u32 {
-        self.history.reverted as u32
-    }
-    /// Whether the energy change fell below the tolerance (or nothing moved).
-    pub fn converged(&self) -> bool {
-        self.history.converged
-    }
-    /// False when the time limit stopped the run.
-    pub fn complete(&self) -> bool {
-        self.history.complete
-    }
 }
+
+gets!(RawSmoothed.history {
+    /// Iterations run.
+    iterations iterations: u32;
+    /// Moves taken back by the angle guard.
+    reverted reverted: u32;
+    /// Whether the energy change fell below the tolerance (or nothing moved).
+    converged converged: bool;
+    /// False when the time limit stopped the run.
+    complete complete: bool;
+});
 
 type Smoother = fn(&Mesh2D, &SmoothOptions) -> crustmesh::Result<(Mesh2D, History)>;
 

@@ -32,7 +32,7 @@ fn points(n: usize) -> Vec<f64> {
 fn triangulate_returns_delaunay_in_delaunators_order() {
     let coords = points(500);
     let mut t = raw::triangulate(&coords).map_err(message).unwrap();
-    let (triangles, halfedges, hull) = (t.take_triangles(), t.take_halfedges(), t.take_hull());
+    let (triangles, halfedges, hull) = (t.triangles(), t.halfedges(), t.hull());
     let tri = Triangulation::from_parts(500, triangles, halfedges, hull, Orientation::Clockwise).unwrap();
     crustmesh::check::check_triangulation(&coords, &tri).unwrap();
     // The same arrays as the native core builds for that orientation.
@@ -52,7 +52,7 @@ fn errors_are_js_errors_and_the_module_keeps_working() {
         let m = message(e);
         assert!(m.contains(expected), "{m}");
         let mut ok = raw::triangulate(&[0.0, 0.0, 1.0, 0.0, 0.0, 1.0]).map_err(message).unwrap();
-        assert_eq!(ok.take_triangles().len(), 3);
+        assert_eq!(ok.triangles().len(), 3);
     }
 }
 
@@ -70,10 +70,9 @@ fn voronoi_rejects_inconsistent_arrays_without_panicking() {
     assert!(message(e).contains("xmin <= xmax"));
     // A good call still works, and the four cells are quarters.
     let mut t = raw::triangulate(&coords).map_err(message).unwrap();
-    let mut v =
-        raw::voronoi(&coords, t.take_triangles(), t.take_halfedges(), t.take_hull(), &bounds).map_err(message).unwrap();
-    assert_eq!(v.take_offsets(), vec![0, 4, 8, 12, 16]);
-    assert_eq!(v.take_cell_coords().len(), 32);
+    let mut v = raw::voronoi(&coords, t.triangles(), t.halfedges(), t.hull(), &bounds).map_err(message).unwrap();
+    assert_eq!(v.offsets(), vec![0, 4, 8, 12, 16]);
+    assert_eq!(v.cell_coords().len(), 32);
 }
 
 #[wasm_bindgen_test]
@@ -122,7 +121,7 @@ fn refine_in_wasm_is_the_native_mesh_in_delaunators_order() {
     js_sys::Reflect::set(&options, &"minAngle".into(), &30.0.into()).unwrap();
     js_sys::Reflect::set(&options, &"maxArea".into(), &0.1.into()).unwrap();
     let mut m = raw::refine(&v, &s, &h, &[], options.into()).map_err(message).unwrap();
-    let (vertices, triangles) = (m.take_vertices(), m.take_triangles());
+    let (vertices, triangles) = (m.vertices(), m.triangles());
     let native = crustmesh::ruppert::refine(
         &crustmesh::Pslg::new(v.clone(), s.clone()).with_holes(h.clone()),
         &crustmesh::ruppert::RefineOptions { min_angle: 30.0, max_area: 0.1, ..Default::default() },
@@ -184,14 +183,14 @@ fn smoothing_in_wasm_is_the_native_smoothing() {
             f(&native.vertices, &js_triangles, &native.segments, &native.segment_sources, &[], options.clone().into())
                 .map_err(message)
                 .unwrap();
-        let mut m = r.take_mesh().unwrap();
+        let mut m = r.mesh().unwrap();
         let o = crustmesh::smoothing::SmoothOptions { iterations: 15, ..Default::default() };
         let (expected, history) =
             if name == "lloyd" { crustmesh::lloyd::lloyd(&native, &o) } else { crustmesh::odt::odt(&native, &o) }
                 .unwrap();
-        assert_eq!(m.take_vertices(), expected.vertices, "{name}: the same positions, bit for bit");
+        assert_eq!(m.vertices(), expected.vertices, "{name}: the same positions, bit for bit");
         let flipped: Vec<u32> = expected.triangles.chunks_exact(3).flat_map(|t| [t[0], t[2], t[1]]).collect();
-        assert_eq!(m.take_triangles(), flipped, "{name}: the same triangles in Delaunator's order");
+        assert_eq!(m.triangles(), flipped, "{name}: the same triangles in Delaunator's order");
         assert_eq!(r.take_energy(), history.energy, "{name}: the same energies");
     }
     // Bad input: a clockwise (y up) triangle is not Delaunator's order; the error says so.

@@ -148,6 +148,8 @@ impl ConformOptions {
 
 /// What [`conforming`] did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct ConformReport {
     /// Every subsegment and subface recovered and unencroached (subfaces: when
     /// [`ConformOptions::split_encroached_subfaces`]), and the inside consistent.
@@ -165,7 +167,9 @@ pub struct ConformReport {
     pub missing_subfaces: usize,
     /// Faces where the flood fill met a contradiction (0 when the boundary is recovered).
     pub inconsistent_faces: usize,
-    /// Constructed points that rounded onto an existing vertex (not inserted).
+    /// Constructed points that rounded onto an existing vertex (not inserted; not in the npm
+    /// package's report).
+    #[cfg_attr(feature = "serde", serde(skip_serializing))]
     pub duplicates: usize,
 }
 

@@ -75,6 +75,8 @@ const MAX_STEPS: usize = 24;
 
 /// What exudation did.
 #[derive(Debug, Clone, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct ExudationReport {
     /// Rounds run.
     pub rounds: usize,

@@ -230,10 +230,13 @@ impl Mesh3dOptions {
 
 /// The quality after one stage of [`mesh3d`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct StageQuality {
     /// `"delaunay refinement"`, `"odt"`, `"perturbation"` or `"exudation"`.
     pub stage: &'static str,
-    /// The quality of the tetrahedra after it.
+    /// The quality of the tetrahedra after it (serialized beside `stage`).
+    #[cfg_attr(feature = "serde", serde(flatten))]
     pub quality: TetQuality,
 }
 

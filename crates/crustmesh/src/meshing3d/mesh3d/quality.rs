@@ -70,6 +70,8 @@ pub fn radius_edge(t: [[f64; 3]; 4]) -> f64 {
 
 /// Quality statistics of a tetrahedral mesh (see [`tet_quality`]).
 #[derive(Debug, Clone, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct TetQuality {
     /// The number of tetrahedra.
     pub tetrahedra: usize,

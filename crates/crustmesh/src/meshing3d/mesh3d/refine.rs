@@ -26,6 +26,8 @@ use crate::kernel::geometry::norm3 as norm;
 
 /// What the interior stage did (part of [`super::Mesh3dReport`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct RefineReport {
     /// Whether every inside tetrahedron meets the bounds at the end.
     pub complete: bool,
@@ -39,7 +41,8 @@ pub struct RefineReport {
     pub bad_left: usize,
     /// At the end: inside tetrahedra over the bounds left near protected edges (a vertex on one,
     /// or their circumcentre encroaching the boundary there; see
-    /// [`super::ConformOptions::protect_below_degrees`]).
+    /// [`super::ConformOptions::protect_below_degrees`]; not in the npm package's report).
+    #[cfg_attr(feature = "serde", serde(skip_serializing))]
     pub protected_left: usize,
 }
 
