@@ -5,9 +5,7 @@
 //! outside. The report crosses as a plain object (camelCase fields). Options are parsed strictly.
 
 use crate::{js_error, option_error, options, surface_error};
-use crustmesh::mesh3d::{
-    ConformReport, ExudationReport, Mesh3d, Mesh3dOptions, RefineReport, StageQuality, TetQuality,
-};
+use crustmesh::mesh3d::{Mesh3d, Mesh3dOptions, Mesh3dReport};
 use crustmesh::polyhedron::Polyhedron;
 use crustmesh::Error;
 use serde::Serialize;
@@ -22,17 +20,13 @@ fn mesh3d_error(e: Error) -> JsError {
     option_error::<Mesh3dOptions>("options")(e)
 }
 
-/// The report for JS: the core's, with the Steiner points counted.
+/// The report for JS: the Steiner points counted, then the core's report.
 #[derive(Serialize)]
 #[serde(rename_all = "camelCase")]
 struct JsMesh3dReport {
-    complete: bool,
     steiner_points: usize,
-    conform: ConformReport,
-    refine: RefineReport,
-    exudation: ExudationReport,
-    stages: Vec<StageQuality>,
-    quality: TetQuality,
+    #[serde(flatten)]
+    report: Mesh3dReport,
 }
 
 /// A tetrahedral mesh of a polyhedron: its arrays, each taken once, and its report.
@@ -109,10 +103,7 @@ pub fn mesh3d(
         return Err(e);
     }
     let steiner = (m.vertices.len() / 3).saturating_sub(poly.vertex_count());
-    let r = m.report.clone();
-    let (conform, refine, exudation, stages, quality) = (r.conform, r.refine, r.exudation, r.stages, r.quality);
-    let report =
-        JsMesh3dReport { complete: r.complete, steiner_points: steiner, conform, refine, exudation, stages, quality };
+    let report = JsMesh3dReport { steiner_points: steiner, report: m.report.clone() };
     let neighbors = crustmesh::mesh3d::tetrahedron_neighbors(&m.tetrahedra).map_err(js_error)?;
     let mut triangle_facets = vec![u32::MAX; poly.triangle_count()];
     for (f, ts) in m.facets.iter().enumerate() {

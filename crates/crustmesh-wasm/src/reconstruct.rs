@@ -37,46 +37,29 @@ fn curves(points: &[f64], offsets: &[u32], closed: &[u8]) -> Result<Vec<Curve>, 
 
 /// A reconstruction's arrays.
 #[wasm_bindgen]
+#[derive(Default)]
 pub struct RawReconstruction {
     edges: Vec<u32>,
     chain_ids: Vec<u32>,
     chain_offsets: Vec<u32>,
     closed: Vec<u8>,
     manifold: Vec<u8>,
-    stages: Option<Stages>,
-    delaunay: Option<DelaunayPart>,
-}
-
-/// Del(S) in Delaunator's order and its Voronoi vertices, when asked for.
-struct DelaunayPart {
-    triangles: Vec<u32>,
-    halfedges: Vec<i32>,
-    hull: Vec<u32>,
-    voronoi_vertices: Vec<f64>,
-}
-
-impl DelaunayPart {
-    fn new(t: crustmesh::Triangulation, voronoi_vertices: Vec<f64>) -> DelaunayPart {
-        let t = t.into_orientation(Orientation::Clockwise);
-        DelaunayPart { triangles: t.triangles, halfedges: t.halfedges, hull: t.hull, voronoi_vertices }
-    }
-}
-
-struct Stages {
+    has_stages: bool,
     voronoi_vertices: Vec<f64>,
     combined_points: Vec<f64>,
     combined_triangles: Vec<u32>,
     combined_halfedges: Vec<i32>,
     combined_hull: Vec<u32>,
     discarded: Vec<u32>,
+    has_delaunay: bool,
+    delaunay_triangles: Vec<u32>,
+    delaunay_halfedges: Vec<i32>,
+    delaunay_hull: Vec<u32>,
+    delaunay_voronoi_vertices: Vec<f64>,
 }
 
 impl RawReconstruction {
-    fn new(r: Reconstruction, stages: Option<Stages>) -> RawReconstruction {
-        RawReconstruction::with_delaunay(r, stages, None)
-    }
-
-    fn with_delaunay(r: Reconstruction, stages: Option<Stages>, delaunay: Option<DelaunayPart>) -> RawReconstruction {
+    fn new(r: Reconstruction) -> RawReconstruction {
         let mut chain_offsets = vec![0u32];
         let mut chain_ids = Vec::new();
         for c in &r.curves {
@@ -89,8 +72,20 @@ impl RawReconstruction {
             chain_offsets,
             closed: r.closed.iter().map(|&b| b as u8).collect(),
             manifold: r.manifold.iter().map(|&b| b as u8).collect(),
-            stages,
-            delaunay,
+            ..RawReconstruction::default()
+        }
+    }
+
+    /// With Del(S) (in Delaunator's order) and its Voronoi vertices.
+    fn with_delaunay(self, t: crustmesh::Triangulation, voronoi_vertices: Vec<f64>) -> RawReconstruction {
+        let t = t.into_orientation(Orientation::Clockwise);
+        RawReconstruction {
+            has_delaunay: true,
+            delaunay_triangles: t.triangles,
+            delaunay_halfedges: t.halfedges,
+            delaunay_hull: t.hull,
+            delaunay_voronoi_vertices: voronoi_vertices,
+            ..self
         }
     }
 }
@@ -106,70 +101,31 @@ gets!(RawReconstruction {
     closed closed: Vec<u8>;
     /// 1 per manifold chain.
     manifold manifold: Vec<u8>;
-});
-
-#[wasm_bindgen]
-impl RawReconstruction {
     /// Whether the stages were computed.
-    #[wasm_bindgen(js_name = hasStages)]
-    pub fn has_stages(&self) -> bool {
-        self.stages.is_some()
-    }
+    hasStages has_stages: bool;
     /// The Voronoi vertices used (x, y per vertex).
-    #[wasm_bindgen(js_name = voronoiVertices)]
-    pub fn voronoi_vertices(&self) -> Vec<f64> {
-        self.stages.as_ref().map(|s| s.voronoi_vertices.clone()).unwrap_or_default()
-    }
+    voronoiVertices voronoi_vertices: Vec<f64>;
     /// Samples then Voronoi vertices.
-    #[wasm_bindgen(js_name = combinedPoints)]
-    pub fn combined_points(&self) -> Vec<f64> {
-        self.stages.as_ref().map(|s| s.combined_points.clone()).unwrap_or_default()
-    }
+    combinedPoints combined_points: Vec<f64>;
     /// Triangles of Del(S u V), Delaunator's order.
-    #[wasm_bindgen(js_name = combinedTriangles)]
-    pub fn combined_triangles(&self) -> Vec<u32> {
-        self.stages.as_ref().map(|s| s.combined_triangles.clone()).unwrap_or_default()
-    }
+    combinedTriangles combined_triangles: Vec<u32>;
     /// Halfedges of Del(S u V).
-    #[wasm_bindgen(js_name = combinedHalfedges)]
-    pub fn combined_halfedges(&self) -> Vec<i32> {
-        self.stages.as_ref().map(|s| s.combined_halfedges.clone()).unwrap_or_default()
-    }
+    combinedHalfedges combined_halfedges: Vec<i32>;
     /// Hull of Del(S u V).
-    #[wasm_bindgen(js_name = combinedHull)]
-    pub fn combined_hull(&self) -> Vec<u32> {
-        self.stages.as_ref().map(|s| s.combined_hull.clone()).unwrap_or_default()
-    }
+    combinedHull combined_hull: Vec<u32>;
     /// Delaunay edges of the samples that the crust drops.
-    pub fn discarded(&self) -> Vec<u32> {
-        self.stages.as_ref().map(|s| s.discarded.clone()).unwrap_or_default()
-    }
+    discarded discarded: Vec<u32>;
     /// Whether Del(S) was kept.
-    #[wasm_bindgen(js_name = hasDelaunay)]
-    pub fn has_delaunay(&self) -> bool {
-        self.delaunay.is_some()
-    }
+    hasDelaunay has_delaunay: bool;
     /// Triangles of Del(S), Delaunator's order.
-    #[wasm_bindgen(js_name = delaunayTriangles)]
-    pub fn delaunay_triangles(&self) -> Vec<u32> {
-        self.delaunay.as_ref().map(|d| d.triangles.clone()).unwrap_or_default()
-    }
+    delaunayTriangles delaunay_triangles: Vec<u32>;
     /// Halfedges of Del(S).
-    #[wasm_bindgen(js_name = delaunayHalfedges)]
-    pub fn delaunay_halfedges(&self) -> Vec<i32> {
-        self.delaunay.as_ref().map(|d| d.halfedges.clone()).unwrap_or_default()
-    }
+    delaunayHalfedges delaunay_halfedges: Vec<i32>;
     /// Hull of Del(S).
-    #[wasm_bindgen(js_name = delaunayHull)]
-    pub fn delaunay_hull(&self) -> Vec<u32> {
-        self.delaunay.as_ref().map(|d| d.hull.clone()).unwrap_or_default()
-    }
+    delaunayHull delaunay_hull: Vec<u32>;
     /// The Voronoi vertices of Del(S) within the exact range.
-    #[wasm_bindgen(js_name = delaunayVoronoiVertices)]
-    pub fn delaunay_voronoi_vertices(&self) -> Vec<f64> {
-        self.delaunay.as_ref().map(|d| d.voronoi_vertices.clone()).unwrap_or_default()
-    }
-}
+    delaunayVoronoiVertices delaunay_voronoi_vertices: Vec<f64>;
+});
 
 #[derive(Deserialize, Default)]
 #[serde(deny_unknown_fields, rename_all = "camelCase")]
@@ -191,30 +147,30 @@ pub fn crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction
     if !o.stages {
         if o.delaunay {
             let c = crustmesh::crust_with_delaunay(coords).map_err(js_error)?;
-            let d = DelaunayPart::new(c.delaunay, c.voronoi_vertices);
-            return Ok(RawReconstruction::with_delaunay(c.result, None, Some(d)));
+            return Ok(RawReconstruction::new(c.result).with_delaunay(c.delaunay, c.voronoi_vertices));
         }
-        return Ok(RawReconstruction::new(crustmesh::crust(coords).map_err(js_error)?, None));
+        return Ok(RawReconstruction::new(crustmesh::crust(coords).map_err(js_error)?));
     }
     let s = crustmesh::crust_stages(coords).map_err(js_error)?;
-    let d = o.delaunay.then(|| DelaunayPart::new(s.delaunay, s.voronoi_vertices.clone()));
     let combined = s.combined.into_orientation(Orientation::Clockwise);
-    let stages = Stages {
-        voronoi_vertices: s.voronoi_vertices,
+    let r = RawReconstruction {
+        has_stages: true,
+        voronoi_vertices: s.voronoi_vertices.clone(),
         combined_points: s.combined_points,
         combined_triangles: combined.triangles,
         combined_halfedges: combined.halfedges,
         combined_hull: combined.hull,
         discarded: s.discarded,
+        ..RawReconstruction::new(s.result)
     };
-    Ok(RawReconstruction::with_delaunay(s.result, Some(stages), d))
+    Ok(if o.delaunay { r.with_delaunay(s.delaunay, s.voronoi_vertices) } else { r })
 }
 
 /// NN-crust of samples.
 #[wasm_bindgen(js_name = nnCrust)]
 pub fn nn_crust(coords: &[f64], options_value: JsValue) -> Result<RawReconstruction, JsError> {
     let _: NoOptions = options(options_value, "options", &[])?;
-    Ok(RawReconstruction::new(crustmesh::nn_crust(coords).map_err(js_error)?, None))
+    Ok(RawReconstruction::new(crustmesh::nn_crust(coords).map_err(js_error)?))
 }
 
 /// The lfs of curves, kept for many questions (sampling at several epsilons, lfs at points).

@@ -104,11 +104,11 @@ pub struct RawSurface3d {
     unused: Vec<u32>,
     closed: bool,
     oriented_manifold: bool,
-    components: usize,
-    euler: i64,
-    genus: Option<i64>,
-    non_manifold_edges: usize,
-    non_manifold_vertices: usize,
+    components: f64,
+    euler_characteristic: f64,
+    genus: Option<f64>,
+    non_manifold_edges: f64,
+    non_manifold_vertices: f64,
     loop_ids: Vec<u32>,
     loop_offsets: Vec<u32>,
     poles: Option<RawPoles>,
@@ -127,10 +127,6 @@ impl RawSurface3d {
             loop_ids.extend_from_slice(l);
             loop_offsets.push(loop_ids.len() as u32);
         }
-        let closed = report.is_closed_manifold();
-        let oriented_manifold = report.is_oriented_manifold();
-        let (components, euler, genus) = (report.components, report.euler_characteristic(), report.genus());
-        let (non_manifold_edges, non_manifold_vertices) = (report.non_manifold_edges, report.non_manifold_vertices);
         let has_stages = r.stages.is_some();
         let (poles, candidates, filtered, pruned) = match r.stages {
             Some(s) => (Some(RawPoles::new(s.poles, coords)), s.candidates, s.filtered, s.pruned),
@@ -140,13 +136,13 @@ impl RawSurface3d {
             vertices: r.surface.vertices,
             triangles: r.surface.triangles,
             unused: r.unused,
-            closed,
-            oriented_manifold,
-            components,
-            euler,
-            genus,
-            non_manifold_edges,
-            non_manifold_vertices,
+            closed: report.is_closed_manifold(),
+            oriented_manifold: report.is_oriented_manifold(),
+            components: report.components as f64,
+            euler_characteristic: report.euler_characteristic() as f64,
+            genus: report.genus().map(|g| g as f64),
+            non_manifold_edges: report.non_manifold_edges as f64,
+            non_manifold_vertices: report.non_manifold_vertices as f64,
             loop_ids,
             loop_offsets,
             poles,
@@ -184,35 +180,20 @@ gets!(getter RawSurface3d {
     orientedManifold oriented_manifold: bool;
     /// Whether the stages were kept.
     hasStages has_stages: bool;
+    /// Connected components through shared edges.
+    components components: f64;
+    /// V - E + F.
+    eulerCharacteristic euler_characteristic: f64;
+    /// The genus of a closed connected surface, else undefined.
+    genus genus: Option<f64>;
+    /// Edges with three or more triangles.
+    nonManifoldEdges non_manifold_edges: f64;
+    /// Vertices whose triangles form more than one fan.
+    nonManifoldVertices non_manifold_vertices: f64;
 });
 
 #[wasm_bindgen]
 impl RawSurface3d {
-    /// Connected components through shared edges.
-    #[wasm_bindgen(getter)]
-    pub fn components(&self) -> f64 {
-        self.components as f64
-    }
-    /// V - E + F.
-    #[wasm_bindgen(getter, js_name = eulerCharacteristic)]
-    pub fn euler_characteristic(&self) -> f64 {
-        self.euler as f64
-    }
-    /// The genus of a closed connected surface, else undefined.
-    #[wasm_bindgen(getter)]
-    pub fn genus(&self) -> Option<f64> {
-        self.genus.map(|g| g as f64)
-    }
-    /// Edges with three or more triangles.
-    #[wasm_bindgen(getter, js_name = nonManifoldEdges)]
-    pub fn non_manifold_edges(&self) -> f64 {
-        self.non_manifold_edges as f64
-    }
-    /// Vertices whose triangles form more than one fan.
-    #[wasm_bindgen(getter, js_name = nonManifoldVertices)]
-    pub fn non_manifold_vertices(&self) -> f64 {
-        self.non_manifold_vertices as f64
-    }
     /// The stages' poles (taken once; undefined without stages).
     #[wasm_bindgen(js_name = takePoles)]
     pub fn take_poles(&mut self) -> Option<RawPoles> {

@@ -242,6 +242,8 @@ pub struct StageQuality {
 
 /// What [`mesh3d`] did.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct Mesh3dReport {
     /// The boundary conformed and every tetrahedron met the bounds after refinement.
     pub complete: bool,
