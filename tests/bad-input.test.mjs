@@ -300,7 +300,7 @@ test('readSurface and writeSurface: the bad-input rows of files and surfaces', (
   row('readSurface: empty .xyz', null, () => readSurface('', 'xyz'), (r) => assert.equal(r.vertices.length, 0));
   row('readSurface: bytes of the wrong type', null, () => readSurface([1, 2, 3], 'off'), /bytes: expected a Uint8Array or a string/);
   const SURFACES = [
-    ['an id out of range', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, 1, 3] }, /surface\.triangles\[2\] = 3: out of range/],
+    ['an id out of range', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, 1, 3] }, /surface\.triangles: vertex id 3 at index 2 is out of range, there are 3 vertices/],
     ['a negative id', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, -1, 2] }, /surface\.triangles\[1\] is -1: expected a vertex id/],
     ['ids not a multiple of 3', { vertices: [0, 0, 0, 1, 0, 0, 0, 1, 0], triangles: [0, 1] }, /surface\.triangles: length 2 is not a multiple of 3/],
     ['NaN vertex', { vertices: [0, NaN, 0], triangles: [] }, /surface\.vertices\[1\] is NaN/],
@@ -419,12 +419,12 @@ const OPTIONS = [
   ['FeatureSize', () => { const f = new FeatureSize(ellipse); f.free(); f.atVertices(); }, /FeatureSize: used after free\(\)/],
   ['lloyd', () => lloyd(good, { iterations: 'ten' }), /options\.iterations: invalid type: string "ten"/],
   ['lloyd', () => lloyd(good, { iteration: 3 }), /options: unknown field `iteration`, expected one of iterations/],
-  ['lloyd', () => lloyd(good, { iterations: -1 }), /options\.iterations: -1: expected a number >= 0/],
+  ['lloyd', () => lloyd(good, { iterations: -1 }), /options\.iterations: -1: expected a non-negative integer/],
   ['lloyd', () => lloyd(good, { density: 'even' }), /options\.density: unknown variant `even`/],
   ['odt', () => odt(good, { boundary: 'slid' }), /options\.boundary: unknown variant `slid`/],
   ['odt', () => odt(good, { timeLimit: -1 }), /timeLimit: -1: expected a number of milliseconds >= 0/],
   ['odt', () => odt(good, { iteratons: 1 }), /options: unknown field `iteratons`/],
-  ['optimize', () => optimize(P, { step: 1 }), /options: unknown field `step`, expected one of smoothing, steps, rounds/],
+  ['optimize', () => optimize(P, { step: 1 }), /options: unknown field `step`, expected one of refine, smoothing, steps, rounds, smooth/],
   ['optimize', () => optimize(P, { refine: { minAngle: 'thirty' } }), /minAngle: invalid type: string "thirty"/],
   ['optimize', () => optimize(P, { smooth: { iteration: 1 } }), /options\.smooth: unknown field `iteration`/],
   ['optimize', () => optimize(P, { smoothing: 'laplace' }), /options\.smoothing: unknown variant `laplace`/],

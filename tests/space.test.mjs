@@ -389,7 +389,7 @@ test('bad input: a plain Error naming the problem, and the next call still works
     [() => surfaceSamples({ kind: 'sphere', radius: 1 }, -1), /n: -1: expected a non-negative integer/],
     [() => surfaceSamples({ kind: 'sphere', radius: 1 }, 2.5), /n: 2\.5: expected a non-negative integer/],
     [() => surfaceSamples({ kind: 'sphere', radius: 1 }, 10, -3), /seed: -3: expected a non-negative integer/],
-    [() => writeSurface({ vertices: [0, 0, 0], triangles: [0, 1, 2] }, 'off'), /surface\.triangles\[1\] = 1: out of range/],
+    [() => writeSurface({ vertices: [0, 0, 0], triangles: [0, 1, 2] }, 'off'), /surface\.triangles: vertex id 1 at index 1 is out of range/],
     [() => writeSurface({ vertices: [0, 0, NaN] }, 'off'), /surface\.vertices\[2\] is NaN/],
     [() => writeSurface({ vertices: [0, 0] }, 'obj'), /surface\.vertices: length 2 is not a multiple of 3/],
   ];
