@@ -95,23 +95,17 @@ pub(crate) fn option_error<T: DeserializeOwned>(what: &str) -> impl Fn(Error) ->
     }
 }
 
-/// Whether a core error names a surface's `vertices` or `triangles`.
-pub(crate) fn is_surface_error(e: &Error) -> bool {
+/// A core error naming a surface's `vertices` or `triangles`, as the JS caller wrote them
+/// (`surface.vertices[4]`); `None` for other errors.
+pub(crate) fn surface_error(e: &Error) -> Option<JsError> {
     match e {
         Error::OddLength { argument, .. }
         | Error::NonFinite { argument, .. }
         | Error::OutOfRange { argument, .. }
-        | Error::InvalidArgument { argument, .. } => matches!(*argument, "vertices" | "triangles"),
-        _ => false,
-    }
-}
-
-/// A core error with a surface's arrays named as the JS caller wrote them: `surface.vertices[4]`.
-pub(crate) fn surface_error(e: Error) -> JsError {
-    if is_surface_error(&e) {
-        JsError::new(&format!("surface.{e}"))
-    } else {
-        js_error(e)
+        | Error::InvalidArgument { argument, .. } => {
+            matches!(*argument, "vertices" | "triangles").then(|| JsError::new(&format!("surface.{e}")))
+        }
+        _ => None,
     }
 }
 
@@ -293,7 +287,7 @@ takes!(RawVoronoi {
 /// counter-clockwise on a y-down screen (clockwise with y up).
 #[wasm_bindgen]
 pub fn orient2d(ax: f64, ay: f64, bx: f64, by: f64, cx: f64, cy: f64) -> f64 {
-    -crustmesh::predicates::orient2d([ax, ay], [bx, by], [cx, cy])
+    Orientation::Clockwise.orient2d([ax, ay], [bx, by], [cx, cy])
 }
 
 /// Exact in-circle test in the JS convention (npm `robust-predicates`): for a, b, c in the JS

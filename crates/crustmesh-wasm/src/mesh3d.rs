@@ -14,10 +14,7 @@ use wasm_bindgen::prelude::*;
 /// A core error with the names the JS caller wrote: `options.radiusEdge`, `surface.vertices[4]`,
 /// `surface.triangles`.
 fn mesh3d_error(e: Error) -> JsError {
-    if crate::is_surface_error(&e) {
-        return surface_error(e);
-    }
-    option_error::<Mesh3dOptions>("options")(e)
+    surface_error(&e).unwrap_or_else(|| option_error::<Mesh3dOptions>("options")(e))
 }
 
 /// The report for JS: the Steiner points counted, then the core's report.

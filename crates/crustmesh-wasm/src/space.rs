@@ -343,5 +343,5 @@ pub fn write_surface(vertices: &[f64], triangles: &[u32], format: &str) -> Resul
         "obj" => points3d::Format::Obj,
         other => return Err(JsError::new(&format!("format: {other:?}: expected \"off\", \"ply\" or \"obj\""))),
     };
-    points3d::write(vertices, triangles, format).map_err(surface_error)
+    points3d::write(vertices, triangles, format).map_err(|e| surface_error(&e).unwrap_or_else(|| js_error(e)))
 }

@@ -117,3 +117,20 @@ fn the_parser_finds_a_drifted_name() {
     assert_eq!(names, ["minAngle", "maxAreaa"]);
     assert!(!field_names::<RefineOptions>().contains(&"maxAreaa"));
 }
+
+#[test]
+fn counts_read_from_numbers() {
+    use crustmesh::options::{count, finite_count};
+    let f = |v: f64| count(IntoDeserializer::<ValueError>::into_deserializer(v)).map_err(|e| e.to_string());
+    assert_eq!(f(3.0), Ok(3));
+    assert_eq!(f(f64::INFINITY), Ok(u32::MAX as usize));
+    assert_eq!(f(1.5), Err("1.5: expected a non-negative integer (Infinity: no limit)".to_string()));
+    assert_eq!(f(-1.0), Err("-1: expected a non-negative integer (Infinity: no limit)".to_string()));
+    assert!(f(f64::NAN).is_err());
+    let g = |v: f64| finite_count(IntoDeserializer::<ValueError>::into_deserializer(v)).map_err(|e| e.to_string());
+    assert_eq!(g(4.0), Ok(4));
+    assert_eq!(g(f64::INFINITY), Err("Infinity: expected a non-negative integer".to_string()));
+    let i = |v: i64| count(IntoDeserializer::<ValueError>::into_deserializer(v)).map_err(|e| e.to_string());
+    assert_eq!(i(7), Ok(7));
+    assert!(i(-2).is_err());
+}

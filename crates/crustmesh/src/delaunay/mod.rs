@@ -78,6 +78,17 @@ impl Orientation {
             Orientation::Clockwise => [t[0], t[2], t[1]],
         }
     }
+
+    /// The exact orientation of `a, b, c` in this sense: positive when they turn this way
+    /// (counter-clockwise: [`crate::kernel::predicates::orient2d`]; clockwise, Delaunator's and npm
+    /// `robust-predicates`' convention: its negation).
+    pub fn orient2d(self, a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+        let d = crate::kernel::predicates::orient2d(a, b, c);
+        match self {
+            Orientation::CounterClockwise => d,
+            Orientation::Clockwise => -d,
+        }
+    }
 }
 
 /// A Delaunay triangulation in Delaunator's flat data model. See the [module docs](self).
