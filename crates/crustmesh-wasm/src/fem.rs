@@ -7,73 +7,10 @@
 //! a non-number records the first failure and returns NaN, which stops the core at once; the
 //! recorded message (naming `f`, `g` or `exact` and the point) is then the error.
 
-use crate::js_error;
-use crate::reconstruct::options;
+use crate::{js_error, option_error, options};
 use crustmesh::fem::{Poisson, PoissonSolution, Preconditioner, SolveOptions};
 use crustmesh::mesh::Mesh2D;
-use serde::Deserialize;
 use wasm_bindgen::prelude::*;
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields, rename_all = "camelCase", default)]
-struct JsSolveOptions {
-    tolerance: f64,
-    max_iterations: f64,
-    preconditioner: JsPreconditioner,
-    relaxation: f64,
-    lanczos_steps: f64,
-    lanczos_tolerance: f64,
-}
-
-#[derive(Deserialize, Default, Clone, Copy)]
-#[serde(rename_all = "camelCase")]
-enum JsPreconditioner {
-    #[default]
-    IncompleteCholesky,
-    Jacobi,
-    None,
-}
-
-impl Default for JsSolveOptions {
-    fn default() -> Self {
-        let d = SolveOptions::default();
-        JsSolveOptions {
-            tolerance: d.tolerance,
-            max_iterations: d.max_iterations as f64,
-            preconditioner: JsPreconditioner::IncompleteCholesky,
-            relaxation: d.relaxation,
-            lanczos_steps: d.lanczos_steps as f64,
-            lanczos_tolerance: d.lanczos_tolerance,
-        }
-    }
-}
-
-const SOLVE_FIELDS: &[&str] =
-    &["tolerance", "maxIterations", "preconditioner", "relaxation", "lanczosSteps", "lanczosTolerance"];
-
-/// A count from JS: a non-negative integer (Infinity: as many as fit).
-fn count(v: f64, name: &str) -> Result<usize, JsError> {
-    if v.is_nan() || v < 0.0 || (v.is_finite() && v.fract() != 0.0) {
-        return Err(JsError::new(&format!("options.{name}: {v}: expected a non-negative integer")));
-    }
-    Ok(v.min(u32::MAX as f64) as usize)
-}
-
-fn solve_options(value: JsValue) -> Result<SolveOptions, JsError> {
-    let o: JsSolveOptions = options(value, "options", SOLVE_FIELDS)?;
-    Ok(SolveOptions {
-        tolerance: o.tolerance,
-        max_iterations: count(o.max_iterations, "maxIterations")?,
-        preconditioner: match o.preconditioner {
-            JsPreconditioner::IncompleteCholesky => Preconditioner::IncompleteCholesky,
-            JsPreconditioner::Jacobi => Preconditioner::Jacobi,
-            JsPreconditioner::None => Preconditioner::None,
-        },
-        relaxation: o.relaxation,
-        lanczos_steps: count(o.lanczos_steps, "lanczosSteps")?,
-        lanczos_tolerance: o.lanczos_tolerance,
-    })
-}
 
 fn preconditioner_name(p: Preconditioner) -> &'static str {
     match p {
@@ -96,18 +33,6 @@ impl RawPoisson {
     pub fn take_u(&mut self) -> Vec<f64> {
         std::mem::take(&mut self.solution.u)
     }
-    /// CG iterations.
-    pub fn iterations(&self) -> u32 {
-        self.solution.iterations as u32
-    }
-    /// Whether CG reached the tolerance.
-    pub fn converged(&self) -> bool {
-        self.solution.converged
-    }
-    /// Final relative residual.
-    pub fn residual(&self) -> f64 {
-        self.solution.residual
-    }
     /// L2 error (undefined without an exact solution).
     #[wasm_bindgen(js_name = l2Error)]
     pub fn l2_error(&self) -> Option<f64> {
@@ -123,43 +48,34 @@ impl RawPoisson {
     pub fn h1_error(&self) -> Option<f64> {
         self.solution.h1_error
     }
-    /// Condition estimate of the stiffness matrix.
-    pub fn condition(&self) -> f64 {
-        self.solution.condition
-    }
-    /// Smallest eigenvalue estimate.
-    #[wasm_bindgen(js_name = lambdaMin)]
-    pub fn lambda_min(&self) -> f64 {
-        self.solution.lambda_min
-    }
-    /// Largest eigenvalue estimate.
-    #[wasm_bindgen(js_name = lambdaMax)]
-    pub fn lambda_max(&self) -> f64 {
-        self.solution.lambda_max
-    }
-    /// Condition estimate of the preconditioned matrix.
-    #[wasm_bindgen(js_name = preconditionedCondition)]
-    pub fn preconditioned_condition(&self) -> f64 {
-        self.solution.preconditioned_condition
-    }
     /// The preconditioner that ran: 'incompleteCholesky', 'jacobi' or 'none'.
     pub fn preconditioner(&self) -> String {
         preconditioner_name(self.solution.preconditioner).to_string()
     }
-    /// Interior unknowns.
-    pub fn unknowns(&self) -> u32 {
-        self.solution.unknowns as u32
-    }
-    /// Boundary vertices.
-    #[wasm_bindgen(js_name = boundaryVertices)]
-    pub fn boundary_vertices(&self) -> u32 {
-        self.solution.boundary_vertices as u32
-    }
-    /// Stored nonzeros of the matrix.
-    pub fn nonzeros(&self) -> u32 {
-        self.solution.nonzeros as u32
-    }
 }
+
+gets!(RawPoisson.solution {
+    /// CG iterations.
+    iterations iterations: u32;
+    /// Whether CG reached the tolerance.
+    converged converged: bool;
+    /// Final relative residual.
+    residual residual: f64;
+    /// Condition estimate of the stiffness matrix.
+    condition condition: f64;
+    /// Smallest eigenvalue estimate.
+    lambdaMin lambda_min: f64;
+    /// Largest eigenvalue estimate.
+    lambdaMax lambda_max: f64;
+    /// Condition estimate of the preconditioned matrix.
+    preconditionedCondition preconditioned_condition: f64;
+    /// Interior unknowns.
+    unknowns unknowns: u32;
+    /// Boundary vertices.
+    boundaryVertices boundary_vertices: u32;
+    /// Stored nonzeros of the matrix.
+    nonzeros nonzeros: u32;
+});
 
 fn mesh(vertices: &[f64], triangles: &[u32]) -> Result<Mesh2D, JsError> {
     Mesh2D::from_parts_in(vertices.to_vec(), triangles.to_vec(), Vec::new(), crustmesh::Orientation::Clockwise)
@@ -179,13 +95,14 @@ pub fn solve_poisson(
     exact: &[f64],
     options_value: JsValue,
 ) -> Result<RawPoisson, JsError> {
-    let o = solve_options(options_value)?;
+    let o: SolveOptions = options(options_value, "options", &[])?;
     let mesh = mesh(vertices, triangles)?;
     let mut problem = Poisson::tabulated(f, g);
     if !exact.is_empty() {
         problem = problem.with_exact_values(exact);
     }
-    let solution = crustmesh::fem::solve_poisson(&mesh, &problem, &o).map_err(js_error)?;
+    let solution =
+        crustmesh::fem::solve_poisson(&mesh, &problem, &o).map_err(option_error::<SolveOptions>("options"))?;
     Ok(RawPoisson { solution })
 }
 

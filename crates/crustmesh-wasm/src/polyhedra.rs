@@ -5,7 +5,6 @@
 //! (the TypeScript wrapper names and defaults them).
 
 use crate::js_error;
-use crate::mesh3d::JsTetQuality;
 use crustmesh::geometry::{circumcenter_3d, triangle_circumcenter_3d};
 use crustmesh::mesh3d::quality;
 use crustmesh::polyhedron::{self, Polyhedron};
@@ -194,7 +193,7 @@ pub fn tet_quality(vertices: &[f64], tetrahedra: &[u32], sliver_angle: f64) -> R
         return Err(JsError::new(&format!("sliverAngle: {sliver_angle}: expected degrees in [0, 180]")));
     }
     let q = quality::tet_quality(vertices, tetrahedra, sliver_angle);
-    serde_wasm_bindgen::to_value(&JsTetQuality::new(&q, None)).map_err(|e| JsError::new(&format!("quality: {e}")))
+    serde_wasm_bindgen::to_value(&q).map_err(|e| JsError::new(&format!("quality: {e}")))
 }
 
 /// The circumcentre (x, y, z) of each cell of `corners` vertex ids: 3, a triangle (the centre of

@@ -126,16 +126,20 @@ impl Default for ConformOptions {
 }
 
 impl ConformOptions {
-    pub(super) fn check(&self) -> Result<()> {
+    /// Checks the values: `encroachmentMargin` in [0, 0.5), `protectBelowDegrees` in [0, 180].
+    ///
+    /// # Errors
+    /// [`Error::InvalidArgument`] naming the option (camelCase).
+    pub fn check(&self) -> Result<()> {
         if !(self.encroachment_margin.is_finite() && (0.0..0.5).contains(&self.encroachment_margin)) {
             return Err(Error::InvalidArgument {
-                argument: "encroachment_margin",
+                argument: "encroachmentMargin",
                 message: format!("must be in [0, 0.5), got {}", self.encroachment_margin),
             });
         }
         if !(self.protect_below_degrees.is_finite() && (0.0..=180.0).contains(&self.protect_below_degrees)) {
             return Err(Error::InvalidArgument {
-                argument: "protect_below_degrees",
+                argument: "protectBelowDegrees",
                 message: format!("must be in [0, 180], got {}", self.protect_below_degrees),
             });
         }
@@ -145,6 +149,8 @@ impl ConformOptions {
 
 /// What [`conforming`] did.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub struct ConformReport {
     /// Every subsegment and subface recovered and unencroached (subfaces: when
     /// [`ConformOptions::split_encroached_subfaces`]), and the inside consistent.
@@ -162,7 +168,9 @@ pub struct ConformReport {
     pub missing_subfaces: usize,
     /// Faces where the flood fill met a contradiction (0 when the boundary is recovered).
     pub inconsistent_faces: usize,
-    /// Constructed points that rounded onto an existing vertex (not inserted).
+    /// Constructed points that rounded onto an existing vertex (not inserted; not in the npm
+    /// package's report).
+    #[cfg_attr(feature = "serde", serde(skip_serializing))]
     pub duplicates: usize,
 }
 
