@@ -27,7 +27,7 @@ test('triangleAngles and minAngles: angles summing to 180, the smallest as quali
     assert.ok(mins[t] >= 25 - 1e-9, `triangle ${t}: ${mins[t]} meets the bound`);
   }
   assert.equal(Math.min(...mins), quality(mesh).minAngle);
-  assert.throws(() => minAngles([0, 0, 1, 0, 0, 1], [0, 1, 3]), /triangles\[2\] = 3: out of range, there are 3 vertices/);
+  assert.throws(() => minAngles([0, 0, 1, 0, 0, 1], [0, 1, 3]), /triangles: vertex id 3 at index 2 is out of range, there are 3 vertices/);
   assert.throws(() => minAngles([0, 0, 1, 0, 0, 1], [0, 1, 1.5]), /triangles\[2\] is 1\.5: expected a vertex id/);
 });
 

@@ -233,7 +233,7 @@ test('dihedralAngles, minDihedrals, radiusEdgeRatios and tetQuality: as computed
   for (const j of [0, 1, 3]) assert.equal(collinear[j], 0, 'zero along the edges of the face 0 1 2 without area');
   assert.equal(radiusEdgeRatios(flat, [0, 1, 2, 3])[0], Infinity);
   // Bad input.
-  assert.throws(() => minDihedrals(regular, [0, 1, 2, 4]), /tetrahedra\[3\] = 4: out of range, there are 4 vertices/);
+  assert.throws(() => minDihedrals(regular, [0, 1, 2, 4]), /tetrahedra: vertex id 4 at index 3 is out of range, there are 4 vertices/);
   assert.throws(() => minDihedrals(regular, [0, 1, 2]), /tetrahedra: length 3 is not a multiple of 4/);
   assert.throws(() => minDihedrals(regular, [0, 1, 2, -3]), /tetrahedra\[3\] is -3: expected a vertex id/);
   assert.throws(() => tetQuality(regular, [0, 1, 2, 3], -1), /sliverAngle: -1/);

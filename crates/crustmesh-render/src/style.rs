@@ -99,6 +99,19 @@ impl Style {
     }
 }
 
+/// The colour map `name` ("viridis", the only one) at each value (clamped to [0, 1], NaN as 0), as
+/// 0xRRGGBBAA with the alpha `round(255 alpha)`; an error naming `name` or `alpha` (in [0, 1]).
+pub fn colormap(name: &str, values: &[f64], alpha: f64) -> Result<Vec<u32>, String> {
+    if name != "viridis" {
+        return Err(format!("name: {name:?}: expected \"viridis\""));
+    }
+    if !(alpha.is_finite() && (0.0..=1.0).contains(&alpha)) {
+        return Err(format!("alpha: {alpha}: expected a number in [0, 1]"));
+    }
+    let a = (255.0 * alpha).round() as u32;
+    Ok(values.iter().map(|&t| (viridis(t).to_u32() & 0xffff_ff00) | a).collect())
+}
+
 /// A sequential colour map (viridis, sampled) for values in `[0, 1]`, colour-blind safe.
 pub fn viridis(t: f64) -> Rgba {
     const STOPS: [(u8, u8, u8); 9] = [

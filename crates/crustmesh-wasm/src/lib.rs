@@ -55,14 +55,14 @@ mod triangle_files;
 mod view3d;
 
 pub use fem::{poisson_error_points, solve_poisson, RawPoisson};
-pub use measures::{colormap, min_angles, triangle_angles};
+pub use measures::{
+    circumcenters_3d, colormap, dihedral_angles, min_angles, min_dihedrals, radius_edge_ratios, tet_quality,
+    triangle_angles,
+};
 pub use mesh3d::{mesh3d, RawMesh3d};
 pub use meshing::{conforming, constrained, refine, triangulate_polygon, RawMesh, RawRefiner};
 pub use optimize::{cvt_cells_js, lloyd, odt, optimize, quality, RawCells, RawOptimized, RawSmoothed};
-pub use polyhedra::{
-    circumcenters_3d, dihedral_angles, min_dihedrals, polyhedron, radius_edge_ratios, sharp_edges, tet_quality,
-    RawPolyhedron,
-};
+pub use polyhedra::{polyhedron, sharp_edges, RawPolyhedron};
 
 pub use reconstruct::{
     crust, freehand_curve, nn_crust, parametric_curve, RawFeatureSize, RawMedialAxis, RawReconstruction, RawSample,
@@ -146,6 +146,28 @@ pub(crate) fn options<T: DeserializeOwned + Default>(value: JsValue, what: &str,
         }
         serde_error(what, e)
     })
+}
+
+/// Reads `shape`, an object `{ kind, ...fields }`, into the core's enum tagged by `kind`: `kinds`
+/// lists each kind with its fields (an unknown kind is named as such, not by its first field).
+pub(crate) fn tagged<T: DeserializeOwned>(shape: JsValue, kinds: &[(&str, &[&str])]) -> Result<T, JsError> {
+    let kind = if shape.is_object() {
+        js_sys::Reflect::get(&shape, &JsValue::from_str("kind")).ok().and_then(|k| k.as_string())
+    } else {
+        None
+    };
+    let fields = match kind.as_deref() {
+        None => Vec::new(),
+        Some(k) => match kinds.iter().find(|(name, _)| *name == k) {
+            Some((_, fields)) => fields.to_vec(),
+            None => {
+                let names: Vec<String> = kinds.iter().map(|(name, _)| format!("{name:?}")).collect();
+                return Err(JsError::new(&format!("shape.kind: {k:?}: expected one of {}", names.join(", "))));
+            }
+        },
+    };
+    check_fields(&shape, "shape", &[&["kind"], fields.as_slice()].concat())?;
+    serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))
 }
 
 /// Rejects a value that is not an object, or an object with a field outside `allowed`.

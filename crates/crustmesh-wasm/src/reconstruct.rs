@@ -3,7 +3,7 @@
 //! a closed flag per curve); options objects are parsed strictly (an unknown or mistyped field is
 //! an error naming it).
 
-use crate::{check_fields, js_error, option_error, options, serde_error};
+use crate::{js_error, option_error, options};
 use crustmesh::curve::{Curve, Shape};
 use crustmesh::lfs::FeatureSize;
 use crustmesh::sampling::{epsilon_sample_with, sampling_epsilon_with, SampleOptions};
@@ -281,26 +281,16 @@ impl RawFeatureSize {
 /// such as `{ kind: 'ellipse', a: 2, b: 1 }`.
 #[wasm_bindgen(js_name = parametricCurve)]
 pub fn parametric_curve(shape: JsValue, n: u32) -> Result<Vec<f64>, JsError> {
-    let kind = if shape.is_object() {
-        js_sys::Reflect::get(&shape, &JsValue::from_str("kind")).ok().and_then(|k| k.as_string())
-    } else {
-        None
-    };
-    let allowed: &[&str] = match kind.as_deref() {
-        Some("ellipse") => &["kind", "a", "b"],
-        Some("superellipse") => &["kind", "a", "b", "p"],
-        Some("rose") => &["kind", "a", "k"],
-        Some("spiralBand") => &["kind", "turns", "width"],
-        Some("neck") => &["kind", "neck"],
-        // serde's tagged enum would blame the first other field ("unknown field `a`"): name the kind.
-        Some(other) => {
-            let kinds = "\"ellipse\", \"superellipse\", \"rose\", \"spiralBand\", \"neck\"";
-            return Err(JsError::new(&format!("shape.kind: {other:?}: expected one of {kinds}")));
-        }
-        None => &["kind"],
-    };
-    check_fields(&shape, "shape", allowed)?;
-    let s: Shape = serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))?;
+    let s: Shape = crate::tagged(
+        shape,
+        &[
+            ("ellipse", &["a", "b"]),
+            ("superellipse", &["a", "b", "p"]),
+            ("rose", &["a", "k"]),
+            ("spiralBand", &["turns", "width"]),
+            ("neck", &["neck"]),
+        ],
+    )?;
     Ok(Curve::parametric_checked(s, n as usize).map_err(js_error)?.points)
 }
 

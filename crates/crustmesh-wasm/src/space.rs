@@ -4,14 +4,13 @@
 //! passed through as the core orients them (outward by the right-hand rule: 3D has no y-down
 //! convention to convert to). Options objects are parsed strictly.
 
-use crate::{check_fields, js_error, option_error, options, serde_error, surface_error};
+use crate::{js_error, option_error, options, surface_error};
 use crustmesh::cocone::CoconeOptions;
 use crustmesh::crust3d::{Crust3dOptions, Reconstruction3d};
 use crustmesh::formats::points3d::{self, Surface};
 use crustmesh::poles::Poles;
 use crustmesh::sampling3d::Shape;
 use crustmesh::Error;
-use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
 // ---- delaunay3d ----
@@ -221,63 +220,6 @@ pub fn cocone(coords: &[f64], options_value: JsValue) -> Result<RawSurface3d, Js
 
 // ---- surfaceSamples ----
 
-#[derive(Deserialize)]
-struct SphereSpec {
-    radius: f64,
-}
-
-#[derive(Deserialize)]
-struct EllipsoidSpec {
-    a: f64,
-    b: f64,
-    c: f64,
-}
-
-#[derive(Deserialize)]
-struct TorusSpec {
-    major: f64,
-    minor: f64,
-}
-
-fn read_spec<T: for<'de> Deserialize<'de>>(value: &JsValue, allowed: &[&str]) -> Result<T, JsError> {
-    check_fields(value, "shape", allowed)?;
-    // Without `kind`, so that the struct's own fields are all that serde sees.
-    let copy = js_sys::Object::new();
-    for key in allowed.iter().filter(|k| **k != "kind") {
-        let v = js_sys::Reflect::get(value, &JsValue::from_str(key)).unwrap_or(JsValue::UNDEFINED);
-        if v.is_undefined() {
-            return Err(JsError::new(&format!("shape.{key}: missing (expected a number)")));
-        }
-        if v.as_f64().is_none() {
-            return Err(JsError::new(&format!("shape.{key}: expected a number")));
-        }
-        let _ = js_sys::Reflect::set(&copy, &JsValue::from_str(key), &v);
-    }
-    serde_wasm_bindgen::from_value(copy.into()).map_err(|e| serde_error("shape", e))
-}
-
-fn shape(value: &JsValue) -> Result<Shape, JsError> {
-    if !value.is_object() || js_sys::Array::is_array(value) {
-        return Err(JsError::new("shape: expected an object { kind, ... }"));
-    }
-    let kind = js_sys::Reflect::get(value, &JsValue::from_str("kind")).unwrap_or(JsValue::UNDEFINED);
-    match kind.as_string().as_deref() {
-        Some("sphere") => {
-            let s: SphereSpec = read_spec(value, &["kind", "radius"])?;
-            Ok(Shape::Sphere { radius: s.radius })
-        }
-        Some("ellipsoid") => {
-            let s: EllipsoidSpec = read_spec(value, &["kind", "a", "b", "c"])?;
-            Ok(Shape::Ellipsoid { a: s.a, b: s.b, c: s.c })
-        }
-        Some("torus") => {
-            let s: TorusSpec = read_spec(value, &["kind", "major", "minor"])?;
-            Ok(Shape::Torus { major: s.major, minor: s.minor })
-        }
-        _ => Err(JsError::new("shape.kind: expected \"sphere\", \"ellipsoid\" or \"torus\"")),
-    }
-}
-
 /// A non-negative integer below 2^53 from a JS number.
 fn count(v: f64, what: &str) -> Result<u64, JsError> {
     if !(v >= 0.0 && v.fract() == 0.0 && v <= 9_007_199_254_740_991.0) {
@@ -289,7 +231,10 @@ fn count(v: f64, what: &str) -> Result<u64, JsError> {
 /// About `n` evenly spread samples of a sphere, ellipsoid or torus (a maximal Poisson-disk sample).
 #[wasm_bindgen(js_name = surfaceSamples)]
 pub fn surface_samples(shape_value: JsValue, n: f64, seed: f64) -> Result<Vec<f64>, JsError> {
-    let s = shape(&shape_value)?;
+    let s: Shape = crate::tagged(
+        shape_value,
+        &[("sphere", &["radius"]), ("ellipsoid", &["a", "b", "c"]), ("torus", &["major", "minor"])],
+    )?;
     let n = count(n, "n")?;
     let seed = count(seed, "seed")?;
     let n = usize::try_from(n).unwrap_or(usize::MAX);

@@ -4,6 +4,7 @@
 //! ([`optimize`]), [`structured`] meshes, and the finite-element solver ([`fem`]) that motivates
 //! them. Results are a [`mesh::Mesh2D`].
 
+pub mod cells;
 pub mod fem;
 pub mod lloyd;
 pub mod mesh;

@@ -567,6 +567,105 @@ fn quads(qs: &[[u32; 4]]) -> Vec<u32> {
     qs.iter().flat_map(|q| [q[0], q[1], q[2], q[0], q[2], q[3]]).collect()
 }
 
+/// The sharp edges ([`Polyhedron::sharp_edges`]) of the closed surface `vertices`, `triangles`,
+/// validated first as [`Polyhedron::validated`] validates it; `angle_degrees` in [0, 180].
+///
+/// # Errors
+/// Those of [`Polyhedron::validated`]; [`Error::InvalidArgument`] naming `angle`.
+pub fn surface_sharp_edges(vertices: &[f64], triangles: &[u32], angle_degrees: f64) -> Result<Vec<[u32; 2]>> {
+    if !(angle_degrees.is_finite() && (0.0..=180.0).contains(&angle_degrees)) {
+        return Err(Error::InvalidArgument {
+            argument: "angle",
+            message: format!("{angle_degrees}: expected degrees in [0, 180]"),
+        });
+    }
+    Ok(Polyhedron::validated(vertices, triangles)?.sharp_edges(angle_degrees))
+}
+
+/// The most subdivisions of a [`named`] icosphere (`20 * 4^7 = 327 680` triangles).
+pub const MAX_SUBDIVISIONS: u32 = 7;
+/// The most quads of a [`named`] torus (`2^20`, two triangles each).
+pub const MAX_TORUS_QUADS: usize = 1 << 20;
+
+/// One of the test domains by name, its parameters checked, validated: `kind` "cube" (`params`
+/// [size]), "octahedron" [radius], "icosphere" [radius, subdivisions], "torus" [majorRadius,
+/// minorRadius, majorSegments, minorSegments] or "wedge" [angle in degrees, in (0, 180)].
+///
+/// # Errors
+/// [`Error::InvalidArgument`] naming `kind`, `params` (the count) or `params.<name>`.
+///
+/// ```
+/// let torus = crustmesh::polyhedron::named("torus", &[2.0, 0.5, 12.0, 6.0])?;
+/// assert_eq!(torus.triangle_count(), 2 * 12 * 6);
+/// assert!(crustmesh::polyhedron::named("torus", &[0.5, 2.0, 12.0, 6.0]).is_err());
+/// # Ok::<(), crustmesh::Error>(())
+/// ```
+pub fn named(kind: &str, params: &[f64]) -> Result<Polyhedron> {
+    fn bad<T>(argument: &'static str, message: String) -> Result<T> {
+        Err(Error::InvalidArgument { argument, message })
+    }
+    let count = match kind {
+        "cube" | "octahedron" | "wedge" => 1,
+        "icosphere" => 2,
+        "torus" => 4,
+        other => {
+            return bad(
+                "kind",
+                format!("{other:?}: expected \"cube\", \"octahedron\", \"icosphere\", \"torus\" or \"wedge\""),
+            )
+        }
+    };
+    if params.len() != count {
+        return bad("params", format!("{} values for {kind}: expected {count}", params.len()));
+    }
+    let positive = |v: f64, name: &'static str| -> Result<f64> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            bad(name, format!("{v}: expected a positive number"))
+        }
+    };
+    let whole = |v: f64, name: &'static str, lo: f64, hi: f64| -> Result<f64> {
+        if v.is_finite() && v.fract() == 0.0 && (lo..=hi).contains(&v) {
+            Ok(v)
+        } else {
+            bad(name, format!("{v}: expected an integer from {lo} to {hi}"))
+        }
+    };
+    let p = match kind {
+        "cube" => cube(positive(params[0], "params.size")?),
+        "octahedron" => octahedron(positive(params[0], "params.radius")?),
+        "icosphere" => icosphere(
+            positive(params[0], "params.radius")?,
+            whole(params[1], "params.subdivisions", 0.0, MAX_SUBDIVISIONS as f64)? as u32,
+        ),
+        "torus" => {
+            let (big, small) = (positive(params[0], "params.majorRadius")?, positive(params[1], "params.minorRadius")?);
+            if small >= big {
+                return bad("params.minorRadius", format!("{small}: expected less than majorRadius ({big})"));
+            }
+            let most = (MAX_TORUS_QUADS / 3) as f64;
+            let nu = whole(params[2], "params.majorSegments", 3.0, most)?;
+            let nv = whole(params[3], "params.minorSegments", 3.0, most)?;
+            if nu * nv > MAX_TORUS_QUADS as f64 {
+                return bad(
+                    "params",
+                    format!("majorSegments * minorSegments = {}: expected at most {MAX_TORUS_QUADS}", nu * nv),
+                );
+            }
+            torus(big, small, nu as usize, nv as usize)
+        }
+        _ => {
+            let a = params[0];
+            if !(a.is_finite() && a > 0.0 && a < 180.0) {
+                return bad("params.angle", format!("{a}: expected degrees in (0, 180)"));
+            }
+            wedge(a)
+        }
+    };
+    Polyhedron::validated(&p.vertices, &p.triangles)
+}
+
 /// The cube `[0, size]^3`: 8 vertices, 12 triangles, outward.
 pub fn cube(size: f64) -> Polyhedron {
     let mut vertices = Vec::with_capacity(24);

@@ -24,6 +24,8 @@ use std::f64::consts::{PI, TAU};
 
 /// A smooth closed surface.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(tag = "kind", rename_all = "camelCase", deny_unknown_fields))]
 pub enum Shape {
     /// The sphere of this radius about the origin.
     Sphere {
