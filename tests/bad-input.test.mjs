@@ -327,7 +327,7 @@ test('readTriangle and writeTriangle: bad 2D files and meshes named; what is wri
   row('readTriangle: not a string', null, () => readTriangle(new Uint8Array(3), 'xy'), /text: expected a string/);
   const V = [0, 0, 1, 0, 0, 1];
   const MESHES = [
-    ['a triangle to a missing vertex', { vertices: V, triangles: [0, 1, 3] }, 'ele', /mesh\.triangles\[2\] = 3: out of range, there are 3 vertices/],
+    ['a triangle to a missing vertex', { vertices: V, triangles: [0, 1, 3] }, 'ele', /mesh\.triangles: vertex id 3 at index 2 is out of range, there are 3 vertices/],
     ['a negative segment id', { vertices: V, segments: [0, -1] }, 'poly', /mesh\.segments\[1\] is -1: expected a vertex id/],
     ['NaN vertex', { vertices: [0, NaN] }, 'node', /mesh\.vertices\[1\] is NaN: every coordinate must be a finite number/],
     ['odd vertices', { vertices: [0, 0, 1] }, 'node', /mesh\.vertices: length 3 is not a multiple of 2/],

@@ -70,6 +70,17 @@ pub struct Style {
 }
 
 impl Style {
+    /// A style from a 0xRRGGBBAA colour and sizes given by a caller (the npm package): an error
+    /// naming `width` or `radius` when one is not a non-negative number of pixels.
+    pub fn checked(color: u32, width: f32, radius: f32) -> Result<Style, String> {
+        for (name, v) in [("width", width), ("radius", radius)] {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("{name}: {v} is not a non-negative number of pixels"));
+            }
+        }
+        Ok(Style { color: Rgba::from_u32(color), width, radius })
+    }
+
     /// A style of the given colour with the default sizes (1 px lines, 3 px points).
     pub const fn new(color: Rgba) -> Style {
         Style { color, width: 1.0, radius: 3.0 }

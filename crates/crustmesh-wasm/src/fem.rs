@@ -8,17 +8,9 @@
 //! recorded message (naming `f`, `g` or `exact` and the point) is then the error.
 
 use crate::{js_error, option_error, options};
-use crustmesh::fem::{Poisson, PoissonSolution, Preconditioner, SolveOptions};
+use crustmesh::fem::{Poisson, PoissonSolution, SolveOptions};
 use crustmesh::mesh::Mesh2D;
 use wasm_bindgen::prelude::*;
-
-fn preconditioner_name(p: Preconditioner) -> &'static str {
-    match p {
-        Preconditioner::IncompleteCholesky => "incompleteCholesky",
-        Preconditioner::Jacobi => "jacobi",
-        Preconditioner::None => "none",
-    }
-}
 
 /// The solution of a Poisson problem for JS.
 #[wasm_bindgen]
@@ -49,8 +41,8 @@ impl RawPoisson {
         self.solution.h1_error
     }
     /// The preconditioner that ran: 'incompleteCholesky', 'jacobi' or 'none'.
-    pub fn preconditioner(&self) -> String {
-        preconditioner_name(self.solution.preconditioner).to_string()
+    pub fn preconditioner(&self) -> Result<JsValue, JsError> {
+        crate::to_js(&self.solution.preconditioner)
     }
 }
 

@@ -4,7 +4,7 @@
 //! order (README.md), taken once each.
 
 use crate::{js_error, option_error, options};
-use crustmesh::mesh::{Mesh2D, Unfixed};
+use crustmesh::mesh::{Mesh2D, MeshStats, Unfixed};
 use crustmesh::pslg::Pslg;
 use crustmesh::ruppert::{Event, RefineOptions, Refiner};
 use crustmesh::Orientation;
@@ -24,42 +24,24 @@ pub struct RawMesh {
     histogram: Vec<u32>,
     unfixed: Vec<u32>,
     unfixed_reasons: Vec<u8>,
-    complete: bool,
-    min_angle: f64,
-    max_angle: f64,
-    steiner_points: u32,
-    segment_splits: u32,
-    rejected: u32,
+    stats: MeshStats,
 }
 
 impl RawMesh {
     pub(crate) fn new(m: Mesh2D) -> RawMesh {
         let triangles = m.oriented_triangles(Orientation::Clockwise);
-        let s = m.stats;
+        let mut s = m.stats;
         RawMesh {
             vertices: m.vertices,
             triangles,
             segments: m.segments,
             segment_sources: m.segment_sources,
             attributes: m.triangle_attributes,
-            histogram: s.angle_histogram,
+            histogram: std::mem::take(&mut s.angle_histogram),
             unfixed: s.unfixed.iter().map(|u| u.0).collect(),
             unfixed_reasons: s.unfixed.iter().map(|u| u.1 as u8).collect(),
-            complete: s.complete,
-            min_angle: s.min_angle,
-            max_angle: s.max_angle,
-            steiner_points: s.steiner_points as u32,
-            segment_splits: s.segment_splits as u32,
-            rejected: s.rejected as u32,
+            stats: s,
         }
-    }
-}
-
-fn reason_name(u: Unfixed) -> &'static str {
-    match u {
-        Unfixed::SmallInputAngle => "smallInputAngle",
-        Unfixed::Budget => "budget",
-        Unfixed::NoPlace => "noPlace",
     }
 }
 
@@ -82,7 +64,7 @@ takes!(RawMesh {
     takeUnfixedReasons unfixed_reasons: Vec<u8>;
 });
 
-gets!(RawMesh {
+gets!(RawMesh.stats {
     /// False when the budget ended the work.
     complete complete: bool;
     /// Smallest angle, degrees.
@@ -235,7 +217,7 @@ struct JsEvent {
     #[serde(skip_serializing_if = "Option::is_none")]
     encroached: Option<Vec<u32>>,
     #[serde(skip_serializing_if = "Option::is_none")]
-    reason: Option<&'static str>,
+    reason: Option<Unfixed>,
     #[serde(skip_serializing_if = "Option::is_none")]
     complete: Option<bool>,
 }
@@ -259,7 +241,7 @@ fn js_event(e: Event) -> JsEvent {
             ..none("rejectCandidate")
         },
         Event::SkipTriangle { triangle, reason } => {
-            JsEvent { triangle: Some(triangle), reason: Some(reason_name(reason)), ..none("skipTriangle") }
+            JsEvent { triangle: Some(triangle), reason: Some(reason), ..none("skipTriangle") }
         }
         Event::Done { complete } => JsEvent { complete: Some(complete), ..none("done") },
     }

@@ -15,12 +15,7 @@ pub struct RawScene {
 fn style(color: u32, width: f32, radius: f32, state: u8) -> Result<Style, JsError> {
     let state =
         State::from_u8(state).ok_or_else(|| JsError::new(&format!("state: {state} is not a highlight state (0-3)")))?;
-    for (name, v) in [("width", width), ("radius", radius)] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(JsError::new(&format!("{name}: {v} is not a non-negative number")));
-        }
-    }
-    Ok(Style { color: Rgba::from_u32(color), width, radius }.with_state(state))
+    Ok(Style::checked(color, width, radius).map_err(|e| JsError::new(&e))?.with_state(state))
 }
 
 fn rect(c: Clip) -> Vec<i32> {

@@ -5,7 +5,7 @@
 
 use crate::js_error;
 use crustmesh::formats::tetmesh;
-use crustmesh::formats::triangle::{self, NodeFile, PolyFile};
+use crustmesh::formats::triangle;
 use wasm_bindgen::prelude::*;
 
 /// A planar straight-line graph read from a file (a point file has no segments, holes or regions).
@@ -43,17 +43,6 @@ pub fn read_triangle(text: &str, format: &str) -> Result<RawPslgFile, JsError> {
     }
 }
 
-/// Checks a flat array's length and, for ids, that each names one of `n` vertices.
-fn check_ids(ids: &[u32], per: usize, n: usize, argument: &str) -> Result<(), JsError> {
-    if !ids.len().is_multiple_of(per) {
-        return Err(JsError::new(&format!("{argument}: length {} is not a multiple of {per}", ids.len())));
-    }
-    if let Some(k) = ids.iter().position(|&v| v as usize >= n) {
-        return Err(JsError::new(&format!("{argument}[{k}] = {}: out of range, there are {n} vertices", ids[k])));
-    }
-    Ok(())
-}
-
 /// Writes `format`: "node" (the vertices), "ele" (the triangles) or "poly" (vertices, segments and
 /// holes), numbered from 1 as Triangle numbers its output by default.
 #[wasm_bindgen(js_name = writeTriangle)]
@@ -64,54 +53,12 @@ pub fn write_triangle(
     segments: &[u32],
     holes: &[f64],
 ) -> Result<String, JsError> {
-    if !vertices.len().is_multiple_of(2) {
-        return Err(JsError::new(&format!("mesh.vertices: length {} is not a multiple of 2", vertices.len())));
-    }
-    if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
-        let shown = match vertices[i] {
-            f64::INFINITY => "Infinity".to_string(),
-            f64::NEG_INFINITY => "-Infinity".to_string(),
-            v => v.to_string(),
-        };
-        return Err(JsError::new(&format!("mesh.vertices[{i}] is {shown}: every coordinate must be a finite number")));
-    }
-    let n = vertices.len() / 2;
-    check_ids(triangles, 3, n, "mesh.triangles")?;
-    check_ids(segments, 2, n, "mesh.segments")?;
-    let nodes = NodeFile { coords: vertices.to_vec(), first_index: 1, ..Default::default() };
-    match format {
-        "node" => Ok(triangle::write_node(&nodes)),
-        "ele" => Ok(triangle::write_ele(triangles, 1)),
-        "poly" => Ok(triangle::write_poly(&PolyFile {
-            nodes,
-            segments: segments.to_vec(),
-            holes: holes.to_vec(),
-            ..Default::default()
-        })),
-        other => Err(JsError::new(&format!("format: {other:?}: expected \"node\", \"ele\" or \"poly\""))),
-    }
+    triangle::write(format, vertices, triangles, segments, holes).map_err(js_error)
 }
 
 /// Writes a tetrahedral mesh as `format`: "mesh" (Medit: vertices, boundary triangles,
 /// tetrahedra), "node" or "ele" (TetGen's vertices or tetrahedra), numbered from 1.
 #[wasm_bindgen(js_name = writeTetMesh)]
 pub fn write_tet_mesh(format: &str, vertices: &[f64], tetrahedra: &[u32], boundary: &[u32]) -> Result<String, JsError> {
-    if !vertices.len().is_multiple_of(3) {
-        return Err(JsError::new(&format!("mesh.vertices: length {} is not a multiple of 3", vertices.len())));
-    }
-    if let Some(i) = vertices.iter().position(|v| !v.is_finite()) {
-        return Err(JsError::new(&format!(
-            "mesh.vertices[{i}] is {}: every coordinate must be a finite number",
-            vertices[i]
-        )));
-    }
-    let n = vertices.len() / 3;
-    check_ids(tetrahedra, 4, n, "mesh.tetrahedra")?;
-    check_ids(boundary, 3, n, "mesh.boundary")?;
-    match format {
-        "mesh" => Ok(tetmesh::write_medit(vertices, tetrahedra, boundary)),
-        "node" => Ok(tetmesh::write_tetgen_node(vertices)),
-        "ele" => Ok(tetmesh::write_tetgen_ele(tetrahedra)),
-        other => Err(JsError::new(&format!("format: {other:?}: expected \"mesh\", \"node\" or \"ele\""))),
-    }
+    tetmesh::write(format, vertices, tetrahedra, boundary).map_err(js_error)
 }

@@ -18,12 +18,7 @@ pub struct RawView3d {
 }
 
 fn style(color: u32, width: f32, radius: f32) -> Result<Style, JsError> {
-    for (name, v) in [("width", width), ("radius", radius)] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(JsError::new(&format!("{name}: {v} is not a non-negative number of pixels")));
-        }
-    }
-    Ok(Style { color: Rgba::from_u32(color), width, radius })
+    Style::checked(color, width, radius).map_err(|e| JsError::new(&e))
 }
 
 /// `0` means none for optional colours.
@@ -103,10 +98,7 @@ impl RawView3d {
         wire: u32,
         wire_width: f32,
     ) -> Result<usize, JsError> {
-        let wireframe = match optional(wire) {
-            Some(c) => Some(style(c.to_u32(), wire_width, 0.0)?),
-            None => None,
-        };
+        let wireframe = optional(wire).map(|c| style(c.to_u32(), wire_width, 0.0)).transpose()?;
         let back = match back_mode {
             0 => BackFaces::LikeFront,
             1 => BackFaces::Color(Rgba::from_u32(back)),
@@ -133,10 +125,7 @@ impl RawView3d {
         if !explode.is_finite() {
             return Err(JsError::new(&format!("explode: {explode} is not a finite number")));
         }
-        let wireframe = match optional(wire) {
-            Some(c) => Some(style(c.to_u32(), wire_width, 0.0)?),
-            None => None,
-        };
+        let wireframe = optional(wire).map(|c| style(c.to_u32(), wire_width, 0.0)).transpose()?;
         let s = TetStyle { color: Rgba::from_u32(color), explode, wireframe };
         self.scene.tetrahedra(vertices, tetrahedra, colors, s).map_err(js_error)
     }
@@ -170,29 +159,13 @@ impl RawView3d {
     /// The camera: target x, y, z, yaw, pitch, distance, fov (0: orthographic), ortho size.
     #[wasm_bindgen(js_name = getCamera)]
     pub fn get_camera(&self) -> Vec<f64> {
-        let c = &self.camera;
-        vec![c.target[0], c.target[1], c.target[2], c.yaw, c.pitch, c.distance, c.fov, c.ortho_size]
+        self.camera.to_numbers()
     }
 
     /// Sets the camera from the eight numbers of `getCamera`.
     #[wasm_bindgen(js_name = setCamera)]
     pub fn set_camera(&mut self, v: &[f64]) -> Result<(), JsError> {
-        if v.len() != 8 || v.iter().any(|x| !x.is_finite()) {
-            return Err(JsError::new(
-                "camera: expected 8 finite numbers (target x, y, z, yaw, pitch, distance, fov, orthoSize)",
-            ));
-        }
-        if v[5] <= 0.0 || v[7] <= 0.0 {
-            return Err(JsError::new("camera: distance and orthoSize must be positive"));
-        }
-        self.camera = Camera3d {
-            target: [v[0], v[1], v[2]],
-            yaw: v[3],
-            pitch: v[4],
-            distance: v[5],
-            fov: v[6],
-            ortho_size: v[7],
-        };
+        self.camera = Camera3d::from_numbers(v).map_err(|e| JsError::new(&e))?;
         Ok(())
     }
 

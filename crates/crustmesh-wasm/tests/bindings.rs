@@ -207,7 +207,7 @@ fn smoothing_in_wasm_is_the_native_smoothing() {
 fn polyhedra_and_their_measures_cross_as_typed_arrays() {
     let mut cube = raw::polyhedron("cube", &[1.0]).map_err(message).unwrap();
     assert_eq!(cube.volume(), 1.0);
-    let (v, t) = (cube.take_vertices(), cube.take_triangles());
+    let (v, t) = (cube.vertices(), cube.triangles());
     assert_eq!((v.len(), t.len()), (24, 36));
     assert_eq!(raw::sharp_edges(&v, &t, 180.0).map_err(message).unwrap().len(), 24, "12 edges, no diagonal");
     let e = raw::polyhedron("cube", &[-1.0]).map(|_| ()).map_err(message).unwrap_err();
@@ -215,13 +215,13 @@ fn polyhedra_and_their_measures_cross_as_typed_arrays() {
     let e = raw::polyhedron("torus", &[1.0]).map(|_| ()).map_err(message).unwrap_err();
     assert!(e.contains("1 values for torus"), "{e}");
     let mut m = raw::mesh3d(&v, &t, JsValue::UNDEFINED, None).map_err(|_| "mesh3d failed").unwrap();
-    let (vertices, tets) = (m.take_vertices(), m.take_tetrahedra());
-    let kinds = m.take_feature_kinds();
+    let (vertices, tets) = (m.vertices(), m.tetrahedra());
+    let kinds = m.feature_kinds();
     assert_eq!(kinds.len(), vertices.len() / 3);
-    assert_eq!(m.take_feature_indices().len(), kinds.len());
+    assert_eq!(m.feature_indices().len(), kinds.len());
     assert!(kinds[..8].iter().all(|&k| k == 0), "the cube's corners");
-    assert_eq!(m.take_edges().len(), 24);
-    assert!(m.take_subsegments().len() >= 24);
+    assert_eq!(m.edges().len(), 24);
+    assert!(m.subsegments().len() >= 24);
     let mins = raw::min_dihedrals(&vertices, &tets).map_err(message).unwrap();
     assert_eq!(mins, crustmesh::mesh3d::quality::min_dihedrals(&vertices, &tets));
     let e = raw::min_dihedrals(&vertices, &[0, 1, 2, 99_999]).map(|_| ()).map_err(message).unwrap_err();

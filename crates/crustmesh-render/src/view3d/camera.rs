@@ -61,6 +61,26 @@ impl Default for Camera3d {
 }
 
 impl Camera3d {
+    /// The camera of eight numbers (target x, y, z, yaw, pitch, distance, fov, ortho size), as a
+    /// caller keeps it: an error unless all are finite and the distance and ortho size positive.
+    pub fn from_numbers(v: &[f64]) -> Result<Camera3d, String> {
+        if v.len() != 8 || v.iter().any(|x| !x.is_finite()) {
+            return Err(
+                "camera: expected 8 finite numbers (target x, y, z, yaw, pitch, distance, fov, orthoSize)".into()
+            );
+        }
+        if v[5] <= 0.0 || v[7] <= 0.0 {
+            return Err("camera: distance and orthoSize must be positive".into());
+        }
+        Ok(Camera3d { target: [v[0], v[1], v[2]], yaw: v[3], pitch: v[4], distance: v[5], fov: v[6], ortho_size: v[7] })
+    }
+
+    /// The eight numbers of [`Camera3d::from_numbers`].
+    pub fn to_numbers(&self) -> Vec<f64> {
+        let t = self.target;
+        vec![t[0], t[1], t[2], self.yaw, self.pitch, self.distance, self.fov, self.ortho_size]
+    }
+
     /// A perspective camera framing the box `[min, max]` (its bounding sphere, whatever the
     /// direction and the viewport's aspect), from [`DEFAULT_YAW`] and [`DEFAULT_PITCH`].
     /// Non-finite or inverted bounds frame the cube `[-1, 1]^3`; a box of zero size, a unit sphere

@@ -34,8 +34,29 @@
 //! ```
 
 use super::triangle::{count, data_lines, number, parse_error};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use std::fmt::Write as _;
+
+/// Writes a tetrahedral mesh as `format`, numbered from 1: "mesh" (Medit: vertices, boundary
+/// triangles, tetrahedra), "node" or "ele" (TetGen's vertices or tetrahedra), after checking the
+/// arrays (errors name `mesh.vertices`, `mesh.tetrahedra`, `mesh.boundary`, `format`).
+pub fn write(format: &str, vertices: &[f64], tetrahedra: &[u32], boundary: &[u32]) -> Result<String> {
+    super::check_mesh_arrays(
+        vertices,
+        3,
+        "mesh.vertices",
+        &[(tetrahedra, 4, "mesh.tetrahedra"), (boundary, 3, "mesh.boundary")],
+    )?;
+    match format {
+        "mesh" => Ok(write_medit(vertices, tetrahedra, boundary)),
+        "node" => Ok(write_tetgen_node(vertices)),
+        "ele" => Ok(write_tetgen_ele(tetrahedra)),
+        other => Err(Error::InvalidArgument {
+            argument: "format",
+            message: format!("{other:?}: expected \"mesh\", \"node\" or \"ele\""),
+        }),
+    }
+}
 
 /// Writes a Medit `.mesh` file: vertices (x, y, z each), boundary triangles (three ids each, may
 /// be empty) and tetrahedra (four ids each), 0-based in memory, 1-based in the file.

@@ -251,6 +251,34 @@ pub fn read_ele(text: &str, node_first_index: usize, n_points: usize) -> Result<
     Ok(file)
 }
 
+/// Writes a 2D mesh as Triangle's `format`, numbered from 1 as Triangle numbers its output:
+/// "node" (the vertices), "ele" (the triangles) or "poly" (vertices, segments and hole seeds),
+/// after checking the arrays (errors name `mesh.vertices`, `mesh.triangles`, `mesh.segments`,
+/// `format`).
+pub fn write(format: &str, vertices: &[f64], triangles: &[u32], segments: &[u32], holes: &[f64]) -> Result<String> {
+    super::check_mesh_arrays(
+        vertices,
+        2,
+        "mesh.vertices",
+        &[(triangles, 3, "mesh.triangles"), (segments, 2, "mesh.segments")],
+    )?;
+    let nodes = NodeFile { coords: vertices.to_vec(), first_index: 1, ..Default::default() };
+    match format {
+        "node" => Ok(write_node(&nodes)),
+        "ele" => Ok(write_ele(triangles, 1)),
+        "poly" => Ok(write_poly(&PolyFile {
+            nodes,
+            segments: segments.to_vec(),
+            holes: holes.to_vec(),
+            ..Default::default()
+        })),
+        other => Err(Error::InvalidArgument {
+            argument: "format",
+            message: format!("{other:?}: expected \"node\", \"ele\" or \"poly\""),
+        }),
+    }
+}
+
 /// Writes a `.node` file as Triangle does: header, then `<index> <x> <y> [attributes] [marker]`.
 pub fn write_node(file: &NodeFile) -> String {
     let n = file.len();

@@ -204,7 +204,7 @@ impl<'a> Poisson<'a> {
 
 /// The preconditioner of conjugate gradients (`"none"`, `"jacobi"`, `"incompleteCholesky"`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-#[cfg_attr(feature = "serde", derive(serde::Deserialize))]
+#[cfg_attr(feature = "serde", derive(serde::Deserialize, serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Preconditioner {
     /// Plain CG.

@@ -22,6 +22,8 @@ pub struct Mesh2D {
 
 /// Why a triangle misses the quality bound.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Unfixed {
     /// Its smallest angle is at, or its shortest edge joins the segments of, a small input angle:
     /// splitting it would cascade (Miller, Pav, Walkington), so it is left.
