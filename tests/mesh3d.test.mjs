@@ -294,7 +294,7 @@ test('writeTetMesh: Medit .mesh and TetGen .node/.ele hold the mesh exactly, 1-b
   assert.deepEqual(ele.slice(1).flatMap((r) => r.split(/\s+/).slice(1).map(Number)), [...m.tetrahedra].map((v) => v + 1));
   const before = Float64Array.from(m.vertices);
   assert.throws(() => writeTetMesh({ vertices: [0, 0, 0, 1], tetrahedra: [] }, 'mesh'), /mesh\.vertices: length 4 is not a multiple of 3/);
-  assert.throws(() => writeTetMesh({ vertices: m.vertices, tetrahedra: [0, 1, 2, m.vertices.length] }, 'ele'), /mesh\.tetrahedra\[3\] = \d+: out of range/);
+  assert.throws(() => writeTetMesh({ vertices: m.vertices, tetrahedra: [0, 1, 2, m.vertices.length] }, 'ele'), /mesh\.tetrahedra: vertex id \d+ at index 3 is out of range/);
   assert.throws(() => writeTetMesh({ vertices: m.vertices, tetrahedra: [0, 1, 2, -1] }, 'ele'), /mesh\.tetrahedra\[3\] is -1/);
   assert.throws(() => writeTetMesh({ vertices: [0, 0, NaN], tetrahedra: [] }, 'node'), /mesh\.vertices\[2\] is NaN/);
   assert.throws(() => writeTetMesh(m, 'vtk'), /format: "vtk": expected "mesh", "node" or "ele"/);

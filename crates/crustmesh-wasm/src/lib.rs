@@ -167,6 +167,11 @@ pub(crate) fn tagged<T: DeserializeOwned>(shape: JsValue, kinds: &[(&str, &[&str
         },
     };
     check_fields(&shape, "shape", &[&["kind"], fields.as_slice()].concat())?;
+    // Every field of a shape is a number: name the first that is not.
+    let field = |f: &&str| js_sys::Reflect::get(&shape, &JsValue::from_str(f)).unwrap_or(JsValue::UNDEFINED);
+    if let Some(f) = fields.iter().find(|f| !field(f).is_undefined() && field(f).as_f64().is_none()) {
+        return Err(JsError::new(&format!("shape.{f}: expected a number")));
+    }
     serde_wasm_bindgen::from_value(shape).map_err(|e| serde_error("shape", e))
 }
 
