@@ -225,7 +225,7 @@ fn polyhedra_and_their_measures_cross_as_typed_arrays() {
     let mins = raw::min_dihedrals(&vertices, &tets).map_err(message).unwrap();
     assert_eq!(mins, crustmesh::mesh3d::quality::min_dihedrals(&vertices, &tets));
     let e = raw::min_dihedrals(&vertices, &[0, 1, 2, 99_999]).map(|_| ()).map_err(message).unwrap_err();
-    assert!(e.contains("tetrahedra[3] = 99999: out of range"), "{e}");
+    assert!(e.contains("tetrahedra: vertex id 99999 at index 3 is out of range"), "{e}");
     assert_eq!(raw::colormap("viridis", &[0.0, 1.0], 1.0).map_err(message).unwrap(), [0x440154ff, 0xfde725ff]);
     assert_eq!(raw::dot_sign(0.0, 0.0, 2.0, 0.0, 1.0, 0.5), -1.0);
 }
