@@ -11,11 +11,11 @@ cd "$(dirname "$0")/.."
 repo=$(pwd)
 export PATH="$HOME/.cargo/bin:$PATH"
 started=$SECONDS
-last=$SECONDS
+last=
 # Each step says how long the previous one took, so a CI log shows where the time goes.
 step() {
   echo
-  [ "$last" = "$started" ] || echo "(previous step: $((SECONDS - last)) s)"
+  [ -z "$last" ] || echo "(previous step: $((SECONDS - last)) s)"
   last=$SECONDS
   echo "==== $* ===="
 }
