@@ -36,10 +36,19 @@ interface NodeUrl {
   pathToFileURL(path: string): URL;
 }
 
+/** Imports one of Node's built-ins, out of sight of bundlers for the browser: the specifier is a
+ * function's result (esbuild and webpack fold `'node:' + 'fs'` into a string and try to resolve
+ * it), and the comments keep webpack and Vite from treating the import as theirs. */
+function importNode<T>(name: string): Promise<T> {
+  return import(/* webpackIgnore: true */ /* @vite-ignore */ nodeSpecifier(name)) as Promise<T>;
+}
+function nodeSpecifier(name: string): string {
+  return `node:${name}`;
+}
+
 async function readNodeFile(url: URL): Promise<Uint8Array> {
-  // Node's fetch does not take file: URLs, so read the file. The specifier is built at run time
-  // so that bundlers for the browser do not try to resolve Node's built-ins.
-  const fs = (await import(/* @vite-ignore */ 'node:' + 'fs/promises')) as NodeFs;
+  // Node's fetch does not take file: URLs, so read the file.
+  const fs = await importNode<NodeFs>('fs/promises');
   return fs.readFile(url);
 }
 
@@ -51,7 +60,7 @@ async function resolveInput(input?: InitInput): Promise<unknown> {
   if (isNode) {
     if (input instanceof URL && input.protocol === 'file:') return readNodeFile(input);
     if (typeof input === 'string' && !/^[a-z][a-z0-9+.-]*:\/\//i.test(input)) {
-      const { pathToFileURL } = (await import(/* @vite-ignore */ 'node:' + 'url')) as NodeUrl;
+      const { pathToFileURL } = await importNode<NodeUrl>('url');
       return readNodeFile(pathToFileURL(input));
     }
     if (typeof input === 'string' && input.startsWith('file:')) return readNodeFile(new URL(input));

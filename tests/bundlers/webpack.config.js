@@ -1,0 +1,8 @@
+// webpack 5: `new URL('./x.wasm', import.meta.url)` is an asset out of the box.
+import { resolve } from 'node:path';
+
+export default {
+  mode: 'production',
+  entry: './src/main.js',
+  output: { path: resolve('out/webpack'), filename: 'main.js' },
+};
