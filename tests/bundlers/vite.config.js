@@ -1,8 +1,6 @@
-// Vite (build and dev server).
+// Vite (build and dev server) needs no configuration for crustmesh: it follows
+// `new URL('./x.wasm', import.meta.url)` in the package, in builds and in pre-bundled dependencies.
+// Only the output folder is the fixture's own.
 export default {
-  base: './',
   build: { outDir: 'out/vite' },
-  // The dev server pre-bundles dependencies into node_modules/.vite, away from the .wasm file that
-  // crustmesh loads from next to its own module: serve crustmesh as it is.
-  optimizeDeps: { exclude: ['crustmesh'] },
 };
