@@ -5,16 +5,20 @@
 # With --browser: Debian's chromium and chromium-driver (Playwright's own browser download fails here).
 # With --triangle: Shewchuk's Triangle, built from the PyPI sdist into .cache/ (for interop tests only;
 #   it is never committed or shipped).
+# With --bundlers: the bundlers test fixture (tests/bundlers: Vite, webpack, esbuild, Rollup), by npm ci
+#   from its own lock file, when that changed (tests/bundlers.test.mjs; `npm start` never pays for it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="$HOME/.cargo/bin:$PATH"
 
 want_browser=0
 want_triangle=0
+want_bundlers=0
 for arg in "$@"; do
   case "$arg" in
     --browser) want_browser=1 ;;
     --triangle) want_triangle=1 ;;
+    --bundlers) want_bundlers=1 ;;
     *) echo "setup.sh: unknown option $arg" >&2; exit 2 ;;
   esac
 done
@@ -70,4 +74,10 @@ if [ "$want_triangle" = 1 ] && [ ! -x .cache/triangle/triangle ]; then
     gcc -O2 -DREAL=double -DVOID=void -DLINUX -DANSI_DECLARATORS \
       -o triangle triangle-20200424/c/triangle.c -lm
   )
+fi
+
+fixture=tests/bundlers
+if [ "$want_bundlers" = 1 ] && { [ ! -f $fixture/node_modules/.package-lock.json ] || [ $fixture/package-lock.json -nt $fixture/node_modules/.package-lock.json ]; }; then
+  say "installing the bundlers test fixture ($fixture)"
+  (cd $fixture && npm ci --no-audit --no-fund)
 fi

@@ -21,7 +21,7 @@ step() {
 }
 
 step "set-up"
-bash scripts/setup.sh --browser --triangle
+bash scripts/setup.sh --browser --triangle --bundlers
 step "build"
 bash scripts/build.sh
 
