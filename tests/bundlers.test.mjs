@@ -61,6 +61,19 @@ after(async () => {
   rmSync(work, { recursive: true, force: true });
 });
 
+/** The README's CDN example, the CDN's address being `cdn`. */
+const cdnPage = (cdn) => `<!doctype html>
+<html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,"></head><body>
+<script type="module">
+  import init, { Delaunay } from '${cdn}crustmesh@${manifest.version}/dist/index.js';
+
+  await init(); // fetches dist/wasm/crustmesh_bg.wasm from beside it
+  const delaunay = Delaunay.from([[0, 0], [1, 0], [0, 1], [1, 1], [0.5, 0.3]]);
+  window.result = [...delaunay.triangles];
+</script>
+</body></html>
+`;
+
 /** What crustmesh computes in Node for the app's inputs. */
 function inNode() {
   const coords = app.points();
@@ -153,4 +166,32 @@ test('esbuild', async () => {
     args.push(`--alias:crustmesh-delaunay-wasm=crustmesh/${smallWasm.slice(2)}`);
   }
   await buildAndOpen('esbuild', args, 'out/esbuild', 'page.html');
+});
+
+test('a CDN: a page imports the package by its URL on another origin, in a <script type="module">', async () => {
+  // The CDN serves the package's files as they are, allowing every origin; the page is elsewhere.
+  cpSync(installed, join(work, `cdn/crustmesh@${manifest.version}`), { recursive: true, dereference: true });
+  const cdn = await serveDir(join(work, 'cdn'), { cors: true });
+  mkdirSync(join(work, 'cdn-page'));
+  writeFileSync(join(work, 'cdn-page/index.html'), cdnPage(cdn.base));
+  const site = await serveDir(join(work, 'cdn-page'));
+  const context = await browser.newContext();
+  try {
+    const page = await context.newPage();
+    const errors = [];
+    page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    page.on('pageerror', (e) => errors.push(String(e)));
+    await page.goto(site.base);
+    await page.waitForFunction(() => window.result !== undefined);
+    const points = [[0, 0], [1, 0], [0, 1], [1, 1], [0.5, 0.3]];
+    assert.deepEqual(await page.evaluate(() => window.result), [...Delaunay.from(points).triangles]);
+    assert.deepEqual(errors, []);
+    assert.ok(cdn.requests.some((r) => r.path === `/crustmesh@${manifest.version}/dist/wasm/crustmesh_bg.wasm` && r.status === 200),
+      'the .wasm came from the CDN');
+    assert.deepEqual(site.requests.map((r) => r.path), ['/'], 'the page itself served nothing else');
+  } finally {
+    await context.close();
+    cdn.server.close();
+    site.server.close();
+  }
 });

@@ -20,8 +20,8 @@ const types = {
 };
 
 /** Serves `root` on 127.0.0.1 at a free port; resolves to { server, base, requests } where
- * `requests` lists every path asked for, with its status. */
-export function serveDir(root) {
+ * `requests` lists every path asked for, with its status. `cors`: allow every origin, as a CDN does. */
+export function serveDir(root, { cors = false } = {}) {
   root = resolve(root);
   const requests = [];
   const server = createServer(async (req, res) => {
@@ -35,7 +35,9 @@ export function serveDir(root) {
         path = join(path, 'index.html');
       }
       const body = await readFile(path);
-      res.writeHead(200, { 'content-type': types[extname(path)] ?? 'application/octet-stream' });
+      const headers = { 'content-type': types[extname(path)] ?? 'application/octet-stream' };
+      if (cors) headers['access-control-allow-origin'] = '*';
+      res.writeHead(200, headers);
       res.end(body);
     } catch {
       status = 404;
