@@ -60,6 +60,17 @@ const inked = (page) => page.evaluate(() => {
 // contents; then a lesson opened straight from its own address.
 const { page, errors } = await open('');
 const lessons = await page.$$eval('nav a[data-lesson]', (as) => as.map((a) => a.dataset.lesson));
+/** Waits until the lesson reports `n` samples, or fails at the page's first error (a scan missing). */
+async function samples(n) {
+  if (errors.length) throw new Error(errors.join('\n'));
+  let onError, onConsole;
+  const failed = new Promise((_, reject) => {
+    page.on('pageerror', (onError = (e) => reject(e)));
+    page.on('console', (onConsole = (m) => m.type() === 'error' && reject(new Error(m.text()))));
+  });
+  const shown = page.waitForFunction((n) => Number(document.getElementById('stat-samples')?.textContent) === n, n);
+  return Promise.race([shown, failed]).finally(() => page.off('pageerror', onError).off('console', onConsole));
+}
 /** Lessons whose canvas starts empty on purpose, with the button that fills it. */
 const emptyAtStart = { 'pslg-editor': '#example' };
 
@@ -82,9 +93,9 @@ for (const id of lessons) {
     }
     if (id === 'bunny') {
       // Both scans come from the site's web/data/points3d.
-      await page.waitForFunction(() => Number(document.getElementById('stat-samples')?.textContent) === 5295);
+      await samples(5295);
       await page.selectOption('#scan', 'horse');
-      await page.waitForFunction(() => Number(document.getElementById('stat-samples')?.textContent) === 5014);
+      await samples(5014);
     }
     await settle(page);
     const ink = await inked(page);
