@@ -2,6 +2,7 @@
 
 import initWasm from './wasm/crustmesh.js';
 import { wasmMemoryOf } from './raw.js';
+import { importNode } from './node-import.js';
 
 /** What `init` accepts: nothing (find the .wasm next to this file), a URL or path, the bytes, a
  * `Response`, or a compiled `WebAssembly.Module`. */
@@ -34,16 +35,6 @@ interface NodeFs {
 }
 interface NodeUrl {
   pathToFileURL(path: string): URL;
-}
-
-/** Imports one of Node's built-ins, out of sight of bundlers for the browser: the specifier is a
- * function's result (esbuild and webpack fold `'node:' + 'fs'` into a string and try to resolve
- * it), and the comments keep webpack and Vite from treating the import as theirs. */
-function importNode<T>(name: string): Promise<T> {
-  return import(/* webpackIgnore: true */ /* @vite-ignore */ nodeSpecifier(name)) as Promise<T>;
-}
-function nodeSpecifier(name: string): string {
-  return `node:${name}`;
 }
 
 async function readNodeFile(url: URL): Promise<Uint8Array> {
