@@ -139,7 +139,9 @@ test('Vite: `vite build` served from a static server', async () => {
 
 test('Vite: the dev server', async () => {
   const { createServer } = await import(pathToFileURL(bin('vite/dist/node/index.js')).href);
-  const server = await createServer({ root: work, logLevel: 'warn', server: { host: '127.0.0.1', port: 0 } });
+  // Its pre-bundled dependencies in the scratch folder: a cache from an earlier run would hold an
+  // earlier crustmesh (the cache is keyed by the lock file, which the packed package is not in).
+  const server = await createServer({ root: work, cacheDir: join(work, '.vite'), logLevel: 'warn', server: { host: '127.0.0.1', port: 0 } });
   await server.listen();
   try {
     await openApp(server.resolvedUrls.local[0], 'vite dev');
