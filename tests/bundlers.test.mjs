@@ -197,3 +197,16 @@ test('a CDN: a page imports the package by its URL on another origin, in a <scri
     site.server.close();
   }
 });
+
+test('ESM only: require() refuses the package; CommonJS code imports it with import()', async () => {
+  writeFileSync(join(work, 'common.cjs'), `
+    let required;
+    try { require('crustmesh'); required = 'loaded'; } catch (e) { required = e.code; }
+    import('crustmesh').then(async ({ default: init, triangulate }) => {
+      await init();
+      console.log(JSON.stringify({ required, triangles: [...triangulate([0, 0, 1, 0, 0, 1]).triangles] }));
+    });
+  `);
+  const { stdout } = await run(process.execPath, ['common.cjs'], { cwd: work });
+  assert.deepEqual(JSON.parse(stdout), { required: 'ERR_PACKAGE_PATH_NOT_EXPORTED', triangles: [...triangulate([0, 0, 1, 0, 0, 1]).triangles] });
+});
