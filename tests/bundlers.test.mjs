@@ -123,7 +123,8 @@ async function openApp(url, name) {
 /** Runs the command `[file, ...args]` in the scratch folder, serves `out` statically and opens it
  * (with `page` as its index.html, for the bundlers that write no HTML). */
 async function buildAndOpen(name, [file, ...args], out, page = null) {
-  await run(file, args, { cwd: work, maxBuffer: 1 << 24 });
+  const { stdout, stderr } = await run(file, args, { cwd: work, maxBuffer: 1 << 24 });
+  assert.doesNotMatch(stdout + stderr, /warn/i, `${name}: the build has no warnings`);
   if (page) cpSync(join(work, page), join(work, out, 'index.html'));
   const { server, base } = await serveDir(join(work, out));
   try {
@@ -155,7 +156,7 @@ test('webpack 5', async () => {
 });
 
 test('Rollup', async () => {
-  await buildAndOpen('rollup', [process.execPath, bin('rollup/dist/bin/rollup'), '--config', 'rollup.config.mjs', '--silent'], 'out/rollup', 'page.html');
+  await buildAndOpen('rollup', [process.execPath, bin('rollup/dist/bin/rollup'), '--config', 'rollup.config.mjs', '--silent', '--failAfterWarnings'], 'out/rollup', 'page.html');
 });
 
 test('esbuild', async () => {

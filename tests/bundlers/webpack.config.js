@@ -5,4 +5,6 @@ export default {
   mode: 'production',
   entry: './src/main.js',
   output: { path: resolve('out/webpack'), filename: 'main.js' },
+  // The .wasm is larger than webpack's recommended asset size: keep the hints for the JavaScript.
+  performance: { assetFilter: (file) => !file.endsWith('.wasm') },
 };
