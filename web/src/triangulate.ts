@@ -36,15 +36,30 @@ function compute(coords: Coords, argument: string): { triangles: Uint32Array; ha
  * nonzero below 2^-142). The input is not modified.
  */
 export function triangulate(coords: Coords): Triangulation {
+  checkLength(coords, 'coords');
   const points = asFloat64(coords, 'coords');
   return { coords: points, ...compute(points, 'coords') };
 }
 
 /**
- * A drop-in replacement for the npm package `delaunator` (v5): same constructor, fields and
- * `update()`. Differences: NaN, Infinity, non-numbers and odd-length input throw (Delaunator
- * accepts them silently), and distinct points closer than 2^-52 are kept (Delaunator drops them),
- * so the result is always a true Delaunay triangulation.
+ * Refuses a `length` that is not an array length before anything is allocated or passed to wasm,
+ * with the RangeError Delaunator 5 throws (its typed arrays refuse it): `{ length: -1 }`, `2.5`,
+ * `2 ** 40`.
+ */
+export function checkLength(coords: Coords, argument: string): void {
+  const length = coords == null ? undefined : (coords as ArrayLike<number>).length;
+  if (typeof length === 'number' && !(Number.isInteger(length) && length >= 0 && length <= 2 ** 32 - 1)) {
+    throw new RangeError(`Invalid typed array length: ${length} (${argument}.length must be a non-negative integer)`);
+  }
+}
+
+/**
+ * A drop-in replacement for the npm package `delaunator` (v5): same constructor, fields,
+ * `update()`, `trianglesLen`, and the same errors where Delaunator throws ("Expected coords to
+ * contain numbers." when the first coordinate is not a number, a RangeError for a length that is
+ * not an array length). Differences: NaN, Infinity, non-numbers anywhere and odd-length input
+ * throw (Delaunator accepts them silently), and distinct points closer than 2^-52 are kept
+ * (Delaunator drops them), so the result is always a true Delaunay triangulation.
  */
 export class Delaunator<T extends Coords = Coords> {
   /** The coordinates, as given (never modified by crustmesh). */
@@ -75,7 +90,17 @@ export class Delaunator<T extends Coords = Coords> {
 
   /** Recomputes the triangulation after `coords` were changed in place. */
   update(): void {
-    const t = compute(this.coords, 'coords');
+    const coords = this.coords;
+    checkLength(coords, 'coords');
+    if (coords != null && !ArrayBuffer.isView(coords) && coords.length >= 2 && typeof coords[0] !== 'number') {
+      // Delaunator's own check and message, then crustmesh's (which names the value).
+      try {
+        checkNumbers(coords, 'coords');
+      } catch (e) {
+        throw new Error(`Expected coords to contain numbers. ${(e as Error).message}`);
+      }
+    }
+    const t = compute(coords, 'coords');
     this.triangles = t.triangles;
     this.halfedges = t.halfedges;
     this.hull = t.hull;
