@@ -83,8 +83,7 @@ function trueCell(coords, i, [xmin, ymin, xmax, ymax]) {
     poly = next;
     if (poly.length === 0) return null;
   }
-  poly.reverse(); // counter-clockwise with y up -> d3's sense
-  return [...poly, poly[0]];
+  return [...poly, poly[0]]; // counter-clockwise with y up: d3's sense
 }
 
 /** The largest distance by which a corner lies outside one of the ring's edge lines (0 if convex). */
@@ -96,9 +95,9 @@ function convexityDefect(ring, minEdge) {
     // An edge between corners that rounding separated (near-cocircular points) has no direction.
     if (len <= minEdge) continue;
     for (const p of ring) {
-      // d3's orientation is clockwise with y up: the inside is to the right of each edge.
-      const left = ((b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])) / len;
-      worst = Math.max(worst, left);
+      // d3's orientation is counter-clockwise with y up: the inside is to the left of each edge.
+      const right = -((b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])) / len;
+      worst = Math.max(worst, right);
     }
   }
   return worst;
@@ -119,11 +118,11 @@ for (const { name, coords } of fixtures()) {
       cells.set(cell.index, cell);
       const area = ringArea(cell);
       total += area;
-      assert.ok(area <= 0, `cell ${cell.index} is in d3's orientation (the JS triangles' sense)`);
+      assert.ok(area >= 0, `cell ${cell.index} is in d3's orientation (positive shoelace area, clockwise on a y-down screen)`);
       assert.ok(convexityDefect(cell, CELL_TOLERANCE * diagonal) <= CELL_TOLERANCE * diagonal, `cell ${cell.index} is convex`);
     }
     const boxArea = (xmax - xmin) * (ymax - ymin);
-    assert.ok(Math.abs(-total - boxArea) <= AREA_TOLERANCE * boxArea, `cells tile the box: ${-total} vs ${boxArea}`);
+    assert.ok(Math.abs(total - boxArea) <= AREA_TOLERANCE * boxArea, `cells tile the box: ${total} vs ${boxArea}`);
 
     // d3-delaunay keeps one copy of a duplicate point, not always the first: compare by position.
     const first = new Map();
@@ -180,7 +179,7 @@ test('points outside the box keep the part of their cell inside it, like d3-dela
     const truth = trueCell(coords, i, bounds);
     assert.equal(mine === null, truth === null, `point ${i}`);
     if (!mine) continue;
-    total += -ringArea(mine);
+    total += ringArea(mine);
     const [x, y] = [coords[2 * i], coords[2 * i + 1]];
     if (x < 3 || x > 7 || y < 3 || y > 7) outside++;
     assert.ok(ringDistance(mine, truth) <= CELL_TOLERANCE * 6, `cell ${i} is the true cell`);
