@@ -239,6 +239,7 @@ for (const [name, points] of Object.entries(DEGENERATE)) {
     const theirByPosition = new Map([...vt.cellPolygons()].map((c) => [key(c.index), c]));
     const ourCells = [...vo.cellPolygons()];
     assert.equal(ourCells.length, theirByPosition.size, 'one cell per distinct point');
+    let d3Most = 0;
     for (const cell of ourCells) {
       assertSameRing(cell, theirByPosition.get(key(cell.index)), tol, `cell ${cell.index}`);
       const first = points.findIndex((p) => key(points.indexOf(p)) === key(cell.index));
@@ -253,8 +254,10 @@ for (const [name, points] of Object.entries(DEGENERATE)) {
         const i = cell.index;
         assert.deepEqual(mine, new Set([(i + 1) % 12, (i + 11) % 12]), `voronoi.neighbors(${i}): the cells beside it on the circle`);
         assert.ok([...mine].every((j) => d3s.has(j)));
+        d3Most = Math.max(d3Most, d3s.size);
       }
     }
+    if (name === 'cocircular') assert.equal(d3Most, 11, 'd3 gives one cell every other cell as a neighbour (README)');
     const r = rng(3);
     const dist = (i, x, y) => (points[i][0] - x) ** 2 + (points[i][1] - y) ** 2;
     for (let k = 0; k < 200; k++) {
@@ -275,7 +278,8 @@ test('one point: d3\'s box cell from (xmax, ymin), its hull, no neighbours (d3 y
     assert.deepEqual(ours.hullPolygon(), theirs.hullPolygon());
     assert.deepEqual([...ours.neighbors(0)], [], 'no neighbours');
     assert.deepEqual([...theirs.neighbors(0)], [-1], 'd3 yields -1, a placeholder of its fake triangle');
-    assert.equal(ours.triangles.length, 0, 'no triangles (d3 fills a placeholder [0, -1, -1])');
+    assert.equal(ours.triangles.length, 0, 'no triangles');
+    assert.deepEqual([...theirs.triangles], [0, -1, -1], 'd3 fills a placeholder triangle');
     for (const [x, y, i] of [[0, 0, 0], [9, 9, points.length - 1]]) assert.equal(ours.find(x, y, i), theirs.find(x, y, i));
     for (const bounds of [[0, 0, 10, 10], [5, 6, 7, 8]]) {
       const vo = ours.voronoi(bounds);
@@ -300,6 +304,8 @@ test('two points: the same cells from the same corner (with d3\'s midpoint corne
     const theirs = d3.Delaunay.from(points);
     const what = JSON.stringify(points);
     assert.deepEqual([...ours.hull], [...theirs.hull], what);
+    assert.equal(ours.triangles.length, 0);
+    assert.deepEqual([...theirs.triangles], [theirs.hull[0], theirs.hull[1], theirs.hull[1]], 'd3\'s placeholder triangle');
     assert.equal(ours.render(), theirs.render(), `${what}: render()`);
     assert.deepEqual([...ours.neighbors(0)], [...theirs.neighbors(0)]);
     assert.deepEqual([...ours.neighbors(1)], [...theirs.neighbors(1)]);
@@ -335,6 +341,9 @@ test('collinear points: `collinear` as d3, neighbours along the line as d3, no j
     const theirs = d3.Delaunay.from(points);
     assert.deepEqual(ours.collinear, theirs.collinear, 'collinear: every id sorted by x, then y');
     assert.deepEqual(flat, copy, 'the input is not jittered');
+    const length = Math.hypot(...[0, 1].map((c) => Math.max(...points.map((p) => p[c])) - Math.min(...points.map((p) => p[c]))));
+    const moved = Math.max(...points.flat().map((v, k) => Math.abs(theirs.points[k] - v)));
+    assert.ok(moved >= 0.5e-8 * length && moved <= 1.5e-8 * length, `d3 moved its points by about 1e-8 of the line's length: ${moved / length}`);
     assert.equal(ours.points, flat, 'points is the caller\'s array');
     assert.equal(ours.triangles.length, 0, 'no flat triangles (d3 triangulates the jittered points)');
     for (let i = 0; i < points.length; i++) assert.deepEqual([...ours.neighbors(i)], [...theirs.neighbors(i)], `neighbors(${i})`);
@@ -372,6 +381,12 @@ test('collinear points: `collinear` as d3, neighbours along the line as d3, no j
     t.diagnostic(`${d3Agrees} of ${points.length} slab cells equal d3's (jittered) cells to 1e-5`);
   }
   assert.equal(new Delaunay([0, 0, 1, 1, 0, 1]).collinear, undefined);
+  const readme = [0, 0, 1, 1, 2, 2];
+  const d = new Delaunay(readme);
+  assert.deepEqual(d.collinear, Int32Array.of(0, 1, 2));
+  assert.equal(d.triangles.length, 0);
+  assert.deepEqual(readme, [0, 0, 1, 1, 2, 2]);
+  assert.throws(() => new Delaunay([0, 0, 1]), /length 3 is not a multiple of 2/);
 });
 
 test('update() re-reads points edited in place, like d3 (and from() output, constructor arrays)', () => {
