@@ -289,6 +289,7 @@ test('one point: d3\'s box cell from (xmax, ymin), its hull, no neighbours (d3 y
       assert.deepEqual([...vo.cellPolygons()].map((c) => c.index), [...vt.cellPolygons()].map((c) => c.index));
       assert.equal(vo.render(), vt.render(), 'no Voronoi edges: null');
       assert.deepEqual(vo.vectors, vt.vectors);
+      assert.equal(vo.circumcenters.length, 0);
       assert.equal(vo.contains(0, 1, 1), vt.contains(0, 1, 1));
       assert.deepEqual([...vo.neighbors(0)], [...vt.neighbors(0)]);
     }
@@ -312,6 +313,7 @@ test('two points: the same cells from the same corner (with d3\'s midpoint corne
     const vo = ours.voronoi([0, 0, 10, 10]);
     const vt = theirs.voronoi([0, 0, 10, 10]);
     assert.deepEqual(vo.vectors, vt.vectors, `${what}: vectors`);
+    assert.equal(vo.circumcenters.length, 0, 'no triangles, no circumcentres (d3: its placeholder\'s)');
     assert.equal(vo.render(), vt.render(), `${what}: the bisector as two rays from the midpoint`);
     for (let i = 0; i < 2; i++) {
       const [a, b] = [vo.cellPolygon(i), vt.cellPolygon(i)];
