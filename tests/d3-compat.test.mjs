@@ -125,7 +125,7 @@ for (const [name, points] of Object.entries(GENERAL)) {
     const theirs = d3.Delaunay.from(points);
     assert.deepEqual(ours.points, theirs.points, 'from() builds the same Float64Array');
     assert.deepEqual(triangleSet(ours.triangles), triangleSet(theirs.triangles), 'the same triangles, the same way round');
-    assert.ok(cyclicEqual([...ours.hull], [...theirs.hull]), `the hull, up to its start: ${ours.hull} vs ${theirs.hull}`);
+    assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull, from Delaunator\'s start');
     assert.equal(ours.collinear, undefined);
     assert.equal(theirs.collinear, undefined);
     const n = points.length;
@@ -151,8 +151,8 @@ for (const [name, points] of Object.entries(GENERAL)) {
     }
     assert.equal(ours.find(NaN, 1), theirs.find(NaN, 1));
     assert.deepEqual(segments(ours.render(), 1e-9), segments(theirs.render(), 1e-9), 'render(): every edge once, then the hull');
-    assert.deepEqual(segments(ours.renderHull(), 1e-9), segments(theirs.renderHull(), 1e-9), 'renderHull()');
-    assertSameRing(ours.hullPolygon(), theirs.hullPolygon(), 0, 'hullPolygon()');
+    assert.equal(ours.renderHull(), theirs.renderHull(), 'renderHull()');
+    assert.deepEqual(ours.hullPolygon(), theirs.hullPolygon(), 'hullPolygon()');
     const theirRings = [...theirs.trianglePolygons()];
     const ourRings = [...ours.trianglePolygons()];
     assert.equal(ourRings.length, theirRings.length);
@@ -229,7 +229,9 @@ for (const [name, points] of Object.entries(DEGENERATE)) {
     const ours = Delaunay.from(points);
     const theirs = d3.Delaunay.from(points);
     assert.equal(ours.triangles.length, theirs.triangles.length, 'as many triangles');
-    assert.ok(cyclicEqual([...ours.hull], [...theirs.hull]) || name === 'grid', 'the hull up to its start');
+    if (name === 'grid') assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull with its collinear points, from Delaunator\'s start');
+    // On one exact circle every point is equally far from Delaunator's centre: its start is its sort's.
+    if (name === 'cocircular') assert.ok(cyclicEqual([...ours.hull], [...theirs.hull]), 'the hull up to its start');
     const key = (i) => `${points[i][0]},${points[i][1]}`;
     assert.deepEqual(new Set([...ours.hull].map(key)), new Set([...theirs.hull].map(key)), 'the hull points');
     const vo = ours.voronoi(BOX);
@@ -478,5 +480,9 @@ test('Delaunator: its errors for invalid arrays (never reaching wasm), update() 
   assert.equal(ours.trianglesLen, theirs.trianglesLen);
   assert.equal(ours.trianglesLen, ours.triangles.length);
   assert.deepEqual(triangleSet(ours.triangles), triangleSet(theirs.triangles));
-  assert.ok(cyclicEqual([...ours.hull], [...theirs.hull]));
+  assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull from Delaunator\'s start');
+  for (let seed = 1; seed < 60; seed++) {
+    const c = Float64Array.from(randomPoints(3 + seed * 7, seed).flat());
+    assert.deepEqual([...new Delaunator(c).hull], [...new OriginalDelaunator(c).hull], `${c.length / 2} random points: the hull`);
+  }
 });

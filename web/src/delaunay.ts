@@ -1,6 +1,6 @@
 // d3-delaunay's Delaunay (v6) over crustmesh's exact triangulation: find, neighbors, render, voronoi.
 
-import { triangulate, checkLength, type Triangulation } from './triangulate.js';
+import { triangulate, checkLength, delaunatorHull, type Triangulation } from './triangulate.js';
 import { asFloat64, type Coords } from './coords.js';
 import { Path, Polygon, type PathContext } from './path.js';
 import { Voronoi, type Bounds } from './voronoi.js';
@@ -91,7 +91,7 @@ export class Delaunay<T extends Coords = Float64Array> {
     this._coords = t.coords;
     this.triangles = t.triangles;
     this.halfedges = t.halfedges;
-    this.hull = t.hull;
+    this.hull = delaunatorHull(t.coords, t.hull);
     const n = t.coords.length / 2;
     if (this.inedges?.length !== n) {
       this.inedges = new Int32Array(n);
@@ -104,8 +104,8 @@ export class Delaunay<T extends Coords = Float64Array> {
       const p = triangles[e % 3 === 2 ? e - 2 : e + 1];
       if (halfedges[e] === -1 || inedges[p] === -1) inedges[p] = e;
     }
-    for (let i = 0; i < t.hull.length; i++) hullIndex[t.hull[i]] = i;
-    if (triangles.length === 0 && t.hull.length > 2) {
+    for (let i = 0; i < this.hull.length; i++) hullIndex[this.hull[i]] = i;
+    if (triangles.length === 0 && this.hull.length > 2) {
       const c = t.coords;
       this.collinear = Int32Array.from({ length: n }, (_, i) => i).sort((i, j) => c[2 * i] - c[2 * j] || c[2 * i + 1] - c[2 * j + 1]);
     } else {

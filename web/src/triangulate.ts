@@ -53,6 +53,92 @@ export function checkLength(coords: Coords, argument: string): void {
   }
 }
 
+/** Delaunator's near-duplicate distance. */
+const DELAUNATOR_EPSILON = 2 ** -52;
+
+/**
+ * The hull rotated to start where Delaunator 5's does (Delaunator's start follows its sweep: the hull
+ * point before the last point it inserted, the one farthest from its seed triangle's circumcentre;
+ * or its first seed when it inserted none). The same cycle, only the start changes; found with
+ * Delaunator's own floating-point seed choice. Left as is where Delaunator's start is decided by a
+ * tie (points equally far from the centre, near-duplicates) or the hull has fewer than 3 points.
+ */
+export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Uint32Array {
+  const h = hull.length;
+  const n = coords.length >> 1;
+  if (h < 3) return hull;
+  const dist = (ax: number, ay: number, bx: number, by: number): number => (ax - bx) ** 2 + (ay - by) ** 2;
+  let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
+  for (let i = 0; i < n; i++) {
+    const [x, y] = [coords[2 * i], coords[2 * i + 1]];
+    if (x < minX) minX = x;
+    if (y < minY) minY = y;
+    if (x > maxX) maxX = x;
+    if (y > maxY) maxY = y;
+  }
+  const [cx, cy] = [(minX + maxX) / 2, (minY + maxY) / 2];
+  let [i0, i1, i2] = [0, 0, 0];
+  for (let i = 0, best = Infinity; i < n; i++) {
+    const d = dist(cx, cy, coords[2 * i], coords[2 * i + 1]);
+    if (d < best) [i0, best] = [i, d];
+  }
+  const [ax, ay] = [coords[2 * i0], coords[2 * i0 + 1]];
+  for (let i = 0, best = Infinity; i < n; i++) {
+    if (i === i0) continue;
+    const d = dist(ax, ay, coords[2 * i], coords[2 * i + 1]);
+    if (d < best && d > 0) [i1, best] = [i, d];
+  }
+  let [bx, by] = [coords[2 * i1], coords[2 * i1 + 1]];
+  let minRadius = Infinity;
+  for (let i = 0; i < n; i++) {
+    if (i === i0 || i === i1) continue;
+    const [dx, dy, ex, ey] = [bx - ax, by - ay, coords[2 * i] - ax, coords[2 * i + 1] - ay];
+    const [bl, cl, d] = [dx * dx + dy * dy, ex * ex + ey * ey, 0.5 / (dx * ey - dy * ex)];
+    const [x, y] = [(ey * bl - dy * cl) * d, (dx * cl - ex * bl) * d];
+    const r = x * x + y * y;
+    if (r < minRadius) [i2, minRadius] = [i, r];
+  }
+  if (minRadius === Infinity) return hull;
+  let [qx, qy] = [coords[2 * i2], coords[2 * i2 + 1]];
+  if ((ay - qy) * (bx - qx) - (ax - qx) * (by - qy) < 0) {
+    [i1, i2] = [i2, i1];
+    [bx, by, qx, qy] = [qx, qy, bx, by];
+  }
+  const [dx, dy, ex, ey] = [bx - ax, by - ay, qx - ax, qy - ay];
+  const [bl, cl, d] = [dx * dx + dy * dy, ex * ex + ey * ey, 0.5 / (dx * ey - dy * ex)];
+  const [ox, oy] = [ax + (ey * bl - dy * cl) * d, ay + (dx * cl - ex * bl) * d];
+  const seeds = [i0, i1, i2];
+  const seedFar = Math.max(...seeds.map((i) => dist(coords[2 * i], coords[2 * i + 1], ox, oy)));
+  const isSeedCopy = (i: number): boolean => seeds.some((s) => coords[2 * s] === coords[2 * i] && coords[2 * s + 1] === coords[2 * i + 1]);
+  let far = -1;
+  let farD = -Infinity;
+  let tie = false;
+  for (let i = 0; i < n; i++) {
+    if (isSeedCopy(i)) continue;
+    const di = dist(coords[2 * i], coords[2 * i + 1], ox, oy);
+    if (di > farD) [far, farD, tie] = [i, di, false];
+    else if (di === farD) tie = true;
+  }
+  let start: number;
+  if (far < 0) {
+    start = i0; // nothing inserted after the seed triangle
+  } else {
+    if (tie || !(farD > seedFar)) return hull;
+    for (let i = 0; i < n; i++) {
+      if (i !== far && Math.abs(coords[2 * i] - coords[2 * far]) <= DELAUNATOR_EPSILON && Math.abs(coords[2 * i + 1] - coords[2 * far + 1]) <= DELAUNATOR_EPSILON) return hull;
+    }
+    const k = hull.indexOf(far);
+    if (k < 0) return hull;
+    start = hull[(k + h - 1) % h];
+  }
+  const k = hull.indexOf(start);
+  if (k <= 0) return hull;
+  const rotated = new Uint32Array(h);
+  rotated.set(hull.subarray(k));
+  rotated.set(hull.subarray(0, k), h - k);
+  return rotated;
+}
+
 /**
  * A drop-in replacement for the npm package `delaunator` (v5): same constructor, fields,
  * `update()`, `trianglesLen`, and the same errors where Delaunator throws ("Expected coords to
@@ -103,7 +189,7 @@ export class Delaunator<T extends Coords = Coords> {
     const t = compute(coords, 'coords');
     this.triangles = t.triangles;
     this.halfedges = t.halfedges;
-    this.hull = t.hull;
+    this.hull = delaunatorHull(coords, t.hull);
     this.trianglesLen = t.triangles.length;
   }
 }
