@@ -91,7 +91,7 @@ export class Delaunay<T extends Coords = Float64Array> {
     this._coords = t.coords;
     this.triangles = t.triangles;
     this.halfedges = t.halfedges;
-    this.hull = delaunatorHull(t.coords, t.hull);
+    this.hull = t.triangles.length > 0 ? delaunatorHull(t.coords, t.hull) : t.hull;
     const n = t.coords.length / 2;
     if (this.inedges?.length !== n) {
       this.inedges = new Int32Array(n);

@@ -62,6 +62,7 @@ const DELAUNATOR_EPSILON = 2 ** -52;
  * or its first seed when it inserted none). The same cycle, only the start changes; found with
  * Delaunator's own floating-point seed choice. Left as is where Delaunator's start is decided by a
  * tie (points equally far from the centre, near-duplicates) or the hull has fewer than 3 points.
+ * Only for a hull of triangles: collinear input's hull is the line in order, as Delaunator's.
  */
 export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Uint32Array {
   const h = hull.length;
@@ -189,7 +190,7 @@ export class Delaunator<T extends Coords = Coords> {
     const t = compute(coords, 'coords');
     this.triangles = t.triangles;
     this.halfedges = t.halfedges;
-    this.hull = delaunatorHull(coords, t.hull);
+    this.hull = t.triangles.length > 0 ? delaunatorHull(coords, t.hull) : t.hull;
     this.trianglesLen = t.triangles.length;
   }
 }
