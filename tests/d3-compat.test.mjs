@@ -9,6 +9,7 @@ import assert from 'node:assert/strict';
 import init, { Delaunay, Delaunator } from 'crustmesh';
 import * as d3 from 'd3-delaunay';
 import OriginalDelaunator from 'delaunator';
+import { checkDelaunay } from './helpers.mjs';
 
 await init();
 
@@ -391,6 +392,20 @@ test('collinear points: `collinear` as d3, neighbours along the line as d3, no j
   assert.equal(d.triangles.length, 0);
   assert.deepEqual(readme, [0, 0, 1, 1, 2, 2]);
   assert.throws(() => new Delaunay([0, 0, 1]), /length 3 is not a multiple of 2/);
+});
+
+test('nearly collinear points: exact Delaunay triangles where d3 declares them collinear and jitters them', () => {
+  // 0.1 k, 0.3 k are not exactly on one line in binary: the exact triangulation has thin triangles.
+  const points = Array.from({ length: 10 }, (_, k) => [0.1 * k, 0.3 * k]);
+  const flat = Float64Array.from(points.flat());
+  const ours = new Delaunay(flat);
+  const theirs = d3.Delaunay.from(points);
+  assert.ok(theirs.collinear, 'd3 takes them for collinear');
+  assert.ok(points.flat().some((v, k) => v !== theirs.points[k]), 'and moves them');
+  assert.equal(ours.collinear, undefined);
+  assert.ok(ours.triangles.length > 0, 'crustmesh triangulates them as they are');
+  assert.equal(checkDelaunay(flat, ours), null, 'exactly Delaunay');
+  assert.deepEqual(flat, Float64Array.from(points.flat()), 'unmoved');
 });
 
 test('update() re-reads points edited in place, like d3 (and from() output, constructor arrays)', () => {
