@@ -316,6 +316,7 @@ test('two points: the same cells from the same corner (with d3\'s midpoint corne
     const vo = ours.voronoi([0, 0, 10, 10]);
     const vt = theirs.voronoi([0, 0, 10, 10]);
     assert.deepEqual(vo.vectors, vt.vectors, `${what}: vectors`);
+    assert.deepEqual([...ours.inedges], [-1, -1], 'no triangles, no incoming halfedges (d3: its placeholder\'s)');
     assert.equal(vo.circumcenters.length, 0, 'no triangles, no circumcentres (d3: its placeholder\'s)');
     assert.equal(vo.render(), vt.render(), `${what}: the bisector as two rays from the midpoint`);
     for (let i = 0; i < 2; i++) {
