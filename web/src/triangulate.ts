@@ -68,36 +68,65 @@ export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Ui
   const h = hull.length;
   const n = coords.length >> 1;
   if (h < 3) return hull;
-  const dist = (ax: number, ay: number, bx: number, by: number): number => (ax - bx) ** 2 + (ay - by) ** 2;
-  let [minX, minY, maxX, maxY] = [Infinity, Infinity, -Infinity, -Infinity];
+  // Delaunator's arithmetic, operation for operation, so its choices are reproduced bit for bit.
+  const dist = (ax: number, ay: number, bx: number, by: number): number => {
+    const dx = ax - bx;
+    const dy = ay - by;
+    return dx * dx + dy * dy;
+  };
+  let minX = Infinity;
+  let minY = Infinity;
+  let maxX = -Infinity;
+  let maxY = -Infinity;
   for (let i = 0; i < n; i++) {
-    const [x, y] = [coords[2 * i], coords[2 * i + 1]];
+    const x = coords[2 * i];
+    const y = coords[2 * i + 1];
     if (x < minX) minX = x;
     if (y < minY) minY = y;
     if (x > maxX) maxX = x;
     if (y > maxY) maxY = y;
   }
-  const [cx, cy] = [(minX + maxX) / 2, (minY + maxY) / 2];
-  let [i0, i1, i2] = [0, 0, 0];
+  const cx = (minX + maxX) / 2;
+  const cy = (minY + maxY) / 2;
+  let i0 = 0;
+  let i1 = 0;
+  let i2 = 0;
   for (let i = 0, best = Infinity; i < n; i++) {
     const d = dist(cx, cy, coords[2 * i], coords[2 * i + 1]);
-    if (d < best) [i0, best] = [i, d];
+    if (d < best) {
+      i0 = i;
+      best = d;
+    }
   }
-  const [ax, ay] = [coords[2 * i0], coords[2 * i0 + 1]];
+  const ax = coords[2 * i0];
+  const ay = coords[2 * i0 + 1];
   for (let i = 0, best = Infinity; i < n; i++) {
     if (i === i0) continue;
     const d = dist(ax, ay, coords[2 * i], coords[2 * i + 1]);
-    if (d < best && d > 0) [i1, best] = [i, d];
+    if (d < best && d > 0) {
+      i1 = i;
+      best = d;
+    }
   }
-  let [bx, by] = [coords[2 * i1], coords[2 * i1 + 1]];
+  let bx = coords[2 * i1];
+  let by = coords[2 * i1 + 1];
   let minRadius = Infinity;
   for (let i = 0; i < n; i++) {
     if (i === i0 || i === i1) continue;
-    const [dx, dy, ex, ey] = [bx - ax, by - ay, coords[2 * i] - ax, coords[2 * i + 1] - ay];
-    const [bl, cl, d] = [dx * dx + dy * dy, ex * ex + ey * ey, 0.5 / (dx * ey - dy * ex)];
-    const [x, y] = [(ey * bl - dy * cl) * d, (dx * cl - ex * bl) * d];
+    const dx = bx - ax;
+    const dy = by - ay;
+    const ex = coords[2 * i] - ax;
+    const ey = coords[2 * i + 1] - ay;
+    const bl = dx * dx + dy * dy;
+    const cl = ex * ex + ey * ey;
+    const d = 0.5 / (dx * ey - dy * ex);
+    const x = (ey * bl - dy * cl) * d;
+    const y = (dx * cl - ex * bl) * d;
     const r = x * x + y * y;
-    if (r < minRadius) [i2, minRadius] = [i, r];
+    if (r < minRadius) {
+      i2 = i;
+      minRadius = r;
+    }
   }
   if (minRadius === Infinity) return hull;
   let [qx, qy] = [coords[2 * i2], coords[2 * i2 + 1]];
@@ -117,8 +146,13 @@ export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Ui
   for (let i = 0; i < n; i++) {
     if (isSeedCopy(i)) continue;
     const di = dist(coords[2 * i], coords[2 * i + 1], ox, oy);
-    if (di > farD) [far, farD, tie] = [i, di, false];
-    else if (di === farD) tie = true;
+    if (di > farD) {
+      far = i;
+      farD = di;
+      tie = false;
+    } else if (di === farD) {
+      tie = true;
+    }
   }
   let start: number;
   if (far < 0) {
