@@ -16,11 +16,15 @@ export async function main(): Promise<number> {
   const bounds: Bounds = [0, 0, 1, 1];
   const cell: [number, number][] | null = delaunay.voronoi(bounds).cellPolygon(0);
   const nearest: number = delaunay.find(0.2, 0.2);
+  const scaled = Delaunay.from([{ x: 0, y: 0 }, { x: 1, y: 0 }, { x: 0, y: 1 }], function (this: { k: number }, p) { return p.x * this.k; }, function (this: { k: number }, p) { return p.y * this.k; }, { k: 2 });
+  const circles: string | null | undefined = scaled.renderPoints(3);
+  const rays: Float64Array = scaled.voronoi(bounds).vectors;
+  const kept: number[] = new Delaunay([0, 0, 1, 0, 0, 1]).points;
   const cube: Polyhedron = polyhedron('cube', { size: 2 });
   const m = mesh3d(cube);
   const kind: FeatureKind = FEATURE_KINDS[m.featureKinds[0]];
   const one: number = colormap('viridis', 0.5);
   const many: Uint32Array = colormap('viridis', minDihedrals(m.vertices, m.tetrahedra), 0.8);
   return triangles.length + halfedges.length + t.hull.length + (cell?.length ?? 0) + nearest + orient2d(0, 0, 1, 0, 0, 1)
-    + cube.volume + kind.length + one + many.length;
+    + cube.volume + kind.length + one + many.length + (circles?.length ?? 0) + rays.length + kept.length;
 }

@@ -5,7 +5,8 @@ import { asFloat64, type Coords } from './coords.js';
 import { Path, Polygon, type PathContext } from './path.js';
 import { Voronoi, type Bounds } from './voronoi.js';
 
-type Accessor<P> = (this: unknown, p: P, i: number, points: unknown) => number;
+// eslint-disable-next-line @typescript-eslint/no-explicit-any -- d3 calls fx.call(that, p, i, points)
+type Accessor<P> = (this: any, p: P, i: number, points: any) => number;
 
 const pointX = (p: unknown): number => (p as ArrayLike<number>)[0];
 const pointY = (p: unknown): number => (p as ArrayLike<number>)[1];
