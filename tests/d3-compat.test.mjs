@@ -129,6 +129,14 @@ for (const [name, points] of Object.entries(GENERAL)) {
     assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull, from Delaunator\'s start');
     assert.equal(ours.collinear, undefined);
     assert.equal(theirs.collinear, undefined);
+    if (points.length === 3) {
+      // One triangle: Delaunator's starts at its first seed, so every index array is d3's.
+      assert.deepEqual([...ours.triangles], [...theirs.triangles], 'the triangle from d3\'s corner');
+      assert.deepEqual([...ours.halfedges], [...theirs.halfedges]);
+      assert.deepEqual([...ours.inedges], [...theirs.inedges]);
+      assert.equal(ours.render(), theirs.render());
+      assert.equal(ours.renderTriangle(0), theirs.renderTriangle(0));
+    }
     const n = points.length;
     for (let i = 0; i < n; i++) {
       const a = [...ours.neighbors(i)];
@@ -497,6 +505,10 @@ test('Delaunator: its errors for invalid arrays (never reaching wasm), update() 
   assert.equal(ours.trianglesLen, ours.triangles.length);
   assert.deepEqual(triangleSet(ours.triangles), triangleSet(theirs.triangles));
   assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull from Delaunator\'s start');
+  for (let seed = 1; seed < 40; seed++) {
+    const c = Float64Array.from(randomPoints(3, seed).flat());
+    assert.deepEqual([...new Delaunator(c).triangles], [...new OriginalDelaunator(c).triangles], 'three points: Delaunator\'s triangle');
+  }
   for (let seed = 1; seed < 60; seed++) {
     const c = Float64Array.from(randomPoints(3 + seed * 7, seed).flat());
     assert.deepEqual([...new Delaunator(c).hull], [...new OriginalDelaunator(c).hull], `${c.length / 2} random points: the hull`);

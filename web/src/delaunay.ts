@@ -1,6 +1,6 @@
 // d3-delaunay's Delaunay (v6) over crustmesh's exact triangulation: find, neighbors, render, voronoi.
 
-import { triangulate, checkLength, delaunatorHull, type Triangulation } from './triangulate.js';
+import { triangulate, checkLength, delaunatorHull, delaunatorTriangles, type Triangulation } from './triangulate.js';
 import { asFloat64, type Coords } from './coords.js';
 import { Path, Polygon, type PathContext } from './path.js';
 import { Voronoi, type Bounds } from './voronoi.js';
@@ -90,9 +90,9 @@ export class Delaunay<T extends Coords = Float64Array> {
 
   private init(t: Triangulation): void {
     this._coords = t.coords;
-    this.triangles = t.triangles;
-    this.halfedges = t.halfedges;
     this.hull = t.triangles.length > 0 ? delaunatorHull(t.coords, t.hull) : t.hull;
+    this.triangles = delaunatorTriangles(t.triangles, this.hull);
+    this.halfedges = t.halfedges;
     const n = t.coords.length / 2;
     if (this.inedges?.length !== n) {
       this.inedges = new Int32Array(n);

@@ -175,6 +175,17 @@ export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Ui
 }
 
 /**
+ * Delaunator's one triangle (three distinct points) starts at its first seed, where its hull starts:
+ * given the hull from `delaunatorHull`, the triangle rotated to it (other triangles as they are).
+ */
+export function delaunatorTriangles(triangles: Uint32Array, hull: Uint32Array): Uint32Array {
+  if (triangles.length !== 3 || hull.length !== 3) return triangles;
+  const k = triangles.indexOf(hull[0]);
+  if (k < 0 || triangles[(k + 1) % 3] !== hull[1] || triangles[(k + 2) % 3] !== hull[2]) return triangles;
+  return Uint32Array.from(hull);
+}
+
+/**
  * A drop-in replacement for the npm package `delaunator` (v5): same constructor, fields,
  * `update()`, `trianglesLen`, and the same errors where Delaunator throws ("Expected coords to
  * contain numbers." when the first coordinate is not a number, a RangeError for a length that is
@@ -222,9 +233,9 @@ export class Delaunator<T extends Coords = Coords> {
       }
     }
     const t = compute(coords, 'coords');
-    this.triangles = t.triangles;
-    this.halfedges = t.halfedges;
     this.hull = t.triangles.length > 0 ? delaunatorHull(coords, t.hull) : t.hull;
+    this.triangles = delaunatorTriangles(t.triangles, this.hull);
+    this.halfedges = t.halfedges;
     this.trianglesLen = t.triangles.length;
   }
 }
