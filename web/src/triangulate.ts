@@ -53,27 +53,19 @@ export function checkLength(coords: Coords, argument: string): void {
   }
 }
 
-/** Delaunator's near-duplicate distance. */
-const DELAUNATOR_EPSILON = 2 ** -52;
-
 /**
  * The hull rotated to start where Delaunator 5's does (Delaunator's start follows its sweep: the hull
- * point before the last point it inserted, the one farthest from its seed triangle's circumcentre;
- * or its first seed when it inserted none). The same cycle, only the start changes; found with
- * Delaunator's own floating-point seed choice. Left as is where Delaunator's start is decided by a
- * tie (points equally far from the centre, near-duplicates) or the hull has fewer than 3 points.
- * Only for a hull of triangles: collinear input's hull is the line in order, as Delaunator's.
+ * point before the last point it inserts, the one farthest from its seed triangle's circumcentre,
+ * always a hull point; or its first seed when it inserts none). The same cycle, only the start
+ * changes; the seeds and the centre are found with Delaunator's own floating-point arithmetic,
+ * operation for operation, so its choices are reproduced bit for bit. Left as is where Delaunator's
+ * start is decided by a tie (hull points equally far from the centre) or the hull has fewer than 3
+ * points. Only for a hull of triangles: collinear input's hull is the line in order, as Delaunator's.
  */
 export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Uint32Array {
   const h = hull.length;
   const n = coords.length >> 1;
   if (h < 3) return hull;
-  // Delaunator's arithmetic, operation for operation, so its choices are reproduced bit for bit.
-  const dist = (ax: number, ay: number, bx: number, by: number): number => {
-    const dx = ax - bx;
-    const dy = ay - by;
-    return dx * dx + dy * dy;
-  };
   let minX = Infinity;
   let minY = Infinity;
   let maxX = -Infinity;
@@ -88,11 +80,12 @@ export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Ui
   }
   const cx = (minX + maxX) / 2;
   const cy = (minY + maxY) / 2;
+  // The seed closest to the box's centre, the point closest to it, the third of smallest circumcircle.
   let i0 = 0;
-  let i1 = 0;
-  let i2 = 0;
   for (let i = 0, best = Infinity; i < n; i++) {
-    const d = dist(cx, cy, coords[2 * i], coords[2 * i + 1]);
+    const dx = cx - coords[2 * i];
+    const dy = cy - coords[2 * i + 1];
+    const d = dx * dx + dy * dy;
     if (d < best) {
       i0 = i;
       best = d;
@@ -100,9 +93,12 @@ export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Ui
   }
   const ax = coords[2 * i0];
   const ay = coords[2 * i0 + 1];
+  let i1 = 0;
   for (let i = 0, best = Infinity; i < n; i++) {
     if (i === i0) continue;
-    const d = dist(ax, ay, coords[2 * i], coords[2 * i + 1]);
+    const dx = ax - coords[2 * i];
+    const dy = ay - coords[2 * i + 1];
+    const d = dx * dx + dy * dy;
     if (d < best && d > 0) {
       i1 = i;
       best = d;
@@ -110,63 +106,65 @@ export function delaunatorHull(coords: ArrayLike<number>, hull: Uint32Array): Ui
   }
   let bx = coords[2 * i1];
   let by = coords[2 * i1 + 1];
+  let i2 = 0;
   let minRadius = Infinity;
-  for (let i = 0; i < n; i++) {
-    if (i === i0 || i === i1) continue;
+  {
     const dx = bx - ax;
     const dy = by - ay;
-    const ex = coords[2 * i] - ax;
-    const ey = coords[2 * i + 1] - ay;
     const bl = dx * dx + dy * dy;
-    const cl = ex * ex + ey * ey;
-    const d = 0.5 / (dx * ey - dy * ex);
-    const x = (ey * bl - dy * cl) * d;
-    const y = (dx * cl - ex * bl) * d;
-    const r = x * x + y * y;
-    if (r < minRadius) {
-      i2 = i;
-      minRadius = r;
+    for (let i = 0; i < n; i++) {
+      if (i === i0 || i === i1) continue;
+      const ex = coords[2 * i] - ax;
+      const ey = coords[2 * i + 1] - ay;
+      const cl = ex * ex + ey * ey;
+      const d = 0.5 / (dx * ey - dy * ex);
+      const x = (ey * bl - dy * cl) * d;
+      const y = (dx * cl - ex * bl) * d;
+      const r = x * x + y * y;
+      if (r < minRadius) {
+        i2 = i;
+        minRadius = r;
+      }
     }
   }
   if (minRadius === Infinity) return hull;
-  let [qx, qy] = [coords[2 * i2], coords[2 * i2 + 1]];
+  let qx = coords[2 * i2];
+  let qy = coords[2 * i2 + 1];
   if ((ay - qy) * (bx - qx) - (ax - qx) * (by - qy) < 0) {
     [i1, i2] = [i2, i1];
     [bx, by, qx, qy] = [qx, qy, bx, by];
   }
   const [dx, dy, ex, ey] = [bx - ax, by - ay, qx - ax, qy - ay];
   const [bl, cl, d] = [dx * dx + dy * dy, ex * ex + ey * ey, 0.5 / (dx * ey - dy * ex)];
-  const [ox, oy] = [ax + (ey * bl - dy * cl) * d, ay + (dx * cl - ex * bl) * d];
-  const seeds = [i0, i1, i2];
-  const seedFar = Math.max(...seeds.map((i) => dist(coords[2 * i], coords[2 * i + 1], ox, oy)));
-  const isSeedCopy = (i: number): boolean => seeds.some((s) => coords[2 * s] === coords[2 * i] && coords[2 * s + 1] === coords[2 * i + 1]);
+  const ox = ax + (ey * bl - dy * cl) * d;
+  const oy = ay + (dx * cl - ex * bl) * d;
+  const dist = (x: number, y: number): number => (x - ox) * (x - ox) + (y - oy) * (y - oy);
+  const seedFar = Math.max(dist(ax, ay), dist(bx, by), dist(qx, qy));
+  const isSeed = (x: number, y: number): boolean => (x === ax && y === ay) || (x === bx && y === by) || (x === qx && y === qy);
+  // The farthest point from the centre is a hull point: the last Delaunator inserts, unless a seed.
   let far = -1;
   let farD = -Infinity;
   let tie = false;
-  for (let i = 0; i < n; i++) {
-    if (isSeedCopy(i)) continue;
-    const di = dist(coords[2 * i], coords[2 * i + 1], ox, oy);
+  for (let k = 0; k < h; k++) {
+    const x = coords[2 * hull[k]];
+    const y = coords[2 * hull[k] + 1];
+    if (isSeed(x, y)) continue;
+    const di = dist(x, y);
     if (di > farD) {
-      far = i;
+      far = k;
       farD = di;
       tie = false;
     } else if (di === farD) {
       tie = true;
     }
   }
-  let start: number;
+  let k: number;
   if (far < 0) {
-    start = i0; // nothing inserted after the seed triangle
+    k = hull.indexOf(i0); // nothing inserted after the seed triangle: the first seed
   } else {
     if (tie || !(farD > seedFar)) return hull;
-    for (let i = 0; i < n; i++) {
-      if (i !== far && Math.abs(coords[2 * i] - coords[2 * far]) <= DELAUNATOR_EPSILON && Math.abs(coords[2 * i + 1] - coords[2 * far + 1]) <= DELAUNATOR_EPSILON) return hull;
-    }
-    const k = hull.indexOf(far);
-    if (k < 0) return hull;
-    start = hull[(k + h - 1) % h];
+    k = (far + h - 1) % h;
   }
-  const k = hull.indexOf(start);
   if (k <= 0) return hull;
   const rotated = new Uint32Array(h);
   rotated.set(hull.subarray(k));
