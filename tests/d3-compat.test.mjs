@@ -239,6 +239,7 @@ for (const [name, points] of Object.entries(DEGENERATE)) {
     const theirs = d3.Delaunay.from(points);
     assert.equal(ours.triangles.length, theirs.triangles.length, 'as many triangles');
     if (name === 'grid') assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull with its collinear points, from Delaunator\'s start');
+    if (name === 'coincident') assert.deepEqual([...ours.hull], [...theirs.hull], 'the hull from Delaunator\'s start, copies aside');
     // On one exact circle every point is equally far from Delaunator's centre: its start is its sort's.
     if (name === 'cocircular') assert.ok(cyclicEqual([...ours.hull], [...theirs.hull]), 'the hull up to its start');
     const key = (i) => `${points[i][0]},${points[i][1]}`;
