@@ -28,7 +28,9 @@ for (const { name, coords } of fixtures()) {
     const d = new Delaunator(coords);
     assert.deepEqual(d.triangles, t.triangles);
     assert.deepEqual(d.halfedges, t.halfedges);
-    assert.deepEqual(d.hull, t.hull);
+    // The same hull cycle, from Delaunator's first point (where its sweep's hull starts).
+    const k = [...t.hull].indexOf(d.hull[0]);
+    assert.deepEqual([...d.hull], [...t.hull.subarray(k), ...t.hull.subarray(0, k)], 'the hull, rotated');
     assert.equal(d.trianglesLen, t.triangles.length);
   });
 }
