@@ -401,7 +401,10 @@ test('collinear points: `collinear` as d3, neighbours along the line as d3, no j
   assert.deepEqual(d.collinear, Int32Array.of(0, 1, 2));
   assert.equal(d.triangles.length, 0);
   assert.deepEqual(readme, [0, 0, 1, 1, 2, 2]);
-  assert.throws(() => new Delaunay([0, 0, 1]), /length 3 is not a multiple of 2/);
+  assert.throws(() => new Delaunay([0, 0, 1, 0, 0, 1, 5]), /length 7 is not a multiple of 2/);
+  assert.equal(new d3.Delaunay([0, 0, 1, 0, 0, 1, 5]).triangles.length, 3, 'd3 drops the trailing coordinate');
+  assert.throws(() => new Delaunay([0, 0, 1, 0, NaN, 1]), /is NaN/);
+  assert.doesNotThrow(() => new d3.Delaunay([0, 0, 1, 0, NaN, 1]).voronoi([0, 0, 1, 1]), 'd3 takes NaN in');
 });
 
 test('nearly collinear points: exact Delaunay triangles where d3 declares them collinear and jitters them', () => {
