@@ -6,7 +6,7 @@
 
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import init, { Delaunay, Delaunator } from 'crustmesh';
+import init, { Delaunay, Delaunator, triangulate } from 'crustmesh';
 import * as d3 from 'd3-delaunay';
 import OriginalDelaunator from 'delaunator';
 import { checkDelaunay } from './helpers.mjs';
@@ -496,6 +496,7 @@ test('Delaunator: its errors for invalid arrays (never reaching wasm), update() 
   assert.throws(() => new Delaunator({ length: -1 }), /^RangeError: Invalid typed array length: -1 \(coords\.length/);
   assert.throws(() => new Delaunator(['a', 0, 1, 1]), /^Error: Expected coords to contain numbers\. coords\[0\] is the string "a"/);
   assert.throws(() => new Delaunator({ length: 2.5 }), RangeError);
+  for (const length of [-1, 2.5, 2 ** 33]) assert.throws(() => triangulate({ length }), RangeError, `triangulate({ length: ${length} })`);
   assert.throws(() => new Delaunay({ length: -1 }), /Invalid typed array length: -1 \(points\.length/);
   assert.throws(() => Delaunay.from({ length: -2 }), RangeError);
   // The module still works, and update() with trianglesLen follows Delaunator.
