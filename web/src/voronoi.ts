@@ -59,8 +59,7 @@ export class Voronoi {
 
   private init(): void {
     const { _coords: points, triangles, halfedges, hull } = this.delaunay;
-    const { xmin, ymin, xmax, ymax } = this;
-    const v = raw.voronoi(points, triangles, halfedges, hull, new Float64Array([xmin, ymin, xmax, ymax]));
+    const v = raw.voronoi(points, triangles, halfedges, hull, new Float64Array([this.xmin, this.ymin, this.xmax, this.ymax]));
     try {
       this.circumcenters = v.takeCircumcenters();
       this.cellCoords = v.takeCellCoords();
@@ -68,7 +67,7 @@ export class Voronoi {
     } finally {
       v.free();
     }
-    const { cellCoords, offsets } = this;
+    const { cellCoords, offsets, xmin, ymin, xmax, ymax } = this;
     // The core lists corners in the triangles' sense; d3's cells wind the other way: reverse each
     // ring, keeping its first corner.
     for (let i = 0; i + 1 < offsets.length; i++) {
