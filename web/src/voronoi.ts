@@ -1,8 +1,9 @@
-// The Voronoi diagram clipped to a box, d3-delaunay 6's `voronoi(bounds)`.
+// The Voronoi diagram clipped to a box, d3-delaunay's `voronoi(bounds)`.
 
 import { raw } from './raw.js';
-import { Path, Polygon, type PathContext } from './path.js';
+import { Path, type PathContext } from './path.js';
 import type { Delaunay } from './delaunay.js';
+import { Polygon } from './path.js';
 import type { Coords } from './coords.js';
 
 /** [xmin, ymin, xmax, ymax] */
