@@ -26,7 +26,7 @@ step "build"
 bash scripts/build.sh
 
 step "cargo test"
-cargo test --workspace --quiet
+CRUSTMESH_REQUIRE_TRIANGLE=1 cargo test --workspace --quiet
 step "cargo fmt --check, cargo clippy"
 cargo fmt --all -- --check
 cargo clippy --workspace --all-targets --quiet -- -D warnings

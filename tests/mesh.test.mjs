@@ -469,6 +469,19 @@ test('small input angles (5 degrees on the boundary, 5 degrees between inner seg
         const [i, j] = [[0, 1], [1, 2], [2, 0]].reduce((best, e) => (len(...e) < len(...best) ? e : best));
         const at = [...corners].some(([c, ends]) => [ids[i], ids[j]].every((p) => [...ends].some((e) => onCornerSegment(v, c, e, p))));
         assert.ok(at, `${where}: unfixed triangle ${t} (${ids}) is not at a small input corner`);
+        // The corner it names: two input segments ending at the apex, the shortest edge's ends on
+        // them (one each), at the same distance from the apex within 0.1% (Triangle's rule).
+        const [apex, s1, s2] = mesh.stats.unfixedCorners.subarray(3 * k, 3 * k + 3);
+        const seg = dom.pslg.segments;
+        assert.notEqual(s1, s2, `${where}: triangle ${t} names one segment twice`);
+        for (const s of [s1, s2]) assert.ok([seg[2 * s], seg[2 * s + 1]].includes(apex), `${where}: segment ${s} does not end at ${apex}`);
+        const onSeg = (p, s) => onCornerSegment(v, apex, seg[2 * s] === apex ? seg[2 * s + 1] : seg[2 * s], p);
+        const [p, q] = [ids[i], ids[j]];
+        const nInput = dom.pslg.vertices.length / 2;
+        assert.ok(p >= nInput && q >= nInput, `${where}: triangle ${t}'s shortest edge ends at an input vertex`);
+        assert.ok((onSeg(p, s1) && onSeg(q, s2)) || (onSeg(p, s2) && onSeg(q, s1)), `${where}: triangle ${t}'s shortest edge is not on segments ${s1}, ${s2}`);
+        const d2 = (w) => (v[2 * w] - v[2 * apex]) ** 2 + (v[2 * w + 1] - v[2 * apex + 1]) ** 2;
+        assert.ok(d2(p) < 1.001 * d2(q) && d2(p) > 0.999 * d2(q), `${where}: triangle ${t}: shell distances ${d2(p)}, ${d2(q)}`);
       });
       assert.ok(mesh.stats.minAngle < minAngle);
     }

@@ -39,6 +39,18 @@ export function parts(pslg: Pslg): [Float64Array, Uint32Array, Float64Array, Flo
   ];
 }
 
+/** Splits the flat unfixed list (triangle, apex, segment, segment per entry). */
+function unfixed(flat: Uint32Array): { unfixed: Uint32Array; unfixedCorners: Uint32Array } {
+  const n = flat.length / 4;
+  const unfixed = new Uint32Array(n);
+  const unfixedCorners = new Uint32Array(3 * n);
+  for (let k = 0; k < n; k++) {
+    unfixed[k] = flat[4 * k];
+    unfixedCorners.set(flat.subarray(4 * k + 1, 4 * k + 4), 3 * k);
+  }
+  return { unfixed, unfixedCorners };
+}
+
 export function mesh(m: wb.RawMesh): Mesh2D {
   try {
     return {
@@ -55,7 +67,7 @@ export function mesh(m: wb.RawMesh): Mesh2D {
         steinerPoints: m.steinerPoints(),
         segmentSplits: m.segmentSplits(),
         rejected: m.rejected(),
-        unfixed: m.takeUnfixed(),
+        ...unfixed(m.takeUnfixed()),
         unfixedReasons: Array.from(m.takeUnfixedReasons(), (r) => REASONS[r]),
       },
     };

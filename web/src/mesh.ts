@@ -40,8 +40,14 @@ export interface MeshStats {
   /** Triangles (ids into `triangles`) that miss the angle bound. */
   unfixed: Uint32Array;
   /** Why, one per entry of `unfixed`: next to a small input angle (left on purpose, Miller, Pav and
-   * Walkington's rule), the budget ran out, or the Steiner point had no place (rare rounding). */
+   * Walkington's rule, as Triangle applies it), the budget ran out, or the Steiner point had no
+   * place (rare rounding). */
   unfixedReasons: UnfixedReason[];
+  /** Three per entry of `unfixed`: for a `'smallInputAngle'` triangle, the input vertex id of the
+   * corner and the two input segments (indices into `pslg.segments` pairs) that its shortest
+   * edge joins, both ends at the same distance from the corner (within 0.1%, the concentric
+   * shells); 2^32 - 1 three times for the other reasons. */
+  unfixedCorners: Uint32Array;
 }
 
 /** A triangle mesh of a planar domain (README.md). */

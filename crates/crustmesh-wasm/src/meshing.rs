@@ -38,7 +38,7 @@ impl RawMesh {
             segment_sources: m.segment_sources,
             attributes: m.triangle_attributes,
             histogram: std::mem::take(&mut s.angle_histogram),
-            unfixed: s.unfixed.iter().map(|u| u.0).collect(),
+            unfixed: s.unfixed_flat(),
             unfixed_reasons: s.unfixed.iter().map(|u| u.1 as u8).collect(),
             stats: s,
         }
@@ -58,7 +58,7 @@ takes!(RawMesh {
     takeAttributes attributes: Vec<f64>;
     /// Angles per one-degree bin.
     takeHistogram histogram: Vec<u32>;
-    /// Triangles that miss the angle bound.
+    /// Per triangle that misses the angle bound: its id, its corner's apex and two segments.
     takeUnfixed unfixed: Vec<u32>;
     /// Why, per unfixed triangle (0 small input angle, 1 budget, 2 no place).
     takeUnfixedReasons unfixed_reasons: Vec<u8>;

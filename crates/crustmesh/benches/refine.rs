@@ -13,7 +13,7 @@
 //! --triangle` builds it); without it the Triangle columns say "-". The inputs are also written
 //! to target/bench-poly/*.poly for bench/refine.mjs (the npm package's timings).
 
-use crustmesh::formats::triangle::{write_poly, NodeFile, PolyFile};
+use crustmesh::formats::triangle::{read_ele, read_node, read_poly, write_poly, NodeFile, PolyFile};
 use crustmesh::ruppert::{refine, RefineOptions};
 use crustmesh::Pslg;
 use spade::{AngleLimit, ConstrainedDelaunayTriangulation, Point2, RefinementParameters, Triangulation as _};
@@ -113,6 +113,33 @@ fn sharp() -> Pslg {
     Pslg::new(vec![0.0, 0.0, 20.0, 0.0, 20.0, h, 20.0, 20.0, 0.0, 20.0], vec![0, 1, 1, 2, 2, 3, 3, 4, 4, 0, 0, 2])
 }
 
+/// A thin strip, 10 x 0.01.
+fn strip() -> Pslg {
+    Pslg::new(vec![0.0, 0.0, 10.0, 0.0, 10.0, 0.01, 0.0, 0.01], vec![0, 1, 1, 2, 2, 3, 3, 0])
+}
+
+/// Triangle's own example `la.poly`, from its distribution next to the binary (if there).
+fn la(bin: Option<&Path>) -> Option<Pslg> {
+    let path = bin?.parent()?.join("triangle-20200424/triangle/data/la.poly");
+    Some(read_poly(&std::fs::read_to_string(path).ok()?, None).ok()?.pslg())
+}
+
+/// The triangles below `alpha` degrees of a mesh.
+fn count_below(vertices: &[f64], triangles: &[u32], alpha: f64) -> usize {
+    let p = |v: u32| [vertices[2 * v as usize], vertices[2 * v as usize + 1]];
+    triangles.chunks_exact(3).filter(|t| crustmesh::mesh::min_angle(p(t[0]), p(t[1]), p(t[2])) < alpha).count()
+}
+
+/// Triangle's triangles below `alpha` with `-pq<alpha>` (its output files read back).
+fn triangle_below(bin: &Path, poly: &Path, alpha: f64) -> Option<usize> {
+    Command::new(bin).arg(format!("-pq{alpha}Q")).arg(poly).status().ok()?.success().then_some(())?;
+    let stem = poly.with_extension("");
+    let node = read_node(&std::fs::read_to_string(stem.with_extension("1.node")).ok()?).ok()?;
+    let ele =
+        read_ele(&std::fs::read_to_string(stem.with_extension("1.ele")).ok()?, node.first_index, node.len()).ok()?;
+    Some(count_below(&node.coords, &ele.triangles, alpha))
+}
+
 fn triangle_bin() -> Option<PathBuf> {
     let path = std::env::var_os("TRIANGLE_BIN")
         .map(PathBuf::from)
@@ -184,8 +211,16 @@ fn ms<T>(f: impl FnOnce() -> T) -> (T, f64) {
 }
 
 fn main() {
-    let inputs: Vec<(&str, Pslg)> =
-        vec![("square with holes", square_with_holes()), ("lake", lake()), ("gear", gear()), ("5-degree cut", sharp())];
+    let mut inputs: Vec<(&str, Pslg)> = vec![
+        ("square with holes", square_with_holes()),
+        ("lake", lake()),
+        ("gear", gear()),
+        ("5-degree cut", sharp()),
+        ("strip 10 x 0.01", strip()),
+    ];
+    if let Some(p) = la(triangle_bin().as_deref()) {
+        inputs.push(("la.poly", p));
+    }
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../target/bench-poly");
     std::fs::create_dir_all(&dir).unwrap();
     let mut files = Vec::new();
@@ -207,8 +242,8 @@ fn main() {
     let dash = || "-".to_string();
 
     println!("### Steiner points and the smallest angle reached\n");
-    println!("| input (vertices) | alpha | crustmesh, off-centres | crustmesh, circumcentres | Triangle | spade refine() | off-centres / circumcentres | crustmesh / Triangle |");
-    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+    println!("| input (vertices) | alpha | crustmesh, off-centres | crustmesh, circumcentres | Triangle | spade refine() | off-centres / circumcentres | crustmesh / Triangle | below the bound, crustmesh / Triangle |");
+    println!("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
     for ((name, p), file) in inputs.iter().zip(&files) {
         let n = p.vertex_count();
         for alpha in [20.0, 30.0, 33.0] {
@@ -225,8 +260,9 @@ fn main() {
                     if m.stats.complete { "" } else { ", budget" }
                 )
             };
+            let below = tri.as_ref().and_then(|_| triangle_below(triangle.as_deref()?, file, alpha));
             println!(
-                "| {name} ({n}) | {alpha} | {} | {} | {} | {} | {:.2} | {} |",
+                "| {name} ({n}) | {alpha} | {} | {} | {} | {} | {:.2} | {} | {} / {} |",
                 cell(&off),
                 cell(&circ),
                 tri.as_ref().map_or_else(dash, |t| format!("{} ({:.1})", t.steiner, t.min_angle)),
@@ -237,6 +273,8 @@ fn main() {
                 off.stats.steiner_points as f64 / circ.stats.steiner_points.max(1) as f64,
                 tri.as_ref()
                     .map_or_else(dash, |t| format!("{:.2}", off.stats.steiner_points as f64 / t.steiner.max(1) as f64)),
+                count_below(&off.vertices, &off.triangles, alpha),
+                below.map_or_else(dash, |b| b.to_string()),
             );
         }
     }

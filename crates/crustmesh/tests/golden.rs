@@ -189,7 +189,7 @@ fn h_mesh_arrays(m: &Mesh2D) -> H {
 }
 
 fn h_mesh_stats(m: &Mesh2D) -> H {
-    fields!(H::new(), m.stats; complete, min_angle, max_angle, angle_histogram, steiner_points, unfixed, segment_splits, rejected)
+    fields!(H::new(), m.stats; complete, min_angle, max_angle, angle_histogram, steiner_points, unfixed, unfixed_corners, segment_splits, rejected)
 }
 
 /// A 2D mesh as two cases: `name/mesh` (the arrays) and `name/stats`.
@@ -937,7 +937,7 @@ fn meshing_2d(g: &mut Golden) {
                 g.put(
                     &format!("{n}/refiner-stats"),
                     fields!(H::new(), s; complete, min_angle, max_angle, angle_histogram,
-                    steiner_points, unfixed, segment_splits, rejected),
+                    steiner_points, unfixed, unfixed_corners, segment_splits, rejected),
                 );
                 put_mesh(g, &format!("{n}/final"), &r.mesh());
             });

@@ -476,7 +476,9 @@ fn circumcentres_that_encroach_only_unsplittable_subsegments_are_left() {
 /// round to 1 below about 1e-6 degrees and resolve 1e-5 degrees to a few parts in a thousand, so
 /// Lloyd lowered that floor to 1.55e-7 degrees. The guard now measures angles by atan2 (see also
 /// the unit test `smoothing::tests::the_guard_resolves_angles_that_cosines_cannot`); here the
-/// floor holds to a relative 1e-9.
+/// floor holds to a relative 1e-9. The finding's refined mesh (20 degrees, 300 Steiner points)
+/// no longer has such a floor since the shells cover right angles (7.9e-4 degrees): the guard is
+/// tested on the domain's constrained Delaunay triangulation, whose floor is below 1e-4 degrees.
 #[test]
 fn the_angle_guard_holds_floors_below_a_millionth_of_a_degree() {
     use crustmesh::smoothing::{Boundary, Density, SmoothOptions};
@@ -522,8 +524,7 @@ fn the_angle_guard_holds_floors_below_a_millionth_of_a_degree() {
         regions: vec![],
     };
     let valid = pslg.validated().unwrap();
-    let mesh =
-        crustmesh::refine(&pslg, &RefineOptions { min_angle: 20.0, max_steiner: 300, ..Default::default() }).unwrap();
+    let mesh = crustmesh::ruppert::constrained(&pslg).unwrap();
     check_mesh(&valid, &mesh).unwrap();
     assert!(mesh.stats.min_angle < 1e-4, "the case needs a floor below 1e-4 degrees: {}", mesh.stats.min_angle);
     let options = SmoothOptions {

@@ -25,14 +25,27 @@ pub struct Mesh2D {
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "camelCase"))]
 pub enum Unfixed {
-    /// Its smallest angle is at, or its shortest edge joins the segments of, a small input angle:
-    /// splitting it would cascade (Miller, Pav, Walkington), so it is left.
+    /// Its shortest edge joins two split points on two input segments that share an endpoint, at
+    /// the same distance from it (within 0.1%: the concentric shells put them on one circle).
+    /// Splitting it would only start a cascade of splits around that corner (Miller, Pav and
+    /// Walkington; Triangle's rule), so it is left. [`MeshStats::unfixed_corners`] names the
+    /// endpoint and the two segments.
     SmallInputAngle,
     /// The Steiner-point budget ran out before it was refined.
     Budget,
     /// Its Steiner point fell on an existing vertex or beyond the boundary with no segment to split
     /// (a degenerate configuration rounding creates; rare).
     NoPlace,
+}
+
+/// The corner a [`Unfixed::SmallInputAngle`] triangle is left for: the shared endpoint of two input
+/// segments, and the two segments (indices into the input's segments) its shortest edge joins.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Corner {
+    /// The shared endpoint (an input vertex id).
+    pub apex: u32,
+    /// The two input segments, one per end of the triangle's shortest edge.
+    pub segments: [u32; 2],
 }
 
 /// What a meshing function did, and the quality of the result.
@@ -50,6 +63,9 @@ pub struct MeshStats {
     pub steiner_points: usize,
     /// Triangles (ids into `triangles`) that miss the angle bound, and why.
     pub unfixed: Vec<(u32, Unfixed)>,
+    /// For each entry of `unfixed`: the corner that protects it (for [`Unfixed::SmallInputAngle`]),
+    /// None for the other reasons.
+    pub unfixed_corners: Vec<Option<Corner>>,
     /// Segment splits performed.
     pub segment_splits: usize,
     /// Candidates rejected because they encroached a segment (the segment was split instead).
@@ -65,9 +81,24 @@ impl Default for MeshStats {
             angle_histogram: vec![0; 180],
             steiner_points: 0,
             unfixed: Vec::new(),
+            unfixed_corners: Vec::new(),
             segment_splits: 0,
             rejected: 0,
         }
+    }
+}
+
+impl MeshStats {
+    /// `unfixed` with its corners, flat: per entry the triangle, then the corner's apex and two
+    /// segments (u32::MAX three times without a corner), as the npm package reads it.
+    pub fn unfixed_flat(&self) -> Vec<u32> {
+        let corner = |k: usize| self.unfixed_corners.get(k).copied().flatten();
+        (0..self.unfixed.len())
+            .flat_map(|k| match corner(k) {
+                Some(c) => [self.unfixed[k].0, c.apex, c.segments[0], c.segments[1]],
+                None => [self.unfixed[k].0, u32::MAX, u32::MAX, u32::MAX],
+            })
+            .collect()
     }
 }
 

@@ -17,17 +17,21 @@
 //! triangles they reach. Then, one operation at a time ([`Refiner::step`]):
 //! 1. a segment **encroached** (a vertex strictly inside its diametral lens, Triangle's default, or
 //!    its diametral circle, decided exactly; [`Encroachment`]) is
-//!    split: at its midpoint, or, next to an input vertex where segments meet, at the power-of-two
-//!    distance from that vertex nearest to the middle (Ruppert's and Shewchuk's **concentric
-//!    shells**), so that splits around a small angle meet on circles and do not cascade;
+//!    split: at its midpoint, or, next to an input vertex where segments meet at 90 degrees or
+//!    less ([`SHELL_ANGLE`]), at the power-of-two distance from that vertex nearest to the middle
+//!    (Ruppert's and Shewchuk's **concentric shells**), so that splits around a small angle meet
+//!    on circles and do not cascade;
 //! 2. else the next **bad triangle** (skinny or too large; shortest edge first as in Triangle, or
 //!    worst angle first, [`Order`]) gets a Steiner point: Ungor's **off-centre** (by default) or the
 //!    circumcentre ([`crate::meshing::off_center`]). A candidate that would encroach a segment, or that lies
 //!    beyond one, is **rejected** and the segment is split instead.
 //!
-//! A triangle whose shortest edge joins two points on segments meeting at a small input angle
-//! (below 60 degrees) is left as it is and reported (Miller, Pav and Walkington's rule): refining it
-//! would only start a cascade of splits around that corner.
+//! A skinny triangle is left as it is and reported only by Triangle's rule (its `testtriangle`;
+//! Miller, Pav and Walkington): both ends of its shortest edge are split points on two different
+//! input segments that share an endpoint, at squared distances from it within 0.1% of each other
+//! (on one shell). Refining it would only start a cascade of splits around that corner;
+//! [`MeshStats::unfixed_corners`] names the endpoint and the segments. Every other skinny triangle
+//! is refined.
 //!
 //! # Guarantees and aims
 //! - Terminates on every input (the Steiner budget `max_steiner` bounds the work; `complete` says
@@ -52,7 +56,7 @@
 use crate::delaunay::cdt::{self, Cdt, OUTSIDE};
 use crate::error::{Error, Result};
 use crate::kernel::predicates::{dot_sign, incircle, orient2d};
-use crate::meshing::mesh::{sin2_min_angle, Mesh2D, MeshStats, Unfixed};
+use crate::meshing::mesh::{sin2_min_angle, Corner, Mesh2D, MeshStats, Unfixed};
 use crate::meshing::off_center::steiner_point;
 use crate::meshing::pslg::Pslg;
 use spade::handles::{FixedFaceHandle, FixedVertexHandle, InnerTag};
@@ -61,9 +65,15 @@ use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashMap, HashSet, VecDeque};
 use std::rc::Rc;
 
-/// Input angles below this (degrees) are "small": segments meeting there are protected by shells
-/// and the triangles their splits make are not refined.
+/// Input angles below this (degrees) are "small": refinement cannot meet an angle bound next to
+/// them in general, and the skinny triangles the shells leave there are reported.
 pub const SMALL_INPUT_ANGLE: f64 = 60.0;
+
+/// Segments meeting at an input vertex at this angle or less (degrees) are split on concentric
+/// shells around it (powers of two of the distance), at the vertex of the smaller angle when both
+/// ends qualify; other subsegments are split at their midpoints. Right angles are included, as
+/// Triangle's splitting does wherever one triangle spans the corner of two segments.
+pub const SHELL_ANGLE: f64 = 90.0 + 1e-9;
 
 /// Options of [`refine`] and [`Refiner`] (checked by [`RefineOptions::check`]).
 #[derive(Clone)]
@@ -363,8 +373,9 @@ pub struct Refiner {
     segment_sources: Vec<u32>,
     /// Input segment by its mesh vertex pair (smaller first).
     segment_of: HashMap<(u32, u32), u32>,
-    /// For each input vertex that is a segment end: the angles it is the apex of are small.
-    small_corner: Vec<bool>,
+    /// For each mesh vertex: the smallest angle between two input segments meeting there, degrees
+    /// (infinite where fewer than two meet).
+    corner_angle: Vec<f64>,
     /// Region seeds: attribute and max area per region label - 2.
     regions: Vec<(f64, f64)>,
     /// The hole and region seeds (a PSLG without vertices or segments) and the carving rule, to
@@ -385,8 +396,6 @@ pub struct Refiner {
     /// Scratch lists of the cavity walk.
     scratch_seen: Vec<FixedFaceHandle<InnerTag>>,
     scratch_stack: Vec<FixedFaceHandle<InnerTag>>,
-    /// Bad triangles left because their Steiner point had nowhere to go.
-    skipped: Vec<[u32; 3]>,
     /// Subsegments that cannot be split in floating point (too short, or their split point taken
     /// back).
     unsplittable: HashSet<(u32, u32)>,
@@ -470,7 +479,7 @@ impl Refiner {
             });
         }
         // Small input angles: for each mesh vertex, the angles between consecutive incident segments.
-        let mut small_corner = vec![false; info.len()];
+        let mut corner_angle = vec![f64::INFINITY; info.len()];
         let mut incident: Vec<Vec<[f64; 2]>> = vec![Vec::new(); info.len()];
         for s in &input_segments {
             let (a, b) = (input_to_mesh[s[0] as usize] as usize, input_to_mesh[s[1] as usize] as usize);
@@ -489,7 +498,7 @@ impl Refiner {
             angles.sort_by(f64::total_cmp);
             let mut gaps: Vec<f64> = angles.windows(2).map(|w| w[1] - w[0]).collect();
             gaps.push(std::f64::consts::TAU - (angles[angles.len() - 1] - angles[0]));
-            small_corner[v] = gaps.iter().any(|g| g.to_degrees() < SMALL_INPUT_ANGLE);
+            corner_angle[v] = gaps.iter().fold(f64::INFINITY, |m, g| m.min(g.to_degrees()));
         }
         let mut regions = Vec::new();
         for r in pslg.regions.chunks_exact(4) {
@@ -512,7 +521,7 @@ impl Refiner {
             input_segments,
             segment_sources: sources,
             segment_of,
-            small_corner,
+            corner_angle,
             regions,
             seeds: Pslg::new(Vec::new(), Vec::new()),
             parity,
@@ -531,7 +540,6 @@ impl Refiner {
             seq: 0,
             scratch_seen: Vec::new(),
             scratch_stack: Vec::new(),
-            skipped: Vec::new(),
             unsplittable: HashSet::new(),
             stats: MeshStats::default(),
             done: false,
@@ -718,14 +726,17 @@ impl Refiner {
             None => own,
         };
         let (ta, tb) = (param(pa, 0.0), param(pb, 1.0));
+        // The corner angle at an input vertex where the shells apply.
         let corner = |v: u32| {
-            let i = self.info[v as usize];
-            i.input != u32::MAX && self.small_corner.get(v as usize).copied().unwrap_or(false)
+            let angle = self.corner_angle.get(v as usize).copied().unwrap_or(f64::INFINITY);
+            (angle <= SHELL_ANGLE && self.info[v as usize].input != u32::MAX).then_some(angle)
         };
         let mid = along(0.5 * (ta + tb));
         let (apex, t_apex, t_other, other) = match (corner(a), corner(b)) {
-            (true, false) => (pa, ta, tb, pb),
-            (false, true) => (pb, tb, ta, pa),
+            (Some(x), Some(y)) if x < y => (pa, ta, tb, pb),
+            (Some(x), Some(y)) if y < x => (pb, tb, ta, pa),
+            (Some(_), None) => (pa, ta, tb, pb),
+            (None, Some(_)) => (pb, tb, ta, pa),
             _ => return (mid, false),
         };
         let len = (other[0] - apex[0]).hypot(other[1] - apex[1]);
@@ -833,7 +844,7 @@ impl Refiner {
             // The same three vertices: the same triangle, still bad.
             let skinny = bad.skinny;
             let mut skinny = skinny;
-            if skinny && self.at_small_angle(bad.tri) {
+            if skinny && self.shell_corner(bad.tri).is_some() {
                 // Its angle is left alone, but not a size bound (as Triangle): split it as too
                 // large, at its circumcentre.
                 if !self.too_large(f) {
@@ -856,41 +867,30 @@ impl Refiner {
         Event::Done { complete }
     }
 
-    /// Whether a skinny triangle sits at a small input angle: its shortest edge joins two points on
-    /// two segments that meet at a small input corner (or it has such a corner as a vertex).
-    fn at_small_angle(&self, tri: [u32; 3]) -> bool {
+    /// Triangle's rule (its `testtriangle`; Miller, Pav and Walkington): a skinny triangle is left
+    /// alone only when both ends of its shortest edge are split points (not input vertices) on two
+    /// different input segments that share an endpoint, at squared distances from that endpoint
+    /// within 0.1% of each other (the concentric shells make them equal). Returns the endpoint and
+    /// the two input segments (indices into `input_segments`), mesh ids.
+    fn shell_corner(&self, tri: [u32; 3]) -> Option<(u32, [u32; 2])> {
         let p = tri.map(|v| self.position(v));
         let len2 = |i: usize, j: usize| (p[i][0] - p[j][0]).powi(2) + (p[i][1] - p[j][1]).powi(2);
         let (i, j) = [(0, 1), (1, 2), (2, 0)]
             .into_iter()
             .min_by(|x, y| len2(x.0, x.1).total_cmp(&len2(y.0, y.1)))
             .unwrap_or((0, 1));
-        let (u, v) = (tri[i], tri[j]);
-        let seg_u = self.segment_ends(u);
-        let seg_v = self.segment_ends(v);
-        // A shared small corner between the segments of u and v.
-        for &x in &seg_u {
-            for &y in &seg_v {
-                if x == y && self.small_corner.get(x as usize).copied().unwrap_or(false) {
-                    return true;
-                }
-            }
+        let (iu, iv) = (self.info[tri[i] as usize], self.info[tri[j] as usize]);
+        let split_point = |x: VertexInfo| x.input == u32::MAX && x.segment != u32::MAX;
+        if !split_point(iu) || !split_point(iv) || iu.segment == iv.segment {
+            return None;
         }
-        false
-    }
-
-    /// The input segment ends (mesh ids) relevant to a vertex: for a split point, its segment's two
-    /// ends; for an input vertex, itself.
-    fn segment_ends(&self, v: u32) -> Vec<u32> {
-        let i = self.info[v as usize];
-        if i.input != u32::MAX {
-            return vec![v];
-        }
-        if i.segment == u32::MAX {
-            return Vec::new();
-        }
-        let s = self.input_segments[i.segment as usize];
-        vec![self.input_to_mesh[s[0] as usize], self.input_to_mesh[s[1] as usize]]
+        let ends = |s: u32| self.input_segments[s as usize].map(|k| self.input_to_mesh[k as usize]);
+        let (eu, ev) = (ends(iu.segment), ends(iv.segment));
+        let apex = eu.into_iter().find(|x| ev.contains(x))?;
+        let q = self.position(apex);
+        let d2 = |x: [f64; 2]| (x[0] - q[0]).powi(2) + (x[1] - q[1]).powi(2);
+        let (d1, d2) = (d2(p[i]), d2(p[j]));
+        (d1 < 1.001 * d2 && d1 > 0.999 * d2).then_some((apex, [iu.segment, iv.segment]))
     }
 
     /// Splits subsegment a-b.
@@ -1111,7 +1111,6 @@ impl Refiner {
         if !representable(point) {
             // A coordinate outside the exact predicates' range (spade refuses such a vertex): leave
             // the triangle and report it, rather than end the refinement.
-            self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }
         let label = *self.cdt.face(f).data();
@@ -1132,7 +1131,6 @@ impl Refiner {
         if located.is_none() && encroached.is_empty() {
             // Beyond the domain with nothing to split (the point passed exactly through a vertex
             // on the boundary): leave the triangle and report it.
-            self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }
         let any = !encroached.is_empty();
@@ -1141,7 +1139,6 @@ impl Refiner {
         if (located.is_none() || any) && encroached.is_empty() {
             // Beyond the domain, or encroaching only subsegments that cannot be split (the point
             // could lie on one, or across it by rounding): leave the triangle and report it.
-            self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }
         if !encroached.is_empty() {
@@ -1163,7 +1160,6 @@ impl Refiner {
             self.stats.steiner_points += 1;
         } else {
             // The point coincided with an existing vertex: nothing was added; leave this triangle.
-            self.skipped.push(tri);
             return Event::SkipTriangle { triangle: tri, reason: Unfixed::NoPlace };
         }
         self.hint = v;
@@ -1282,9 +1278,8 @@ impl Refiner {
         }
         let mut triangles = Vec::new();
         let mut attributes = Vec::new();
-        let mut skipped: Vec<[u32; 3]> = self.skipped.iter().map(|t| canonical(*t)).collect();
-        skipped.sort_unstable();
         let mut unfixed = Vec::new();
+        let mut corners = Vec::new();
         for f in self.cdt.inner_faces() {
             let label = *f.data();
             if label == OUTSIDE {
@@ -1294,14 +1289,19 @@ impl Refiner {
             let [a, b, c] = tri.map(|v| self.position(v));
             // The refiner's own test (a triangle it calls good is good here too).
             if sin2_min_angle(a, b, c) < self.sin2_alpha {
+                let corner = self.shell_corner(tri).map(|(apex, [s, t])| Corner {
+                    apex: out_id[apex as usize],
+                    segments: [self.segment_sources[s as usize], self.segment_sources[t as usize]],
+                });
                 let reason = if !self.stats.complete {
                     Unfixed::Budget
-                } else if skipped.binary_search(&canonical(tri)).is_ok() {
-                    Unfixed::NoPlace
-                } else {
+                } else if corner.is_some() {
                     Unfixed::SmallInputAngle
+                } else {
+                    Unfixed::NoPlace
                 };
                 unfixed.push(((triangles.len() / 3) as u32, reason));
+                corners.push(corner.filter(|_| reason == Unfixed::SmallInputAngle));
             }
             for v in tri {
                 triangles.push(out_id[v as usize]);
@@ -1328,14 +1328,9 @@ impl Refiner {
         };
         mesh.measure();
         mesh.stats.unfixed = unfixed;
+        mesh.stats.unfixed_corners = corners;
         mesh
     }
-}
-
-/// A triangle's vertex ids rotated so the smallest comes first (orientation kept).
-fn canonical(t: [u32; 3]) -> [u32; 3] {
-    let k = (0..3).min_by_key(|&i| t[i]).unwrap_or(0);
-    [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
 }
 
 /// Whether spade takes the constructed point `p` as a vertex: both coordinates 0 or within the
@@ -1380,6 +1375,7 @@ fn carved(pslg: &Pslg, parity: bool) -> Result<Mesh2D> {
     let mut mesh = r.mesh();
     mesh.stats.complete = true;
     mesh.stats.unfixed.clear();
+    mesh.stats.unfixed_corners.clear();
     Ok(mesh)
 }
 
@@ -1402,5 +1398,6 @@ pub fn conforming(pslg: &Pslg, max_steiner: usize) -> Result<Mesh2D> {
     }
     let mut mesh = r.mesh();
     mesh.stats.unfixed.clear();
+    mesh.stats.unfixed_corners.clear();
     Ok(mesh)
 }
