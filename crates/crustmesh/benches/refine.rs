@@ -133,10 +133,10 @@ fn count_below(vertices: &[f64], triangles: &[u32], alpha: f64) -> usize {
 /// Triangle's triangles below `alpha` with `-pq<alpha>` (its output files read back).
 fn triangle_below(bin: &Path, poly: &Path, alpha: f64) -> Option<usize> {
     Command::new(bin).arg(format!("-pq{alpha}Q")).arg(poly).status().ok()?.success().then_some(())?;
-    let stem = poly.with_extension("");
-    let node = read_node(&std::fs::read_to_string(stem.with_extension("1.node")).ok()?).ok()?;
-    let ele =
-        read_ele(&std::fs::read_to_string(stem.with_extension("1.ele")).ok()?, node.first_index, node.len()).ok()?;
+    // Triangle writes <name>.1.node beside <name>.poly (names may hold other dots).
+    let stem = poly.to_str()?.strip_suffix(".poly")?;
+    let node = read_node(&std::fs::read_to_string(format!("{stem}.1.node")).ok()?).ok()?;
+    let ele = read_ele(&std::fs::read_to_string(format!("{stem}.1.ele")).ok()?, node.first_index, node.len()).ok()?;
     Some(count_below(&node.coords, &ele.triangles, alpha))
 }
 

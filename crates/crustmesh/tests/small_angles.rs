@@ -214,10 +214,11 @@ fn triangle_below(bin: &Path, name: &str, pslg: &Pslg, alpha: f64) -> (usize, us
 fn triangle_below_file(bin: &Path, poly: &Path, alpha: f64) -> (usize, usize) {
     let out = Command::new(bin).arg(format!("-pq{alpha}Q")).arg(poly).output().unwrap();
     assert!(out.status.success(), "Triangle failed on {}", poly.display());
-    let stem = poly.with_extension("");
-    let node = read_node(&std::fs::read_to_string(stem.with_extension("1.node")).unwrap()).unwrap();
-    let ele = read_ele(&std::fs::read_to_string(stem.with_extension("1.ele")).unwrap(), node.first_index, node.len())
-        .unwrap();
+    // Triangle writes <name>.1.node beside <name>.poly (names may hold other dots).
+    let stem = poly.to_str().unwrap().strip_suffix(".poly").unwrap();
+    let node = read_node(&std::fs::read_to_string(format!("{stem}.1.node")).unwrap()).unwrap();
+    let ele =
+        read_ele(&std::fs::read_to_string(format!("{stem}.1.ele")).unwrap(), node.first_index, node.len()).unwrap();
     (below(&node.coords, &ele.triangles, alpha).len(), node.len())
 }
 
