@@ -195,9 +195,11 @@ test('mesh3d flags: -q, -a (attached or apart), --odt, --perturb, --exude and -S
   ];
   for (const [flags, options] of cases) {
     const r = run(['mesh3d', join(dir, 'b.off'), '-o', join(dir, 'b.mesh'), ...flags]);
-    assert.equal(r.status, 0, `${flags.join(' ')}: ${r.stderr}`);
-    const file = parseMedit(readFileSync(join(dir, 'b.mesh'), 'utf8'));
     const m = mesh3d(s, options);
+    // Exit status 3 when the mesh is incomplete (one line on stderr; the file written all the same).
+    assert.equal(r.status, m.report.complete ? 0 : 3, `${flags.join(' ')}: ${r.stderr}`);
+    if (!m.report.complete) assert.match(r.stderr, /^crustmesh: incomplete: .*b\.off: INCOMPLETE \(.*\) \(written to .*b\.mesh\)\n$/);
+    const file = parseMedit(readFileSync(join(dir, 'b.mesh'), 'utf8'));
     assert.deepEqual(file.tetrahedra, m.tetrahedra.map((v) => v + 1), `${flags.join(' ')}: the package's tetrahedra with ${JSON.stringify(options)}`);
     assert.equal(/INCOMPLETE/.test(r.stdout), !m.report.complete, `${flags.join(' ')}: the summary says whether the mesh is complete`);
   }

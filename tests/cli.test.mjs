@@ -406,10 +406,14 @@ test('refine reports what misses the bound: triangles at small input angles (a c
   assert.deepEqual(line[3].trim().split(' ').map(Number), below.slice(0, 20), 'their ids, as numbered in the .ele file');
   assert.match(run.stdout, /; complete/);
   const budget = spawnSync(cli, ['refine', join(dir, 'comb.poly'), '-q', '25', '-a', '0.01', '-S', '3'], { encoding: 'utf8' });
-  assert.equal(budget.status, 0, budget.stderr);
+  // Incomplete: exit status 3 and one line on stderr saying why, the files written all the same.
+  assert.equal(budget.status, 3, budget.stderr);
   assert.match(budget.stdout, /; 3 Steiner points/);
   assert.match(budget.stdout, /NOT complete: the Steiner budget \(-S\) ran out/);
   assert.match(budget.stdout, /\d+ for the budget/);
+  assert.match(budget.stderr, /^crustmesh: incomplete: .*comb\.poly: the Steiner budget \(-S 3\) ran out; \d+ triangles miss the bounds \(written to .*comb\.1\.ele\)\n$/);
+  const written = parseEle(readFileSync(join(dir, 'comb.1.ele'), 'utf8'), node.first);
+  assert.ok(written.triangles.length > 0, 'the incomplete mesh is written');
 });
 
 test('two region seeds in one region: the last one wins, as in Triangle -A', (t) => {

@@ -85,12 +85,18 @@ usage:
       checks it exactly: halfedge symmetry, orientation, a convex hull, the empty-circumcircle
       property on every interior edge, every distinct point used. Prints the first violation.
   crustmesh --help | --version
+
+exit status: 0 done; 1 a bad input file (nothing written); 2 a usage error; 3 the result is
+incomplete (a budget ran out, or 3D boundary recovery stopped): the files are written all the
+same and stderr says why in one line.
 ";
 
-/// What went wrong, and the exit code it deserves.
+/// What went wrong, and the exit code it deserves: 2 a usage error, 1 a bad input (nothing
+/// written), 3 a result that is incomplete (written all the same; the reason in one line).
 pub(crate) enum Failure {
     Usage(String),
     Input(String),
+    Incomplete(String),
 }
 
 fn main() -> ExitCode {
@@ -104,6 +110,10 @@ fn main() -> ExitCode {
         Err(Failure::Input(message)) => {
             eprintln!("crustmesh: error: {message}");
             ExitCode::from(1)
+        }
+        Err(Failure::Incomplete(message)) => {
+            eprintln!("crustmesh: incomplete: {message}");
+            ExitCode::from(3)
         }
     }
 }

@@ -138,6 +138,9 @@ pub fn run(args: &[String]) -> Result<(), Failure> {
     if !o.quiet {
         print!("{}", summary(&o.input, &poly, &m, o.mesh.sliver_angle, &written));
     }
+    if !m.report.complete {
+        return Err(Failure::Incomplete(format!("{}: {} (written to {written})", o.input.display(), incomplete(&m))));
+    }
     Ok(())
 }
 

@@ -211,6 +211,15 @@ pub fn run(args: &[String]) -> Result<(), Failure> {
         print!("{}", report(&args.input, &poly, &mesh, &mode, args.quality));
         println!("wrote {}, {} and {}", node_path.display(), ele_path.display(), poly_path.display());
     }
+    if !mesh.stats.complete {
+        return Err(Failure::Incomplete(format!(
+            "{}: the Steiner budget (-S {}) ran out; {} triangles miss the bounds (written to {})",
+            args.input.display(),
+            args.max_steiner,
+            mesh.stats.unfixed.len(),
+            ele_path.display()
+        )));
+    }
     Ok(())
 }
 
