@@ -1143,7 +1143,19 @@ impl Refiner {
         }
         if !encroached.is_empty() {
             self.stats.rejected += 1;
-            self.forced.extend(encroached.iter().copied());
+            // Only the encroached subsegment nearest the candidate is split (its midpoint nearest);
+            // the triangle is tried again after it. Splitting every subsegment the candidate
+            // encroaches at once aligns the splits on facing segments: in a thin strip, right
+            // triangles that need another halving, where one split at a time leaves them
+            // staggered (a 10 x 0.01 strip at 30 degrees: 1,150 splits instead of 2,046).
+            let d = |s: &[u32; 2]| {
+                let (x, y) = (self.position(s[0]), self.position(s[1]));
+                let m = [(x[0] + y[0]) / 2.0 - point[0], (x[1] + y[1]) / 2.0 - point[1]];
+                m[0] * m[0] + m[1] * m[1]
+            };
+            if let Some(nearest) = encroached.iter().copied().min_by(|a, b| d(a).total_cmp(&d(b))) {
+                self.forced.push_back(nearest);
+            }
             // Back in the queue, behind its equals (it is tried again after the splits).
             self.seq += 1;
             self.bad.push(Bad { seq: self.seq, ..bad });
