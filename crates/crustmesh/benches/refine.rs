@@ -231,7 +231,8 @@ fn main() {
             holes: p.holes.clone(),
             ..Default::default()
         };
-        let path = dir.join(format!("{}.poly", name.replace(' ', "-")));
+        // Dots become dashes: Triangle reads a name ending in .N as an iteration number.
+        let path = dir.join(format!("{}.poly", name.replace([' ', '.'], "-")));
         std::fs::write(&path, write_poly(&file)).unwrap();
         files.push(path);
     }
