@@ -10,7 +10,6 @@ use crustmesh::formats::triangle::{read_node, read_poly, write_ele_with_attribut
 use crustmesh::mesh::{Mesh2D, Unfixed};
 use crustmesh::ruppert::{conforming, constrained, Refiner};
 use crustmesh::RefineOptions;
-use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 struct Args {
@@ -227,19 +226,32 @@ pub fn run(args: &[String]) -> Result<(), Failure> {
 /// number of attributes per triangle.
 fn output_files(input: &PolyFile, mesh: &Mesh2D) -> (crustmesh::formats::triangle::NodeFile, PolyFile, usize) {
     let n = mesh.vertices.len() / 2;
-    // Mesh boundary edges: used by one triangle only.
-    let mut uses: HashMap<(u32, u32), u8> = HashMap::with_capacity(mesh.triangles.len());
+    // Mesh boundary edges: used by one triangle only. The triangles are consistently oriented, so
+    // an edge a-b is on the boundary when exactly one of a -> b and b -> a is a triangle's edge;
+    // the directed edges out of each vertex, in compressed rows (no hashing: the files of a
+    // million-triangle mesh are written in a fraction of the meshing time).
+    let mut start = vec![0usize; n + 1];
+    for &v in &mesh.triangles {
+        start[v as usize + 1] += 1;
+    }
+    for v in 0..n {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut heads = vec![0u32; mesh.triangles.len()];
     for t in mesh.triangles.chunks_exact(3) {
         for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-            *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+            heads[fill[a as usize]] = b;
+            fill[a as usize] += 1;
         }
     }
+    let edge = |a: u32, b: u32| heads[start[a as usize]..start[a as usize + 1]].contains(&b);
     let input_markers = input.segment_markers.as_deref();
     let mut segment_markers = Vec::with_capacity(mesh.segments.len() / 2);
     for (k, s) in mesh.segments.chunks_exact(2).enumerate() {
         let source = mesh.segment_sources.get(k).copied().unwrap_or(u32::MAX);
         let marker = input_markers.and_then(|m| m.get(source as usize)).copied().unwrap_or(0);
-        let boundary = uses.get(&(s[0].min(s[1]), s[0].max(s[1]))).copied().unwrap_or(0) == 1;
+        let boundary = edge(s[0], s[1]) != edge(s[1], s[0]);
         segment_markers.push(if marker != 0 { marker } else { i64::from(boundary) });
     }
     let mut markers = vec![0i64; n];
