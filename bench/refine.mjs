@@ -171,10 +171,11 @@ const ms = (t) => (t >= 100 ? t.toFixed(0) : t.toFixed(1));
 /** Tables 1 and 2: refine() on the native benchmark's inputs. */
 function refineTables() {
   // The native benchmark's order.
-  const order = ['square-with-holes', 'lake', 'gear', '5-degree-cut'];
+  const order = ['square-with-holes', 'lake', 'gear', '5-degree-cut', 'strip-10-x-0-01', 'la-poly'];
   const inputs = existsSync(polyDir)
     ? readdirSync(polyDir)
-        .filter((f) => f.endsWith('.poly'))
+        // Not Triangle's outputs (name.1.poly), which the native benchmark also leaves there.
+        .filter((f) => f.endsWith('.poly') && !/\.\d+\.poly$/.test(f))
         .map((f) => f.slice(0, -5))
         .sort((a, b) => (order.indexOf(a) + 1 || 99) - (order.indexOf(b) + 1 || 99) || a.localeCompare(b))
         .map((name) => [name.replace(/-/g, ' '), parsePoly(readFileSync(join(polyDir, `${name}.poly`), 'utf8'))])
