@@ -18,7 +18,7 @@ measure() { /usr/bin/time -f "%e %M" -o "$work/time" "$@" >/dev/null 2>&1; cat "
 median() { sort -n | awk '{ v[NR] = $1 } END { print v[int((NR + 1) / 2)] }'; }
 echo "| input | max area | crustmesh vertices | Triangle vertices | crustmesh (s) | Triangle (s) | crustmesh / Triangle | crustmesh maxrss (MB) | Triangle maxrss (MB) |"
 echo "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"
-for spec in "lake 0.00627" "lake 0.000627" "square-with-holes 0.0016" "square-with-holes 0.00016"; do
+for spec in "lake 0.004" "lake 0.00025" "square-with-holes 0.00066" "square-with-holes 0.000066"; do
   set -- $spec
   name=$1 area=$2
   cp "target/bench-poly/$name.poly" "$work/c.poly"

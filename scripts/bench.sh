@@ -26,6 +26,9 @@ echo "## quality meshing: crustmesh natively vs Triangle and spade, then in wasm
 cargo bench -q -p crustmesh --bench refine
 node bench/refine.mjs
 echo
+echo "## 2D refinement against Triangle, whole processes writing their files (bash scripts/bench-refine-peers.sh)"
+bash scripts/bench-refine-peers.sh
+echo
 echo "## native (cargo bench -p crustmesh --bench triangulate; cargo bench -p crustmesh-render --bench frame)"
 cargo bench -q -p crustmesh --bench triangulate
 cargo bench -q -p crustmesh-render --bench frame
