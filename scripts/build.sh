@@ -9,8 +9,12 @@ export PATH="$HOME/.cargo/bin:$PATH"
 # compiled module, stale objects refused, their finalizers skipped) for web/src/raw.ts to restart
 # the module after a panic.
 cargo build --quiet --release --target wasm32-unknown-unknown -p crustmesh-wasm
+# The names and producers sections only serve debuggers (the panic message comes from the panic
+# hook, not from them); the glue's doc comments only its readers (crustmesh.d.ts keeps them).
 wasm-bindgen --target web --out-dir web/src/wasm --out-name crustmesh --experimental-reset-state-function \
+  --remove-name-section --remove-producers-section \
   target/wasm32-unknown-unknown/release/crustmesh_wasm.wasm
+node scripts/trim-glue.mjs web/src/wasm/crustmesh.js
 npx tsc -p tsconfig.json
 mkdir -p dist/wasm
 cp web/src/wasm/crustmesh.js web/src/wasm/crustmesh.d.ts \
