@@ -2,8 +2,9 @@
 // the package in one Node process, alternating (ABBA), to check that a smaller module is not slower.
 // Each row is the crustmesh side of a row of bench/*.mjs (triangulate, reconstruct, refine,
 // optimize, space; render's wasm frame, which bench/render.mjs times in Chromium, timed here in
-// Node's V8), on the same inputs or inputs of the same kind and size. Prints the median time of
-// each build and new/old. Example (BENCHMARKS.md, "The npm package's size"):
+// Node's V8), on the same inputs or inputs of the same kind and size. Prints the median CPU time
+// of each build (the process's user + system time: other processes on a shared machine move it
+// far less than wall time) and new/old. Example (BENCHMARKS.md, "The npm package's size"):
 //   cp -a dist /tmp/dist-old; <change, npm run build>; node bench/size-speed.mjs /tmp/dist-old dist 7
 // CRUSTMESH_ROWS=<regex> runs only the rows whose name matches.
 
@@ -181,7 +182,7 @@ const rows = [
 ];
 
 console.log(`old: ${oldDir}, new: ${newDir}; ${reps} repetitions (x the row's factor), ABBA\n`);
-console.log('| row | old (ms) | new (ms) | new / old |');
+console.log('| row | old (CPU ms) | new (CPU ms) | new / old |');
 console.log('| --- | ---: | ---: | ---: |');
 let worst = 0;
 const only = new RegExp(process.env.CRUSTMESH_ROWS ?? '');
@@ -191,9 +192,10 @@ for (const [name, factor, make] of rows.filter(([name]) => only.test(name))) {
   const times = [[], []];
   for (let r = 0; r < reps * factor; r++) {
     for (const b of r % 2 === 0 ? [0, 1] : [1, 0]) {
-      const t0 = performance.now();
+      const c0 = process.cpuUsage();
       jobs[b]();
-      times[b].push(performance.now() - t0);
+      const c = process.cpuUsage(c0);
+      times[b].push((c.user + c.system) / 1000);
     }
   }
   const [a, b] = times.map(median);

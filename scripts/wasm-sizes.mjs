@@ -144,9 +144,10 @@ if (names.size === 0) {
 
 /** The crate that defines a function, from its demangled name: `<a::B as c::D>::m` is a's. */
 function crateOf(n) {
-  const s = n.replace(/^(<|&|mut |dyn |\[|\(|\*const |\*mut )+/, '');
+  // The standard library's own compiled code is named with its crate's hash: `core[0123...]::`.
+  const s = n.replace(/\[[0-9a-f]{16}\]/g, '').replace(/^<(u8|u16|u32|u64|u128|usize|i8|i16|i32|i64|i128|isize|f32|f64|str)>::/, 'core::').replace(/^(<|&|mut |dyn |\[|\(|\*const |\*mut )+/, '');
   const m = /^([A-Za-z_][A-Za-z0-9_]*)::/.exec(s);
-  if (!m) return /^_?_?[a-z]/.test(s) && !s.includes('::') ? '(C symbols: memcpy, dlmalloc...)' : '(other)';
+  if (!m) return /^_?_?[a-z]/.test(s) && !s.includes('::') ? '(no path: C symbols, wasm-bindgen shims)' : '(other)';
   const c = m[1];
   return ['core', 'alloc', 'std', 'compiler_builtins', 'dlmalloc', 'hashbrown', 'rustc_demangle', 'addr2line', 'gimli', 'miniz_oxide', 'object'].includes(c) && c !== 'miniz_oxide'
     ? (s.startsWith('core::fmt') || n.includes('core::fmt::') ? 'core::fmt (formatting)' : `std (${c})`)

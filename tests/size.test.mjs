@@ -12,9 +12,10 @@ const wasm = readFileSync(new URL('wasm/crustmesh_bg.wasm', dist));
 const glue = readFileSync(new URL('wasm/crustmesh.js', dist));
 const gzip9 = (bytes) => gzipSync(bytes, { level: 9 }).length;
 
-// Budgets in bytes, gzip -9. The wasm module measured 756,739 before its names were stripped and
-// 707,204 after (the goal, 450 KB, is not reached: BENCHMARKS.md says what it would cost);
-// the glue 21,344 with wasm-bindgen's doc comments, 12,729 without.
+// Budgets in bytes, gzip -9 (node:zlib level 9). The wasm module measured 758,533 before its names
+// were stripped and 710,232 after; the goal of 450 KB is not reached without making the algorithms
+// slower (BENCHMARKS.md, "The npm package's size": what each step measured). The glue measured
+// 21,344 with wasm-bindgen's doc comments, 12,735 without.
 const WASM_GZIP_BUDGET = 725_000;
 const GLUE_GZIP_BUDGET = 15_000;
 
