@@ -43,7 +43,8 @@ usage:
       and writes FILE.1.node, FILE.1.ele and FILE.1.poly in Triangle's formats. Without -q, -a
       or -D: the constrained Delaunay triangulation of the domain (holes and the outside removed).
       -q [ANGLE]       Ruppert refinement: no angle below ANGLE degrees (default 20; -q30 works too),
-                       except next to input angles below 60 degrees (reported).
+                       except the skinny triangles small input angles leave (Triangle's
+                       rule; reported with their corner).
       -a [AREA]        no triangle larger than AREA; alone, the .poly's regional area bounds.
       --circumcenters  insert circumcentres, not off-centres.
       -D               conforming Delaunay: split segments until every triangle is Delaunay.
