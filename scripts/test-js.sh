@@ -21,8 +21,9 @@ fi
 mkdir -p "$app/app/tests"
 printf '{ "name": "crustmesh-test-app", "private": true, "type": "module" }\n' > "$app/app/package.json"
 (cd "$app/app" && npm install --no-audit --no-fund --silent "$tarball")
-# The test peers (delaunator, d3-delaunay, robust-predicates, playwright-core) come from the repo.
-for peer in delaunator d3-delaunay robust-predicates playwright-core; do
+# The test peers (delaunator, d3-delaunay, robust-predicates, playwright-core, fast-check) come from
+# the repo.
+for peer in delaunator d3-delaunay robust-predicates playwright-core fast-check; do
   ln -s "$repo/node_modules/$peer" "$app/app/node_modules/$peer"
 done
 cp tests/*.mjs tests/*.ts "$app/app/tests/"
