@@ -3,7 +3,7 @@
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, plain, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 
 /** A function of the position. */
@@ -140,7 +140,7 @@ export function solvePoisson(
     tabulate(problem.exact, 'exact', vertices, exact);
     tabulate(problem.exact, 'exact', points, exact, n);
   }
-  const s = raw.solvePoisson(vertices, triangles, fv, gv, exact, options);
+  const s = raw.solvePoisson(vertices, triangles, fv, gv, exact, plain(options));
   try {
     return {
       u: s.takeU(),

@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, plain, type Coords } from './coords.js';
 import { asIds, mesh, parts } from './mesh-raw.js';
 
 /** A planar straight-line graph, Triangle's .poly (README.md). */
@@ -102,7 +102,7 @@ export type RefineEvent =
 export function refine(pslg: Pslg, options?: RefineOptions): Mesh2D {
   assertReady();
   const [v, s, h, r] = parts(pslg);
-  return mesh(raw.refine(v, s, h, r, options));
+  return mesh(raw.refine(v, s, h, r, plain(options)));
 }
 
 /** The constrained Delaunay triangulation of a PSLG's domain: holes and the outside removed, no new
@@ -118,7 +118,7 @@ export function constrained(pslg: Pslg): Mesh2D {
 export function conforming(pslg: Pslg, options?: { maxSteiner?: number }): Mesh2D {
   assertReady();
   const [v, s, h, r] = parts(pslg);
-  return mesh(raw.conforming(v, s, h, r, options));
+  return mesh(raw.conforming(v, s, h, r, plain(options)));
 }
 
 /**
@@ -143,7 +143,7 @@ export class Refiner {
   constructor(pslg: Pslg, options?: RefineOptions) {
     assertReady();
     const [v, s, h, r] = parts(pslg);
-    this.#raw = new raw.RawRefiner(v, s, h, r, options);
+    this.#raw = new raw.RawRefiner(v, s, h, r, plain(options));
   }
 
   #live(): wb.RawRefiner {

@@ -7,7 +7,7 @@
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
-import { asFloat64 } from './coords.js';
+import { asFloat64, plain } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Surface, TetMesh } from './space.js';
 
@@ -223,7 +223,7 @@ export function mesh3d(surface: Surface, options?: Mesh3dOptions): Mesh3dResult 
       report = (stage, done, total) => onProgress({ stage, done, total });
     }
   }
-  const m = raw.mesh3d(vertices, triangles, rest, report);
+  const m = raw.mesh3d(vertices, triangles, plain(rest), report);
   try {
     return {
       vertices: m.takeVertices(),

@@ -5,7 +5,7 @@ import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
 import { asIds, meshFromRaw, pslgParts } from './mesh-raw.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, asString, plain, type Coords } from './coords.js';
 import type { Mesh2D, Pslg, RefineOptions } from './mesh.js';
 
 /** Options of `lloyd` and `odt`. */
@@ -93,7 +93,7 @@ function smoothed(r: wb.RawSmoothed): SmoothedMesh {
  */
 export function lloyd(mesh: MeshInput, options?: SmoothOptions): SmoothedMesh {
   assertReady();
-  return smoothed(raw.lloyd(...meshArgs(mesh), options));
+  return smoothed(raw.lloyd(...meshArgs(mesh), plain(options)));
 }
 
 /**
@@ -103,7 +103,7 @@ export function lloyd(mesh: MeshInput, options?: SmoothOptions): SmoothedMesh {
  */
 export function odt(mesh: MeshInput, options?: SmoothOptions): SmoothedMesh {
   assertReady();
-  return smoothed(raw.odt(...meshArgs(mesh), options));
+  return smoothed(raw.odt(...meshArgs(mesh), plain(options)));
 }
 
 /** Options of `optimize`. */
@@ -142,7 +142,7 @@ export function optimize(pslg: Pslg, options?: OptimizeOptions): Mesh2D & { phas
   assertReady();
   const [v, s, h, r] = pslgParts(pslg);
   const { refine, smooth, ...rest } = options ?? {};
-  const o = raw.optimize(v, s, h, r, rest, refine, smooth);
+  const o = raw.optimize(v, s, h, r, rest, plain(refine), plain(smooth));
   try {
     const m = o.takeMesh();
     if (!m) throw new Error('optimize returned no mesh');
@@ -232,7 +232,7 @@ export interface CvtCells {
 export function cvtCells(mesh: MeshInput, density: 'meshSize' | 'uniform' = 'meshSize'): CvtCells {
   assertReady();
   const [v, t, s] = meshArgs(mesh);
-  const c = raw.cvtCells(v, t, s, density);
+  const c = raw.cvtCells(v, t, s, asString(density, 'density'));
   try {
     return { offsets: c.takeOffsets(), owners: c.takeOwners(), coords: c.takeCoords(), centroids: c.takeCentroids(), areas: c.takeAreas() };
   } finally {

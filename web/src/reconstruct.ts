@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, checkLength, plain, type Coords } from './coords.js';
 import type { Triangulation } from './triangulate.js';
 
 /** A smooth curve, given densely as a polyline (README.md). */
@@ -90,21 +90,25 @@ export interface SampleOptions {
 function flatCurves(curves: Curves): [Float64Array, Uint32Array, Uint8Array] {
   const list: readonly Curve[] = Array.isArray(curves) ? (curves as readonly Curve[]) : [curves as Curve];
   if (list.length === 0) throw new Error('curves: no curve given');
-  let total = 0;
-  list.forEach((c, k) => {
+  // Each curve's points checked (and copied) before the total is allocated: a `points` claiming a
+  // huge length is refused by the check, not allocated.
+  checkLength(list.length, 'curves', 'curves');
+  const arrays: Float64Array[] = [];
+  for (let k = 0; k < list.length; k++) {
+    const c = list[k];
     if (c == null || c.points == null || typeof c.closed !== 'boolean') throw new Error(`curves[${k}]: expected { points, closed }`);
-    total += c.points.length;
-  });
+    arrays.push(asFloat64(c.points, `curves[${k}].points`));
+  }
+  const total = arrays.reduce((n, p) => n + p.length, 0);
   const points = new Float64Array(total);
   const offsets = new Uint32Array(list.length + 1);
   const closed = new Uint8Array(list.length);
   let at = 0;
-  list.forEach((c, k) => {
-    const p = asFloat64(c.points, `curves[${k}].points`);
+  arrays.forEach((p, k) => {
     points.set(p, at);
     at += p.length;
     offsets[k + 1] = at / 2;
-    closed[k] = c.closed ? 1 : 0;
+    closed[k] = list[k].closed ? 1 : 0;
   });
   return [points, offsets, closed];
 }
@@ -149,13 +153,13 @@ function reconstruction(r: wb.RawReconstruction, coords?: Float64Array): CrustRe
 export function crust(coords: Coords, options?: CrustOptions): CrustResult {
   assertReady();
   const c = asFloat64(coords, 'coords');
-  return reconstruction(raw.crust(c, options), c);
+  return reconstruction(raw.crust(c, plain(options)), c);
 }
 
 /** NN-crust (Dey, Kumar): nearest neighbours and half-neighbours; exact for epsilon < 1/3. */
 export function nnCrust(coords: Coords, options?: Record<string, never>): CrustResult {
   assertReady();
-  return reconstruction(raw.nnCrust(asFloat64(coords, 'coords'), options));
+  return reconstruction(raw.nnCrust(asFloat64(coords, 'coords'), plain(options)));
 }
 
 /**
@@ -190,7 +194,7 @@ export class FeatureSize {
   sample(epsilon: number, options?: SampleOptions): Sample {
     // wasm-bindgen would turn '0.3' into 0.3 and null into 0.
     if (typeof epsilon !== 'number') throw new Error(`epsilon: ${JSON.stringify(epsilon) ?? String(epsilon)}: expected a number`);
-    const s = this.#live().sample(epsilon, options);
+    const s = this.#live().sample(epsilon, plain(options));
     try {
       return { points: s.points(), curve: s.curve(), vertex: s.vertex(), complete: s.complete() };
     } finally {
@@ -269,7 +273,7 @@ export type ShapeSpec =
 export function parametricCurve(shape: ShapeSpec, n = 2000): Curve {
   assertReady();
   count(n, 'n');
-  return { points: raw.parametricCurve(shape, n), closed: true };
+  return { points: raw.parametricCurve(plain(shape), n), closed: true };
 }
 
 /** A freehand stroke (pointer positions), smoothed and resampled to `n` evenly spaced vertices. */

@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, asInt32, asString, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Triangulation } from './triangulate.js';
 
@@ -75,6 +75,7 @@ export function colormap(name: ColormapName, t: ArrayLike<number>, alpha?: numbe
 export function colormap(name: ColormapName, t: number | ArrayLike<number>, alpha = 1): number | Uint32Array {
   assertReady();
   if (typeof alpha !== 'number') throw new Error(`alpha: ${JSON.stringify(alpha)}: expected a number in [0, 1]`);
+  asString(name, 'name');
   if (typeof t === 'number') return raw.colormap(name, Float64Array.of(t), alpha)[0];
   return raw.colormap(name, asFloat64(t, 't'), alpha);
 }
@@ -97,6 +98,16 @@ export function rgba(color: Color): number {
 export function fade(color: Color, alpha: number): number {
   const c = rgba(color);
   return ((c & 0xffffff00) | Math.round((c & 0xff) * Math.min(1, Math.max(0, alpha)))) >>> 0;
+}
+
+/** What a colour list holds, and polygon offsets. */
+export const COLOR = 'a colour 0xRRGGBBAA (an integer in [0, 2^32))';
+const OFFSET = 'an offset (a non-negative integer)';
+
+/** A triangulation's `triangles` and `halfedges`, checked. */
+function edgeArrays(t: Pick<Triangulation, 'triangles' | 'halfedges'>): [Uint32Array, Int32Array] {
+  if (t == null || typeof t !== 'object') throw new Error('t: expected { triangles, halfedges }');
+  return [asIds(t.triangles, 't.triangles'), asInt32(t.halfedges, 't.halfedges')];
 }
 
 function state(s: HighlightState | undefined): number {
@@ -160,7 +171,7 @@ export class Scene {
   private id(name: string): number {
     let id = this.layers.get(name);
     if (id === undefined) {
-      id = this.#live().layer(name);
+      id = this.#live().layer(asString(name, 'name'));
       this.layers.set(name, id);
     }
     return id;
@@ -199,14 +210,14 @@ export class Scene {
 
   /** Every edge of a triangulation once. */
   edges(name: string, coords: Coords, t: Pick<Triangulation, 'triangles' | 'halfedges'>, style: Style = {}): this {
-    this.#live().triangulationEdges(this.id(name), asFloat64(coords, 'coords'), t.triangles, t.halfedges, rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    this.#live().triangulationEdges(this.id(name), asFloat64(coords, 'coords'), ...edgeArrays(t), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
     return this;
   }
 
   /** Filled triangles: one colour for all, or one per triangle. */
   triangles(name: string, coords: Coords, triangles: Uint32Array, colors: Color | ArrayLike<number>): this {
-    const list = typeof colors === 'number' || typeof colors === 'string' ? Uint32Array.of(rgba(colors)) : Uint32Array.from(colors as ArrayLike<number>);
-    this.#live().triangles(this.id(name), asFloat64(coords, 'coords'), triangles, list);
+    const list = typeof colors === 'number' || typeof colors === 'string' ? Uint32Array.of(rgba(colors)) : asIds(colors, 'colors', COLOR);
+    this.#live().triangles(this.id(name), asFloat64(coords, 'coords'), asIds(triangles, 'triangles'), list);
     return this;
   }
 
@@ -220,7 +231,7 @@ export class Scene {
   polygons(name: string, coords: Coords, offsets: Uint32Array, style: { fill?: Color; stroke?: Color; width?: number } = {}): this {
     const fill = style.fill === undefined ? 0 : rgba(style.fill);
     const stroke = style.stroke === undefined ? 0 : rgba(style.stroke);
-    this.#live().polygons(this.id(name), asFloat64(coords, 'coords'), offsets, fill, stroke, style.width ?? 1);
+    this.#live().polygons(this.id(name), asFloat64(coords, 'coords'), asIds(offsets, 'offsets', OFFSET), fill, stroke, style.width ?? 1);
     return this;
   }
 

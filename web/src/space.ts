@@ -8,7 +8,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, isView, plain, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 
 /** A triangulated surface in 3D (README.md): outward normals by the right-hand rule. */
@@ -240,7 +240,7 @@ function emptyPoles(): Poles {
  */
 export function crust3d(coords: Coords, options?: Crust3dOptions): Reconstruction3d {
   assertReady();
-  return reconstructionFromRaw(raw.crust3d(asFloat64(coords, 'coords'), options));
+  return reconstructionFromRaw(raw.crust3d(asFloat64(coords, 'coords'), plain(options)));
 }
 
 /**
@@ -254,7 +254,7 @@ export function crust3d(coords: Coords, options?: Crust3dOptions): Reconstructio
  */
 export function cocone(coords: Coords, options?: CoconeOptions): Reconstruction3d {
   assertReady();
-  return reconstructionFromRaw(raw.cocone(asFloat64(coords, 'coords'), options));
+  return reconstructionFromRaw(raw.cocone(asFloat64(coords, 'coords'), plain(options)));
 }
 
 /**
@@ -268,7 +268,7 @@ export function surfaceSamples(shape: SurfaceShape, n: number, seed = 0): Float6
   assertReady();
   if (typeof n !== 'number') throw new Error(`n: expected a number, got ${typeof n}`);
   if (typeof seed !== 'number') throw new Error(`seed: expected a number, got ${typeof seed}`);
-  return raw.surfaceSamples(shape, n, seed);
+  return raw.surfaceSamples(plain(shape), n, seed);
 }
 
 const READ_FORMATS: readonly string[] = ['xyz', 'ply', 'off', 'obj'];
@@ -289,7 +289,7 @@ export function readSurface(bytes: Uint8Array | string, format: SurfaceReadForma
   }
   let data: Uint8Array;
   if (typeof bytes === 'string') data = new TextEncoder().encode(bytes);
-  else if (bytes instanceof Uint8Array) data = bytes;
+  else if (isView(bytes, Uint8Array)) data = bytes;
   else throw new Error('bytes: expected a Uint8Array or a string');
   const s = raw.readSurface(data, format);
   try {

@@ -5,6 +5,7 @@
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
 import { meshFromRaw, pslgParts } from './mesh-raw.js';
+import { asString, plain } from './coords.js';
 import type { Mesh2D, Pslg } from './mesh.js';
 
 /**
@@ -69,7 +70,7 @@ export interface AdvancingFront {
 export function structuredMesh(shape: Pslg, kind: StructuredKind, options?: StructuredOptions): Mesh2D {
   assertReady();
   const [v, s, h] = pslgParts(shape);
-  return meshFromRaw(raw.structuredMesh(v, s, h, kind, options));
+  return meshFromRaw(raw.structuredMesh(v, s, h, asString(kind, 'kind'), plain(options)));
 }
 
 /**
@@ -82,7 +83,7 @@ export function structuredMesh(shape: Pslg, kind: StructuredKind, options?: Stru
 export function advancingFront(shape: Pslg, options?: StructuredOptions): AdvancingFront {
   assertReady();
   const [v, s, h] = pslgParts(shape);
-  const f = raw.advancingFrontSteps(v, s, h, options);
+  const f = raw.advancingFrontSteps(v, s, h, plain(options));
   try {
     const mesh = meshFromRaw(f.takeMesh());
     const triangles = f.takeTriangles();
@@ -101,5 +102,5 @@ export function advancingFront(shape: Pslg, options?: StructuredOptions): Advanc
 export function quadtreeCells(shape: Pslg, options?: StructuredOptions): Float64Array {
   assertReady();
   const [v, s, h] = pslgParts(shape);
-  return raw.quadtreeCells(v, s, h, options);
+  return raw.quadtreeCells(v, s, h, plain(options));
 }

@@ -5,7 +5,7 @@
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, asString, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 
 /** Formats `readTriangle` reads. */
@@ -35,7 +35,7 @@ export interface TriangleFile {
 export function readTriangle(text: string, format: TriangleReadFormat): TriangleFile {
   assertReady();
   if (typeof text !== 'string') throw new Error('text: expected a string (the file content)');
-  const f = raw.readTriangle(text, format);
+  const f = raw.readTriangle(text, asString(format, 'format'));
   try {
     return { vertices: f.takeVertices(), segments: f.takeSegments(), holes: f.takeHoles(), regions: f.takeRegions() };
   } finally {
@@ -62,7 +62,7 @@ export function writeTriangle(
   assertReady();
   if (mesh == null || typeof mesh !== 'object') throw new Error('mesh: expected { vertices, triangles, segments, holes }');
   return raw.writeTriangle(
-    format,
+    asString(format, 'format'),
     asFloat64(mesh.vertices, 'mesh.vertices'),
     ids(mesh.triangles, 'mesh.triangles'),
     ids(mesh.segments, 'mesh.segments'),
@@ -86,5 +86,5 @@ export function writeTetMesh(
 ): string {
   assertReady();
   if (mesh == null || typeof mesh !== 'object') throw new Error('mesh: expected { vertices, tetrahedra, boundary }');
-  return raw.writeTetMesh(format, asFloat64(mesh.vertices, 'mesh.vertices'), ids(mesh.tetrahedra, 'mesh.tetrahedra'), ids(mesh.boundary, 'mesh.boundary'));
+  return raw.writeTetMesh(asString(format, 'format'), asFloat64(mesh.vertices, 'mesh.vertices'), ids(mesh.tetrahedra, 'mesh.tetrahedra'), ids(mesh.boundary, 'mesh.boundary'));
 }

@@ -8,7 +8,7 @@ import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
 import { asFloat64, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
-import { palette, rgba, type Color } from './render.js';
+import { COLOR, palette, rgba, type Color } from './render.js';
 
 /** The orbit camera: the point looked at, the eye's direction (radians, z up) and distance, the
  * lens (`fov` radians across the shorter side; 0: orthographic, showing `orthoSize` world units). */
@@ -56,7 +56,7 @@ function size(value: number, argument: string): number {
 }
 
 function colorList(colors: ArrayLike<number> | undefined): Uint32Array {
-  return colors === undefined ? new Uint32Array(0) : Uint32Array.from(colors);
+  return colors === undefined ? new Uint32Array(0) : asIds(colors, 'style.colors', COLOR);
 }
 
 /**
