@@ -370,6 +370,17 @@ export function noTrapSuite(name, namespace, table, { runs = 200, seed = 2026122
           for (const [path, now, copy] of before) assert.deepStrictEqual(now, copy, `${label}: argument ${path.join('.')} was modified`);
         };
         fc.assert(fc.property(argumentTuples(validArgs, junk, entry.extra), property), params);
+        // A JS exception thrown inside wasm (a caller's trap run by the bindings) unwinds Rust
+        // frames without restoring wasm's stack pointer: a few hundred in a row trap the module.
+        // So each object argument, 1000 times in a row behind a Proxy whose traps all throw.
+        validArgs().forEach((a, i) => {
+          if (a === null || typeof a !== 'object' || Array.isArray(a) || ArrayBuffer.isView(a)) return;
+          for (let k = 0; k < 1000; k++) {
+            const args = validArgs();
+            args[i] = new Proxy(args[i], { get: thrower, has: thrower, ownKeys: thrower, getOwnPropertyDescriptor: thrower, getPrototypeOf: thrower });
+            callsCleanly(`${label}, argument ${i} a throwing Proxy (call ${k})`, () => call(args));
+          }
+        });
         // The module still answers: the valid call (where the table gives one), and the canary.
         if (validKnown) consume(call(validArgs()));
         canary();
