@@ -82,7 +82,8 @@ function copyFields(value: object, depth: number): object {
  * (BigInt, Symbol, cyclic objects, throwing `toJSON` or `toString`). */
 export function show(value: unknown): string {
   if (typeof value === 'bigint') return `${value}n`;
-  if (typeof value === 'symbol' || typeof value === 'function') return String(value);
+  if (typeof value === 'function') return 'a function';
+  if (typeof value === 'symbol') return String(value);
   if (typeof value === 'number') return String(value);
   try {
     const json = JSON.stringify(value);

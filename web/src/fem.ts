@@ -3,7 +3,7 @@
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
-import { asFloat64, plain, type Coords } from './coords.js';
+import { asFloat64, plain, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 
 /** A function of the position. */
@@ -125,7 +125,7 @@ export function solvePoisson(
       } catch (e) {
         throw new Error(`${name}(${x}, ${y}) threw: ${e instanceof Error ? e.message : String(e)}`);
       }
-      if (typeof v !== 'number') throw new Error(`${name}(${x}, ${y}) returned ${JSON.stringify(v) ?? String(v)}: expected a number`);
+      if (typeof v !== 'number') throw new Error(`${name}(${x}, ${y}) returned ${show(v)}: expected a number`);
       if (!Number.isFinite(v)) throw new Error(`${name}(${x}, ${y}) returned ${v}: expected a finite number`);
       into[at + i] = v;
     }

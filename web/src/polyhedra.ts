@@ -4,7 +4,7 @@
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Surface } from './space.js';
 import type { TetQuality } from './mesh3d.js';
@@ -56,7 +56,7 @@ const PARAMS: Record<PolyhedronKind, [keyof PolyhedronParams, number][]> = {
 export function polyhedron(kind: PolyhedronKind, params: PolyhedronParams = {}): Polyhedron {
   assertReady();
   if (!Object.hasOwn(PARAMS, kind)) {
-    throw new Error(`kind: ${JSON.stringify(kind)}: expected "cube", "octahedron", "icosphere", "torus" or "wedge"`);
+    throw new Error(`kind: ${show(kind)}: expected "cube", "octahedron", "icosphere", "torus" or "wedge"`);
   }
   if (params == null || typeof params !== 'object') throw new Error('params: expected an object');
   const names = PARAMS[kind];
@@ -67,7 +67,7 @@ export function polyhedron(kind: PolyhedronKind, params: PolyhedronParams = {}):
   }
   const values = names.map(([name, fallback]) => {
     const v = params[name] ?? fallback;
-    if (typeof v !== 'number') throw new Error(`params.${name}: ${JSON.stringify(v)}: expected a number`);
+    if (typeof v !== 'number') throw new Error(`params.${name}: ${show(v)}: expected a number`);
     return v;
   });
   const p = raw.polyhedron(kind, Float64Array.from(values));
@@ -88,7 +88,7 @@ export function polyhedron(kind: PolyhedronKind, params: PolyhedronParams = {}):
 export function sharpEdges(surface: Surface, angleDegrees: number): Uint32Array {
   assertReady();
   if (surface == null || typeof surface !== 'object') throw new Error('surface: expected { vertices, triangles }');
-  if (typeof angleDegrees !== 'number') throw new Error(`angle: ${JSON.stringify(angleDegrees)}: expected degrees`);
+  if (typeof angleDegrees !== 'number') throw new Error(`angle: ${show(angleDegrees)}: expected degrees`);
   return raw.sharpEdges(asFloat64(surface.vertices, 'surface.vertices'), asIds(surface.triangles, 'surface.triangles'), angleDegrees);
 }
 
@@ -122,7 +122,7 @@ export function radiusEdgeRatios(vertices: Coords, tetrahedra: ArrayLike<number>
  * slivers counted below `sliverAngle` degrees (default 15). */
 export function tetQuality(vertices: Coords, tetrahedra: ArrayLike<number>, sliverAngle = 15): TetQuality {
   assertReady();
-  if (typeof sliverAngle !== 'number') throw new Error(`sliverAngle: ${JSON.stringify(sliverAngle)}: expected degrees`);
+  if (typeof sliverAngle !== 'number') throw new Error(`sliverAngle: ${show(sliverAngle)}: expected degrees`);
   return raw.tetQuality(...tetArgs(vertices, tetrahedra), sliverAngle) as TetQuality;
 }
 
@@ -134,6 +134,6 @@ export function tetQuality(vertices: Coords, tetrahedra: ArrayLike<number>, sliv
  */
 export function circumcenters3d(vertices: Coords, cells: ArrayLike<number>, corners: 3 | 4): Float64Array {
   assertReady();
-  if (corners !== 3 && corners !== 4) throw new Error(`corners: ${JSON.stringify(corners)}: expected 3 (triangles) or 4 (tetrahedra)`);
+  if (corners !== 3 && corners !== 4) throw new Error(`corners: ${show(corners)}: expected 3 (triangles) or 4 (tetrahedra)`);
   return raw.circumcenters3d(asFloat64(vertices, 'vertices'), asIds(cells, 'cells'), corners);
 }

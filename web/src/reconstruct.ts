@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, checkLength, plain, type Coords } from './coords.js';
+import { asFloat64, checkLength, plain, show, type Coords } from './coords.js';
 import type { Triangulation } from './triangulate.js';
 
 /** A smooth curve, given densely as a polyline (README.md). */
@@ -193,7 +193,7 @@ export class FeatureSize {
   /** An epsilon-sample of the curves. */
   sample(epsilon: number, options?: SampleOptions): Sample {
     // wasm-bindgen would turn '0.3' into 0.3 and null into 0.
-    if (typeof epsilon !== 'number') throw new Error(`epsilon: ${JSON.stringify(epsilon) ?? String(epsilon)}: expected a number`);
+    if (typeof epsilon !== 'number') throw new Error(`epsilon: ${show(epsilon)}: expected a number`);
     const s = this.#live().sample(epsilon, plain(options));
     try {
       return { points: s.points(), curve: s.curve(), vertex: s.vertex(), complete: s.complete() };
@@ -257,7 +257,7 @@ export function samplingEpsilon(points: Coords, curves: Curves): number {
  * range itself is checked in Rust). */
 function count(value: unknown, argument: string): void {
   if (typeof value !== 'number' || !Number.isInteger(value) || value < 0 || value > 0xffffffff) {
-    throw new Error(`${argument}: ${typeof value === 'number' ? value : JSON.stringify(value) ?? String(value)}: expected a non-negative integer`);
+    throw new Error(`${argument}: ${show(value)}: expected a non-negative integer`);
   }
 }
 
@@ -282,7 +282,7 @@ export function freehandCurve(points: Coords, options: { closed?: boolean; passe
   const known = new Set(['closed', 'passes', 'n']);
   for (const key of Object.keys(options)) if (!known.has(key)) throw new Error(`options: unknown field \`${key}\`, expected one of closed, passes, n`);
   const closed = options.closed ?? true;
-  if (typeof closed !== 'boolean') throw new Error(`options.closed: ${JSON.stringify(closed)}: expected a boolean`);
+  if (typeof closed !== 'boolean') throw new Error(`options.closed: ${show(closed)}: expected a boolean`);
   if (options.passes !== undefined) count(options.passes, 'options.passes');
   if (options.n !== undefined) count(options.n, 'options.n');
   return { points: raw.freehandCurve(asFloat64(points, 'points'), closed, options.passes ?? 8, options.n ?? 1000), closed };

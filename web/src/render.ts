@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
-import { asFloat64, asInt32, asString, type Coords } from './coords.js';
+import { asFloat64, asInt32, asString, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Triangulation } from './triangulate.js';
 
@@ -74,7 +74,7 @@ export function colormap(name: ColormapName, t: number, alpha?: number): number;
 export function colormap(name: ColormapName, t: ArrayLike<number>, alpha?: number): Uint32Array;
 export function colormap(name: ColormapName, t: number | ArrayLike<number>, alpha = 1): number | Uint32Array {
   assertReady();
-  if (typeof alpha !== 'number') throw new Error(`alpha: ${JSON.stringify(alpha)}: expected a number in [0, 1]`);
+  if (typeof alpha !== 'number') throw new Error(`alpha: ${show(alpha)}: expected a number in [0, 1]`);
   asString(name, 'name');
   if (typeof t === 'number') return raw.colormap(name, Float64Array.of(t), alpha)[0];
   return raw.colormap(name, asFloat64(t, 't'), alpha);
@@ -86,8 +86,8 @@ export function rgba(color: Color): number {
     if (!Number.isInteger(color) || color < 0 || color > 0xffffffff) throw new Error(`color: ${color} is not 0xRRGGBBAA`);
     return color >>> 0;
   }
-  const m = /^#([0-9a-f]{3}|[0-9a-f]{6}|[0-9a-f]{8})$/i.exec(color);
-  if (!m) throw new Error(`color: ${JSON.stringify(color)} is not '#rgb', '#rrggbb' or '#rrggbbaa'`);
+  const m = typeof color === 'string' ? /^#([0-9a-f]{3}|[0-9a-f]{6}|[0-9a-f]{8})$/i.exec(color) : null;
+  if (!m) throw new Error(`color: ${show(color)} is not '#rgb', '#rrggbb' or '#rrggbbaa'`);
   let hex = m[1];
   if (hex.length === 3) hex = [...hex].map((c) => c + c).join('');
   if (hex.length === 6) hex += 'ff';
@@ -113,7 +113,7 @@ function edgeArrays(t: Pick<Triangulation, 'triangles' | 'halfedges'>): [Uint32A
 function state(s: HighlightState | undefined): number {
   if (s === undefined) return 0;
   const v = STATES[s];
-  if (v === undefined) throw new Error(`state: ${JSON.stringify(s)} is not one of ${Object.keys(STATES).join(', ')}`);
+  if (v === undefined) throw new Error(`state: ${show(s)} is not one of ${Object.keys(STATES).join(', ')}`);
   return v;
 }
 
@@ -126,7 +126,7 @@ function state(s: HighlightState | undefined): number {
  * (the range itself is checked in Rust). */
 function pixels(value: number, argument: string): number {
   if (typeof value !== 'number' || !Number.isFinite(value) || value < 0 || value > 0xffffffff) {
-    throw new Error(`${argument}: ${typeof value === 'number' ? value : JSON.stringify(value) ?? String(value)}: expected a number of device pixels`);
+    throw new Error(`${argument}: ${show(value)}: expected a number of device pixels`);
   }
   return Math.round(value);
 }

@@ -8,7 +8,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, isView, plain, type Coords } from './coords.js';
+import { asFloat64, isView, plain, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 
 /** A triangulated surface in 3D (README.md): outward normals by the right-hand rule. */
@@ -285,7 +285,7 @@ const WRITE_FORMATS: readonly string[] = ['off', 'ply', 'obj'];
 export function readSurface(bytes: Uint8Array | string, format: SurfaceReadFormat): Surface {
   assertReady();
   if (!READ_FORMATS.includes(format)) {
-    throw new Error(`format: ${JSON.stringify(format)}: expected "xyz", "ply", "off" or "obj"`);
+    throw new Error(`format: ${show(format)}: expected "xyz", "ply", "off" or "obj"`);
   }
   let data: Uint8Array;
   if (typeof bytes === 'string') data = new TextEncoder().encode(bytes);
@@ -309,7 +309,7 @@ export function writeSurface(surface: { vertices: Coords; triangles?: ArrayLike<
   assertReady();
   if (surface == null || typeof surface !== 'object') throw new Error('surface: expected { vertices, triangles }');
   if (!WRITE_FORMATS.includes(format)) {
-    throw new Error(`format: ${JSON.stringify(format)}: expected "off", "ply" or "obj"`);
+    throw new Error(`format: ${show(format)}: expected "off", "ply" or "obj"`);
   }
   const vertices = asFloat64(surface.vertices, 'surface.vertices');
   const triangles = asIds(surface.triangles ?? new Uint32Array(), 'surface.triangles');
