@@ -78,6 +78,16 @@ function copyFields(value: object, depth: number): object {
   return out;
 }
 
+/** Refuses what no conversion makes a number, BigInt and Symbol, before a wasm call converts it
+ * (the engine's TypeError would not name the argument); `names[i]` names `values[i]`. Other
+ * values are converted as before (`null` is 0, `'1'` is 1). */
+export function convertible(names: readonly string[], values: ArrayLike<unknown>): void {
+  for (let i = 0; i < values.length; i++) {
+    const v = values[i];
+    if (typeof v === 'bigint' || typeof v === 'symbol') throw new Error(`${names[i] ?? `argument ${i}`}: ${show(v)}: expected a number`);
+  }
+}
+
 /** A value as an error message shows it: JSON where it has one, else `String`, never a throw
  * (BigInt, Symbol, cyclic objects, throwing `toJSON` or `toString`). */
 export function show(value: unknown): string {

@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady } from './init.js';
-import { asFloat64, plain, type Coords } from './coords.js';
+import { asFloat64, convertible, plain, type Coords } from './coords.js';
 import { asIds, mesh, parts } from './mesh-raw.js';
 
 /** A planar straight-line graph, Triangle's .poly (README.md). */
@@ -158,6 +158,7 @@ export class Refiner {
 
   /** Runs up to `maxSteps` steps (default: to the end) and returns the last event. */
   run(maxSteps = Infinity): RefineEvent {
+    convertible(['maxSteps'], [maxSteps]);
     let e: RefineEvent = { type: 'done', complete: true };
     for (let k = 0; k < maxSteps; k++) {
       e = this.step();

@@ -3,11 +3,16 @@
 
 import { raw } from './raw.js';
 import { assertReady } from './init.js';
+import { convertible } from './coords.js';
+
+const ABC = ['ax', 'ay', 'bx', 'by', 'cx', 'cy', 'dx', 'dy'];
+const ABP = ['ax', 'ay', 'bx', 'by', 'px', 'py'];
 
 /** Exact orientation: positive when a, b, c turn like the JS triangles (counter-clockwise on a
  * y-down screen), negative the other way, zero when collinear. */
 export function orient2d(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): number {
   assertReady();
+  convertible(ABC, arguments);
   return raw.orient2d(ax, ay, bx, by, cx, cy);
 }
 
@@ -17,6 +22,7 @@ export function incircle(
   ax: number, ay: number, bx: number, by: number, cx: number, cy: number, dx: number, dy: number,
 ): number {
   assertReady();
+  convertible(ABC, arguments);
   return raw.incircle(ax, ay, bx, by, cx, cy, dx, dy);
 }
 
@@ -25,6 +31,7 @@ export function incircle(
  * NaN when a coordinate is not finite. */
 export function dotSign(ax: number, ay: number, bx: number, by: number, px: number, py: number): number {
   assertReady();
+  convertible(ABP, arguments);
   return raw.dotSign(ax, ay, bx, by, px, py);
 }
 
@@ -33,6 +40,7 @@ export function circumcircle(
   ax: number, ay: number, bx: number, by: number, cx: number, cy: number,
 ): { x: number; y: number; r: number } {
   assertReady();
+  convertible(ABC, arguments);
   const c = raw.circumcircle(ax, ay, bx, by, cx, cy);
   return { x: c[0], y: c[1], r: c[2] };
 }

@@ -279,6 +279,7 @@ export function parametricCurve(shape: ShapeSpec, n = 2000): Curve {
 /** A freehand stroke (pointer positions), smoothed and resampled to `n` evenly spaced vertices. */
 export function freehandCurve(points: Coords, options: { closed?: boolean; passes?: number; n?: number } = {}): Curve {
   assertReady();
+  if (options === null || typeof options !== 'object') throw new Error('options: expected an object');
   const known = new Set(['closed', 'passes', 'n']);
   for (const key of Object.keys(options)) if (!known.has(key)) throw new Error(`options: unknown field \`${key}\`, expected one of closed, passes, n`);
   const closed = options.closed ?? true;

@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
-import { asFloat64, asInt32, asString, show, type Coords } from './coords.js';
+import { asFloat64, asInt32, asString, convertible, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Triangulation } from './triangulate.js';
 
@@ -97,6 +97,7 @@ export function rgba(color: Color): number {
 /** With a fraction of the alpha. */
 export function fade(color: Color, alpha: number): number {
   const c = rgba(color);
+  convertible(['color', 'alpha'], [0, alpha]);
   return ((c & 0xffffff00) | Math.round((c & 0xff) * Math.min(1, Math.max(0, alpha)))) >>> 0;
 }
 
@@ -160,7 +161,11 @@ export class Scene {
 
   /** Sets the world-to-device transform. */
   setView(view: ViewTransform): void {
-    this.#live().setView(view.scale, view.tx, view.ty, view.yUp ?? false, view.dpr);
+    if (view == null || typeof view !== 'object') throw new Error('view: expected { scale, tx, ty, yUp?, dpr }');
+    const { scale, tx, ty, dpr } = view;
+    const yUp = view.yUp ?? false;
+    convertible(['view.scale', 'view.tx', 'view.ty', 'view.yUp', 'view.dpr'], [scale, tx, ty, yUp, dpr]);
+    this.#live().setView(scale, tx, ty, yUp, dpr);
   }
 
   /** Sets the background colour. */
@@ -192,6 +197,7 @@ export class Scene {
 
   /** Shows or hides a layer. */
   setVisible(name: string, visible: boolean): this {
+    convertible(['name', 'visible'], ['', visible]);
     this.#live().setVisible(this.id(name), visible);
     return this;
   }

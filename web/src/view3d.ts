@@ -6,7 +6,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, convertible, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import { COLOR, palette, rgba, type Color } from './render.js';
 
@@ -50,7 +50,7 @@ export interface TetStyle {
 
 function size(value: number, argument: string): number {
   if (typeof value !== 'number' || !Number.isFinite(value) || value < 0 || value > 0xffffffff) {
-    throw new Error(`${argument}: ${String(value)}: expected a number of device pixels`);
+    throw new Error(`${argument}: ${show(value)}: expected a number of device pixels`);
   }
   return Math.round(value);
 }
@@ -95,6 +95,7 @@ export class View3d {
   }
 
   setVisible(item: number, visible: boolean): this {
+    convertible(['item', 'visible'], [item, visible]);
     this.#live().setVisible(item, visible);
     return this;
   }
@@ -111,6 +112,7 @@ export class View3d {
 
   /** Segments from each origin along its direction times `scale` (pole vectors, normals). */
   vectors(origins: Coords, directions: Coords, scale: number, style: { color?: Color; width?: number } = {}): number {
+    convertible(['origins', 'directions', 'scale'], [0, 0, scale]);
     return this.#live().vectors(asFloat64(origins, 'origins'), asFloat64(directions, 'directions'), scale, rgba(style.color ?? palette().ink), (style.width ?? 1) * this.pixelRatio);
   }
 
@@ -137,18 +139,21 @@ export class View3d {
 
   /** Rotates for a pointer drag of (dx, dy) pixels. */
   orbit(dx: number, dy: number): this {
+    convertible(['dx', 'dy'], [dx, dy]);
     this.#live().orbit(dx, dy);
     return this;
   }
 
   /** Zooms for a wheel event's deltaY (positive: away). */
   zoom(delta: number): this {
+    convertible(['delta'], [delta]);
     this.#live().zoom(delta);
     return this;
   }
 
   /** Moves the target with a drag of (dx, dy) device pixels. */
   pan(dx: number, dy: number): this {
+    convertible(['dx', 'dy'], [dx, dy]);
     this.#live().pan(dx, dy);
     return this;
   }
@@ -159,7 +164,10 @@ export class View3d {
   }
 
   set camera(c: Camera3d) {
-    this.#live().setCamera(Float64Array.of(c.target[0], c.target[1], c.target[2], c.yaw, c.pitch, c.distance, c.fov, c.orthoSize));
+    if (c == null || typeof c !== 'object' || c.target == null) throw new Error('camera: expected { target: [x, y, z], yaw, pitch, distance, fov, orthoSize }');
+    const values = [c.target[0], c.target[1], c.target[2], c.yaw, c.pitch, c.distance, c.fov, c.orthoSize];
+    convertible(['camera.target[0]', 'camera.target[1]', 'camera.target[2]', 'camera.yaw', 'camera.pitch', 'camera.distance', 'camera.fov', 'camera.orthoSize'], values);
+    this.#live().setCamera(Float64Array.from(values as number[]));
   }
 
   setBackground(color: Color): this {
