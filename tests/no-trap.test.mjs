@@ -147,3 +147,7 @@ const expected = cm.triangulate(SQ());
 const canary = () => assert.deepEqual(cm.triangulate(SQ()), expected, 'the next valid call');
 
 noTrapSuite('crustmesh', crustmesh, table, { canary });
+
+// Another entry of the package (a namespace of the same exports) is one more line, with the
+// entries of its exports taken from this table, e.g.:
+// noTrapSuite('crustmesh/delaunay', small, Object.fromEntries(Object.keys(small).map((k) => [k, table[k]])), { canary });
