@@ -113,6 +113,8 @@ const functions = fc.constantFrom(
   Math.max,
 );
 
+const HOSTILE = { get: thrower, has: thrower, ownKeys: thrower, getOwnPropertyDescriptor: thrower, getPrototypeOf: thrower };
+
 const symbols = fc.constantFrom(Symbol('s'), Symbol.iterator, Symbol.for('crustmesh'));
 
 /** Objects whose getters, `toString`/`valueOf`, iterator or length throw. */
@@ -372,15 +374,18 @@ export function noTrapSuite(name, namespace, table, { runs = 200, seed = 2026122
         fc.assert(fc.property(argumentTuples(validArgs, junk, entry.extra), property), params);
         // A JS exception thrown inside wasm (a caller's trap run by the bindings) unwinds Rust
         // frames without restoring wasm's stack pointer: a few hundred in a row trap the module.
-        // So each object argument, 1000 times in a row behind a Proxy whose traps all throw.
-        validArgs().forEach((a, i) => {
-          if (a === null || typeof a !== 'object' || Array.isArray(a) || ArrayBuffer.isView(a)) return;
-          for (let k = 0; k < 1000; k++) {
-            const args = validArgs();
-            args[i] = new Proxy(args[i], { get: thrower, has: thrower, ownKeys: thrower, getOwnPropertyDescriptor: thrower, getPrototypeOf: thrower });
-            callsCleanly(`${label}, argument ${i} a throwing Proxy (call ${k})`, () => call(args));
-          }
+        // So each object argument, and each field of one, 1000 times in a row behind a Proxy whose
+        // traps all throw.
+        const objects = paths(validArgs()).filter((p) => {
+          const v = p.reduce((o, k) => o[k], validArgs());
+          return p.length <= 2 && v !== null && typeof v === 'object' && !ArrayBuffer.isView(v);
         });
+        for (const p of objects) {
+          for (let k = 0; k < 1000; k++) {
+            const args = replaceAt(validArgs(), p, new Proxy(p.reduce((o, key) => o[key], validArgs()), HOSTILE));
+            callsCleanly(`${label}, ${p.join('.')} a throwing Proxy (call ${k})`, () => call(args));
+          }
+        }
         // The module still answers: the valid call (where the table gives one), and the canary.
         if (validKnown) consume(call(validArgs()));
         canary();

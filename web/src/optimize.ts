@@ -142,7 +142,7 @@ export function optimize(pslg: Pslg, options?: OptimizeOptions): Mesh2D & { phas
   assertReady();
   const [v, s, h, r] = pslgParts(pslg);
   const { refine, smooth, ...rest } = options ?? {};
-  const o = raw.optimize(v, s, h, r, rest, plain(refine), plain(smooth));
+  const o = raw.optimize(v, s, h, r, plain(rest), plain(refine), plain(smooth));
   try {
     const m = o.takeMesh();
     if (!m) throw new Error('optimize returned no mesh');
