@@ -4,7 +4,7 @@
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
 import { assertReady, wasmMemory } from './init.js';
-import { asFloat64, type Coords } from './coords.js';
+import { asFloat64, asInt32, asString, convertible, show, type Coords } from './coords.js';
 import { asIds } from './mesh-raw.js';
 import type { Triangulation } from './triangulate.js';
 
@@ -74,7 +74,8 @@ export function colormap(name: ColormapName, t: number, alpha?: number): number;
 export function colormap(name: ColormapName, t: ArrayLike<number>, alpha?: number): Uint32Array;
 export function colormap(name: ColormapName, t: number | ArrayLike<number>, alpha = 1): number | Uint32Array {
   assertReady();
-  if (typeof alpha !== 'number') throw new Error(`alpha: ${JSON.stringify(alpha)}: expected a number in [0, 1]`);
+  if (typeof alpha !== 'number') throw new Error(`alpha: ${show(alpha)}: expected a number in [0, 1]`);
+  asString(name, 'name');
   if (typeof t === 'number') return raw.colormap(name, Float64Array.of(t), alpha)[0];
   return raw.colormap(name, asFloat64(t, 't'), alpha);
 }
@@ -85,8 +86,8 @@ export function rgba(color: Color): number {
     if (!Number.isInteger(color) || color < 0 || color > 0xffffffff) throw new Error(`color: ${color} is not 0xRRGGBBAA`);
     return color >>> 0;
   }
-  const m = /^#([0-9a-f]{3}|[0-9a-f]{6}|[0-9a-f]{8})$/i.exec(color);
-  if (!m) throw new Error(`color: ${JSON.stringify(color)} is not '#rgb', '#rrggbb' or '#rrggbbaa'`);
+  const m = typeof color === 'string' ? /^#([0-9a-f]{3}|[0-9a-f]{6}|[0-9a-f]{8})$/i.exec(color) : null;
+  if (!m) throw new Error(`color: ${show(color)} is not '#rgb', '#rrggbb' or '#rrggbbaa'`);
   let hex = m[1];
   if (hex.length === 3) hex = [...hex].map((c) => c + c).join('');
   if (hex.length === 6) hex += 'ff';
@@ -96,13 +97,24 @@ export function rgba(color: Color): number {
 /** With a fraction of the alpha. */
 export function fade(color: Color, alpha: number): number {
   const c = rgba(color);
+  convertible(['color', 'alpha'], [0, alpha]);
   return ((c & 0xffffff00) | Math.round((c & 0xff) * Math.min(1, Math.max(0, alpha)))) >>> 0;
+}
+
+/** What a colour list holds, and polygon offsets. */
+export const COLOR = 'a colour 0xRRGGBBAA (an integer in [0, 2^32))';
+const OFFSET = 'an offset (a non-negative integer)';
+
+/** A triangulation's `triangles` and `halfedges`, checked. */
+function edgeArrays(t: Pick<Triangulation, 'triangles' | 'halfedges'>): [Uint32Array, Int32Array] {
+  if (t == null || typeof t !== 'object') throw new Error('t: expected { triangles, halfedges }');
+  return [asIds(t.triangles, 't.triangles'), asInt32(t.halfedges, 't.halfedges')];
 }
 
 function state(s: HighlightState | undefined): number {
   if (s === undefined) return 0;
   const v = STATES[s];
-  if (v === undefined) throw new Error(`state: ${JSON.stringify(s)} is not one of ${Object.keys(STATES).join(', ')}`);
+  if (v === undefined) throw new Error(`state: ${show(s)} is not one of ${Object.keys(STATES).join(', ')}`);
   return v;
 }
 
@@ -115,7 +127,7 @@ function state(s: HighlightState | undefined): number {
  * (the range itself is checked in Rust). */
 function pixels(value: number, argument: string): number {
   if (typeof value !== 'number' || !Number.isFinite(value) || value < 0 || value > 0xffffffff) {
-    throw new Error(`${argument}: ${typeof value === 'number' ? value : JSON.stringify(value) ?? String(value)}: expected a number of device pixels`);
+    throw new Error(`${argument}: ${show(value)}: expected a number of device pixels`);
   }
   return Math.round(value);
 }
@@ -149,7 +161,11 @@ export class Scene {
 
   /** Sets the world-to-device transform. */
   setView(view: ViewTransform): void {
-    this.#live().setView(view.scale, view.tx, view.ty, view.yUp ?? false, view.dpr);
+    if (view == null || typeof view !== 'object') throw new Error('view: expected { scale, tx, ty, yUp?, dpr }');
+    const { scale, tx, ty, dpr } = view;
+    const yUp = view.yUp ?? false;
+    convertible(['view.scale', 'view.tx', 'view.ty', 'view.yUp', 'view.dpr'], [scale, tx, ty, yUp, dpr]);
+    this.#live().setView(scale, tx, ty, yUp, dpr);
   }
 
   /** Sets the background colour. */
@@ -160,7 +176,7 @@ export class Scene {
   private id(name: string): number {
     let id = this.layers.get(name);
     if (id === undefined) {
-      id = this.#live().layer(name);
+      id = this.#live().layer(asString(name, 'name'));
       this.layers.set(name, id);
     }
     return id;
@@ -181,6 +197,7 @@ export class Scene {
 
   /** Shows or hides a layer. */
   setVisible(name: string, visible: boolean): this {
+    convertible(['name', 'visible'], ['', visible]);
     this.#live().setVisible(this.id(name), visible);
     return this;
   }
@@ -199,14 +216,14 @@ export class Scene {
 
   /** Every edge of a triangulation once. */
   edges(name: string, coords: Coords, t: Pick<Triangulation, 'triangles' | 'halfedges'>, style: Style = {}): this {
-    this.#live().triangulationEdges(this.id(name), asFloat64(coords, 'coords'), t.triangles, t.halfedges, rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
+    this.#live().triangulationEdges(this.id(name), asFloat64(coords, 'coords'), ...edgeArrays(t), rgba(style.color ?? this.pal.edge), style.width ?? 1, state(style.state));
     return this;
   }
 
   /** Filled triangles: one colour for all, or one per triangle. */
   triangles(name: string, coords: Coords, triangles: Uint32Array, colors: Color | ArrayLike<number>): this {
-    const list = typeof colors === 'number' || typeof colors === 'string' ? Uint32Array.of(rgba(colors)) : Uint32Array.from(colors as ArrayLike<number>);
-    this.#live().triangles(this.id(name), asFloat64(coords, 'coords'), triangles, list);
+    const list = typeof colors === 'number' || typeof colors === 'string' ? Uint32Array.of(rgba(colors)) : asIds(colors, 'colors', COLOR);
+    this.#live().triangles(this.id(name), asFloat64(coords, 'coords'), asIds(triangles, 'triangles'), list);
     return this;
   }
 
@@ -220,7 +237,7 @@ export class Scene {
   polygons(name: string, coords: Coords, offsets: Uint32Array, style: { fill?: Color; stroke?: Color; width?: number } = {}): this {
     const fill = style.fill === undefined ? 0 : rgba(style.fill);
     const stroke = style.stroke === undefined ? 0 : rgba(style.stroke);
-    this.#live().polygons(this.id(name), asFloat64(coords, 'coords'), offsets, fill, stroke, style.width ?? 1);
+    this.#live().polygons(this.id(name), asFloat64(coords, 'coords'), asIds(offsets, 'offsets', OFFSET), fill, stroke, style.width ?? 1);
     return this;
   }
 
