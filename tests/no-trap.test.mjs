@@ -49,9 +49,6 @@ const table = {
   Voronoi: {
     valid: () => [new cm.Delaunay(SQ()), [-1, -1, 2, 2]],
     methods: { cellPolygon: () => [0], renderCell: () => [0], contains: () => [0, 0.1, 0.1] },
-    // voronoi.ts passes the Delaunay's arrays to wasm unchecked: `new Voronoi({ ...delaunay, hull:
-    // { length: -1 } })` traps (the Delaunator drop-in's files are changed elsewhere).
-    todo: { 'new Voronoi': 'a Delaunay-shaped object with an array of a bad length reaches wasm' },
   },
   orient2d: { valid: () => [0, 0, 1, 0, 0, 1] },
   incircle: { valid: () => [0, 0, 1, 0, 0, 1, 0.2, 0.2] },

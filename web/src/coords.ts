@@ -160,3 +160,29 @@ export function defaultX(p: unknown): number {
 export function defaultY(p: unknown): number {
   return (p as ArrayLike<number>)[1];
 }
+
+const ID = 'a vertex id (a non-negative integer)';
+
+/** Non-negative integer ids as a Uint32Array (a plain array is checked entry by entry: a typed
+ * array conversion would silently turn -1 into 4294967295 and 1.5 into 1). The copy grows with
+ * the entries checked, so an array-like claiming a huge length allocates nothing. */
+export function asIds(ids: ArrayLike<number>, argument: string, expected = ID): Uint32Array {
+  if (isView(ids, Uint32Array)) return ids;
+  if (ids == null || typeof ids.length !== 'number') throw new Error(`${argument}: expected an array of ${expected === ID ? 'vertex ids' : 'numbers'}`);
+  checkLength(ids.length, argument, expected === ID ? 'vertex ids' : 'numbers');
+  const n = ids.length;
+  let out = new Uint32Array(Math.min(n, 1 << 16));
+  for (let i = 0; i < n; i++) {
+    const v = ids[i];
+    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff) {
+      throw new Error(`${argument}[${i}] is ${show(v)}: expected ${expected}`);
+    }
+    if (i === out.length) {
+      const grown = new Uint32Array(Math.min(n, 2 * out.length));
+      grown.set(out);
+      out = grown;
+    }
+    out[i] = v;
+  }
+  return out;
+}

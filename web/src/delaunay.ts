@@ -84,11 +84,11 @@ export class Delaunay<T extends Coords = Float64Array> {
   /** Recomputes everything after `points` were changed in place; returns this. */
   update(): this {
     checkLength(this.points, 'points');
-    this.init(triangulate(asFloat64(this.points, 'points')));
+    this.#init(triangulate(asFloat64(this.points, 'points')));
     return this;
   }
 
-  private init(t: Triangulation): void {
+  #init(t: Triangulation): void {
     this._coords = t.coords;
     this.hull = t.triangles.length > 0 ? delaunatorHull(t.coords, t.hull) : t.hull;
     this.triangles = delaunatorTriangles(t.triangles, this.hull);

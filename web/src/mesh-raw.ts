@@ -3,36 +3,12 @@
 
 import { raw } from './raw.js';
 import type * as wb from './wasm/crustmesh.js';
-import { asFloat64, checkLength, isView, show } from './coords.js';
+import { asFloat64, asIds, checkLength, isView, show } from './coords.js';
 import type { Mesh2D, Pslg, UnfixedReason } from './mesh.js';
 
 const REASONS: UnfixedReason[] = ['smallInputAngle', 'budget', 'noPlace'];
 
-const ID = 'a vertex id (a non-negative integer)';
-
-/** Non-negative integer ids as a Uint32Array (a plain array is checked entry by entry: a typed
- * array conversion would silently turn -1 into 4294967295 and 1.5 into 1). The copy grows with
- * the entries checked, so an array-like claiming a huge length allocates nothing. */
-export function asIds(ids: ArrayLike<number>, argument: string, expected = ID): Uint32Array {
-  if (isView(ids, Uint32Array)) return ids;
-  if (ids == null || typeof ids.length !== 'number') throw new Error(`${argument}: expected an array of ${expected === ID ? 'vertex ids' : 'numbers'}`);
-  checkLength(ids.length, argument, expected === ID ? 'vertex ids' : 'numbers');
-  const n = ids.length;
-  let out = new Uint32Array(Math.min(n, 1 << 16));
-  for (let i = 0; i < n; i++) {
-    const v = ids[i];
-    if (typeof v !== 'number' || !Number.isInteger(v) || v < 0 || v > 0xffffffff) {
-      throw new Error(`${argument}[${i}] is ${show(v)}: expected ${expected}`);
-    }
-    if (i === out.length) {
-      const grown = new Uint32Array(Math.min(n, 2 * out.length));
-      grown.set(out);
-      out = grown;
-    }
-    out[i] = v;
-  }
-  return out;
-}
+export { asIds };
 
 export function parts(pslg: Pslg): [Float64Array, Uint32Array, Float64Array, Float64Array] {
   if (pslg == null || typeof pslg !== 'object') throw new Error('pslg: expected { vertices, segments, holes?, regions? }');

@@ -19,8 +19,9 @@ export interface Triangulation {
 
 function compute(coords: Coords, argument: string): { triangles: Uint32Array; halfedges: Int32Array; hull: Uint32Array } {
   assertReady();
-  checkNumbers(coords, argument);
-  const result = raw.triangulate(coords as Float64Array);
+  // A checked Float64Array (the caller's own, or a copy): what was checked is what wasm reads, even
+  // from an array-like whose entries or length change between reads.
+  const result = raw.triangulate(asFloat64(coords, argument));
   try {
     return { triangles: result.takeTriangles(), halfedges: result.takeHalfedges(), hull: result.takeHull() };
   } finally {

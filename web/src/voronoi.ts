@@ -4,7 +4,7 @@ import { raw } from './raw.js';
 import { Path, type PathContext } from './path.js';
 import type { Delaunay } from './delaunay.js';
 import { Polygon } from './path.js';
-import type { Coords } from './coords.js';
+import { asFloat64, asIds, asInt32, type Coords } from './coords.js';
 
 /** [xmin, ymin, xmax, ymax] */
 export type Bounds = [number, number, number, number] | ArrayLike<number>;
@@ -48,18 +48,25 @@ export class Voronoi {
     this.ymin = ymin;
     this.xmax = xmax;
     this.ymax = ymax;
-    this.init();
+    this.#init();
   }
 
   /** Recomputes after the Delaunay's points changed (calls `delaunay.update()`); returns this. */
   update(): this {
     this.delaunay.update();
-    this.init();
+    this.#init();
     return this;
   }
 
-  private init(): void {
-    const { _coords: points, triangles, halfedges, hull } = this.delaunay;
+  #init(): void {
+    // Checked and copied where they are not the typed arrays a Delaunay holds: an object of another
+    // shape is refused here, before wasm reads it.
+    const d = this.delaunay;
+    if (d == null || typeof d !== 'object') throw new Error('delaunay: expected a Delaunay');
+    const points = asFloat64(d._coords, 'delaunay.points');
+    const triangles = asIds(d.triangles, 'delaunay.triangles');
+    const halfedges = asInt32(d.halfedges, 'delaunay.halfedges');
+    const hull = asIds(d.hull, 'delaunay.hull');
     const v = raw.voronoi(points, triangles, halfedges, hull, new Float64Array([this.xmin, this.ymin, this.xmax, this.ymax]));
     try {
       this.circumcenters = v.takeCircumcenters();
@@ -82,8 +89,8 @@ export class Voronoi {
     }
     // A hull cell starts where d3's does, a rule that does not depend on the triangles' order: at
     // the corner after the point where the cell's outgoing ray meets the box.
-    for (const i of hull) this.startAfterRay(offsets[i], offsets[i + 1]);
-    if (hull.length === 2 && triangles.length === 0) this.insertMidpoint(hull[0], hull[1]);
+    for (const i of hull) this.#startAfterRay(offsets[i], offsets[i + 1]);
+    if (hull.length === 2 && triangles.length === 0) this.#insertMidpoint(hull[0], hull[1]);
     if (hull.length === 1 && offsets[hull[0] + 1] - offsets[hull[0]] === 4) {
       // One distinct point: its cell is the box, from d3's corner (xmax, ymin).
       cellCoords.set([xmax, ymin, xmax, ymax, xmin, ymax, xmin, ymin], 2 * offsets[hull[0]]);
@@ -110,7 +117,7 @@ export class Voronoi {
    * their shared side (unless that side is horizontal or vertical); so do these, when the midpoint is
    * inside the box. The shared side is each ring's last (after `startAfterRay`).
    */
-  private insertMidpoint(a: number, b: number): void {
+  #insertMidpoint(a: number, b: number): void {
     const p = this.delaunay._coords;
     const [dx, dy] = [p[2 * b] - p[2 * a], p[2 * b + 1] - p[2 * a + 1]];
     const x = (p[2 * a] + p[2 * b]) / 2;
@@ -136,7 +143,7 @@ export class Voronoi {
    * a side not along the box (where d3-delaunay's ring of a hull cell starts: the first box corner
    * after its last ray, or the first ray's end). Rings with no such corner, or several, stay.
    */
-  private startAfterRay(a: number, b: number): void {
+  #startAfterRay(a: number, b: number): void {
     const c = this.cellCoords;
     const n = b - a;
     if (n < 3) return;
@@ -213,8 +220,8 @@ export class Voronoi {
         const y = (points[2 * a + 1] + points[2 * b + 1]) / 2;
         const [dx, dy] = [points[2 * b] - points[2 * a], points[2 * b + 1] - points[2 * a + 1]];
         for (const [vx, vy] of [[dy, -dx], [-dy, dx]]) {
-          const p = this.project(x, y, vx, vy);
-          if (p) this.renderSegment(x, y, p[0], p[1], context);
+          const p = this.#project(x, y, vx, vy);
+          if (p) this.#renderSegment(x, y, p[0], p[1], context);
         }
       }
       return buffer && buffer.value();
@@ -224,7 +231,7 @@ export class Voronoi {
       if (j < e) continue;
       const ti = Math.floor(e / 3) * 2;
       const tj = Math.floor(j / 3) * 2;
-      this.renderSegment(circumcenters[ti], circumcenters[ti + 1], circumcenters[tj], circumcenters[tj + 1], context);
+      this.#renderSegment(circumcenters[ti], circumcenters[ti + 1], circumcenters[tj], circumcenters[tj + 1], context);
     }
     let h1 = hull[hull.length - 1];
     for (let k = 0; k < hull.length; k++) {
@@ -233,8 +240,8 @@ export class Voronoi {
       const t = Math.floor(inedges[h1] / 3) * 2;
       const x = circumcenters[t];
       const y = circumcenters[t + 1];
-      const p = this.project(x, y, vectors[h0 * 4 + 2], vectors[h0 * 4 + 3]);
-      if (p) this.renderSegment(x, y, p[0], p[1], context);
+      const p = this.#project(x, y, vectors[h0 * 4 + 2], vectors[h0 * 4 + 3]);
+      if (p) this.#renderSegment(x, y, p[0], p[1], context);
     }
     return buffer && buffer.value();
   }
@@ -289,14 +296,14 @@ export class Voronoi {
     }
   }
 
-  private renderSegment(x0: number, y0: number, x1: number, y1: number, context: PathContext): void {
-    const c0 = this.regionCode(x0, y0);
-    const c1 = this.regionCode(x1, y1);
+  #renderSegment(x0: number, y0: number, x1: number, y1: number, context: PathContext): void {
+    const c0 = this.#regionCode(x0, y0);
+    const c1 = this.#regionCode(x1, y1);
     if (c0 === 0 && c1 === 0) {
       context.moveTo(x0, y0);
       context.lineTo(x1, y1);
     } else {
-      const s = this.clipSegment(x0, y0, x1, y1, c0, c1);
+      const s = this.#clipSegment(x0, y0, x1, y1, c0, c1);
       if (s) {
         context.moveTo(s[0], s[1]);
         context.lineTo(s[2], s[3]);
@@ -305,10 +312,12 @@ export class Voronoi {
   }
 
   /** Cohen-Sutherland clipping of a segment to the box, d3's arithmetic. */
-  private clipSegment(x0: number, y0: number, x1: number, y1: number, c0: number, c1: number): number[] | null {
+  #clipSegment(x0: number, y0: number, x1: number, y1: number, c0: number, c1: number): number[] | null {
     const flip = c0 < c1;
     if (flip) [x0, y0, x1, y1, c0, c1] = [x1, y1, x0, y0, c1, c0];
-    for (;;) {
+    // Each pass moves one end onto a side of the box: four passes suffice for numbers (NaN would
+    // never settle: it is no segment).
+    for (let pass = 0; pass < 8; pass++) {
       if (c0 === 0 && c1 === 0) return flip ? [x1, y1, x0, y0] : [x0, y0, x1, y1];
       if (c0 & c1) return null;
       let x: number;
@@ -318,13 +327,14 @@ export class Voronoi {
       else if (c & 0b0100) (x = x0 + ((x1 - x0) * (this.ymin - y0)) / (y1 - y0)), (y = this.ymin);
       else if (c & 0b0010) (y = y0 + ((y1 - y0) * (this.xmax - x0)) / (x1 - x0)), (x = this.xmax);
       else (y = y0 + ((y1 - y0) * (this.xmin - x0)) / (x1 - x0)), (x = this.xmin);
-      if (c0) (x0 = x), (y0 = y), (c0 = this.regionCode(x0, y0));
-      else (x1 = x), (y1 = y), (c1 = this.regionCode(x1, y1));
+      if (c0) (x0 = x), (y0 = y), (c0 = this.#regionCode(x0, y0));
+      else (x1 = x), (y1 = y), (c1 = this.#regionCode(x1, y1));
     }
+    return null;
   }
 
   /** Where the ray from (x0, y0) along (vx, vy) leaves the box, or null if it starts beyond it. */
-  private project(x0: number, y0: number, vx: number, vy: number): [number, number] | null {
+  #project(x0: number, y0: number, vx: number, vy: number): [number, number] | null {
     let t = Infinity;
     let c: number;
     let x: number | undefined;
@@ -346,7 +356,7 @@ export class Voronoi {
     return x === undefined || y === undefined ? null : [x, y];
   }
 
-  private regionCode(x: number, y: number): number {
+  #regionCode(x: number, y: number): number {
     return (
       (x < this.xmin ? 0b0001 : x > this.xmax ? 0b0010 : 0b0000) | (y < this.ymin ? 0b0100 : y > this.ymax ? 0b1000 : 0b0000)
     );
