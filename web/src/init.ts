@@ -1,18 +1,11 @@
 // Loading the wasm module: one `await init()` before any other call, in Node 20+ and in browsers.
 
 import initWasm from './wasm/crustmesh.js';
-import { wasmMemoryOf } from './raw.js';
+import { raw, wasmMemoryOf } from './raw.js';
+import { registerBindings, isRegistered } from './backend.js';
+import { resolveInput, type InitInput } from './load.js';
 
-/** What `init` accepts: nothing (find the .wasm next to this file), a URL or path, the bytes, a
- * `Response`, or a compiled `WebAssembly.Module`. */
-export type InitInput =
-  | string
-  | URL
-  | Request
-  | Response
-  | Promise<Response>
-  | BufferSource
-  | WebAssembly.Module;
+export type { InitInput };
 
 let loading: Promise<void> | null = null;
 let ready = false;
@@ -25,40 +18,6 @@ export function wasmMemory(): WebAssembly.Memory {
   return wasmMemoryOf();
 }
 
-// Node is detected without depending on its type definitions.
-const nodeProcess = (globalThis as { process?: { versions?: { node?: string } } }).process;
-const isNode = nodeProcess?.versions?.node != null;
-
-interface NodeFs {
-  readFile(path: URL): Promise<Uint8Array>;
-}
-interface NodeUrl {
-  pathToFileURL(path: string): URL;
-}
-
-async function readNodeFile(url: URL): Promise<Uint8Array> {
-  // Node's fetch does not take file: URLs, so read the file. The specifier is built at run time
-  // so that bundlers for the browser do not try to resolve Node's built-ins.
-  const fs = (await import(/* @vite-ignore */ 'node:' + 'fs/promises')) as NodeFs;
-  return fs.readFile(url);
-}
-
-async function resolveInput(input?: InitInput): Promise<unknown> {
-  if (input === undefined) {
-    const url = new URL('./wasm/crustmesh_bg.wasm', import.meta.url);
-    return isNode && url.protocol === 'file:' ? readNodeFile(url) : url;
-  }
-  if (isNode) {
-    if (input instanceof URL && input.protocol === 'file:') return readNodeFile(input);
-    if (typeof input === 'string' && !/^[a-z][a-z0-9+.-]*:\/\//i.test(input)) {
-      const { pathToFileURL } = (await import(/* @vite-ignore */ 'node:' + 'url')) as NodeUrl;
-      return readNodeFile(pathToFileURL(input));
-    }
-    if (typeof input === 'string' && input.startsWith('file:')) return readNodeFile(new URL(input));
-  }
-  return input;
-}
-
 /**
  * Loads and instantiates the wasm module. Call once and await it before any other function;
  * later calls return the same promise. In Node the `.wasm` file is read from disk; in browsers it
@@ -67,11 +26,12 @@ async function resolveInput(input?: InitInput): Promise<unknown> {
 export function init(input?: InitInput): Promise<void> {
   if (!loading) {
     loading = (async () => {
-      const module_or_path = await resolveInput(input);
+      const module_or_path = await resolveInput(input, () => new URL('./wasm/crustmesh_bg.wasm', import.meta.url));
       // wasm-bindgen keeps the compiled module: a restart after an internal error instantiates it
       // again, synchronously (web/src/raw.ts).
       await initWasm({ module_or_path: module_or_path as never });
       ready = true;
+      registerBindings('full', raw);
     })();
     loading.catch(() => {
       loading = null;
@@ -83,6 +43,12 @@ export function init(input?: InitInput): Promise<void> {
 /** Throws a clear error when a function is called before `init()` finished. */
 export function assertReady(): void {
   if (!ready) {
+    if (isRegistered('small')) {
+      // Only 'crustmesh/delaunay' was initialised: its module holds the Delaunay family alone.
+      throw new Error(
+        "crustmesh: call `await init()` from 'crustmesh' before using this function (the init() of 'crustmesh/delaunay' loads only the Delaunay family)",
+      );
+    }
     throw new Error('crustmesh: call `await init()` before using the library');
   }
 }

@@ -1,7 +1,6 @@
 // The 2D Delaunay triangulation in Delaunator's data model, and the Delaunator drop-in.
 
-import { raw } from './raw.js';
-import { assertReady } from './init.js';
+import { delaunayBackend } from './backend.js';
 import { asFloat64, checkNumbers, flatten, defaultX, defaultY, type Coords } from './coords.js';
 
 /** Delaunator's data model (`Triangulation`, README.md). */
@@ -18,9 +17,9 @@ export interface Triangulation {
 }
 
 function compute(coords: Coords, argument: string): { triangles: Uint32Array; halfedges: Int32Array; hull: Uint32Array } {
-  assertReady();
+  const wasm = delaunayBackend();
   checkNumbers(coords, argument);
-  const result = raw.triangulate(coords as Float64Array);
+  const result = wasm.triangulate(coords as Float64Array);
   try {
     return { triangles: result.takeTriangles(), halfedges: result.takeHalfedges(), hull: result.takeHull() };
   } finally {

@@ -1,6 +1,6 @@
 // The Voronoi diagram clipped to a box, d3-delaunay's `voronoi(bounds)`.
 
-import { raw } from './raw.js';
+import { delaunayBackend } from './backend.js';
 import { Path, type PathContext } from './path.js';
 import type { Delaunay } from './delaunay.js';
 
@@ -49,7 +49,7 @@ export class Voronoi {
 
   private init(): void {
     const { points, triangles, halfedges, hull } = this.delaunay;
-    const v = raw.voronoi(points, triangles, halfedges, hull, new Float64Array([this.xmin, this.ymin, this.xmax, this.ymax]));
+    const v = delaunayBackend().voronoi(points, triangles, halfedges, hull, new Float64Array([this.xmin, this.ymin, this.xmax, this.ymax]));
     try {
       this.circumcenters = v.takeCircumcenters();
       this.cellCoords = v.takeCellCoords();
