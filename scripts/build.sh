@@ -11,10 +11,19 @@ export PATH="$HOME/.cargo/bin:$PATH"
 cargo build --quiet --release --target wasm32-unknown-unknown -p crustmesh-wasm
 wasm-bindgen --target web --out-dir web/src/wasm --out-name crustmesh --experimental-reset-state-function \
   target/wasm32-unknown-unknown/release/crustmesh_wasm.wasm
+# The small module of 'crustmesh/delaunay' (crates/crustmesh-delaunay-wasm): the Delaunay family
+# alone, release code generation like the full module's (for size it runs two to four times slower:
+# BENCHMARKS.md, "The small entry"), without the name section (a sixth of its bytes).
+cargo build --quiet --release --target wasm32-unknown-unknown -p crustmesh-delaunay-wasm
+wasm-bindgen --target web --out-dir web/src/wasm-delaunay --out-name crustmesh_delaunay --experimental-reset-state-function \
+  --remove-name-section --remove-producers-section target/wasm32-unknown-unknown/release/crustmesh_delaunay_wasm.wasm
 npx tsc -p tsconfig.json
 mkdir -p dist/wasm
 cp web/src/wasm/crustmesh.js web/src/wasm/crustmesh.d.ts \
    web/src/wasm/crustmesh_bg.wasm web/src/wasm/crustmesh_bg.wasm.d.ts dist/wasm/
+mkdir -p dist/wasm-delaunay
+cp web/src/wasm-delaunay/crustmesh_delaunay.js web/src/wasm-delaunay/crustmesh_delaunay.d.ts \
+   web/src/wasm-delaunay/crustmesh_delaunay_bg.wasm web/src/wasm-delaunay/crustmesh_delaunay_bg.wasm.d.ts dist/wasm-delaunay/
 # The course page (not part of the npm package): imports 'crustmesh' through index.html's import map.
 npx tsc -p tsconfig.page.json
 echo "build: dist/ ready ($(du -k dist/wasm/crustmesh_bg.wasm | cut -f1) KiB of wasm)"
