@@ -4,6 +4,10 @@ import init, {
   Delaunator, Delaunay, triangulate, orient2d, polyhedron, mesh3d, minDihedrals, colormap, FEATURE_KINDS,
   type Triangulation, type Bounds, type Polyhedron, type FeatureKind,
 } from 'crustmesh';
+import initDelaunay, {
+  init as initDelaunayNamed, Delaunator as SmallDelaunator, Delaunay as SmallDelaunay, Voronoi, triangulate as smallTriangulate,
+  orient2d as smallOrient2d, incircle, type Triangulation as SmallTriangulation, type InitInput,
+} from 'crustmesh/delaunay';
 
 export async function main(): Promise<number> {
   await init();
@@ -23,4 +27,18 @@ export async function main(): Promise<number> {
   const many: Uint32Array = colormap('viridis', minDihedrals(m.vertices, m.tetrahedra), 0.8);
   return triangles.length + halfedges.length + t.hull.length + (cell?.length ?? 0) + nearest + orient2d(0, 0, 1, 0, 0, 1)
     + cube.volume + kind.length + one + many.length;
+}
+
+/** The small entry 'crustmesh/delaunay': the same names and types as the full entry's. */
+export async function small(input?: InitInput): Promise<number> {
+  await initDelaunay(input);
+  await initDelaunayNamed();
+  const d: SmallDelaunator<Float64Array> = SmallDelaunator.from([[0, 0], [1, 0], [0, 1]]);
+  const t: SmallTriangulation = smallTriangulate(d.coords);
+  const same: Triangulation = t;
+  const delaunay = SmallDelaunay.from([{ x: 0, y: 0 }, { x: 1, y: 0 }, { x: 0, y: 1 }], (p) => p.x, (p) => p.y);
+  const v: Voronoi = delaunay.voronoi([0, 0, 1, 1]);
+  const big: Delaunay = delaunay;
+  return d.trianglesLen + same.hull.length + v.circumcenters.length + big.points.length + smallOrient2d(0, 0, 1, 0, 0, 1)
+    + incircle(0, 0, 1, 0, 0, 1, 0.5, 0.5);
 }

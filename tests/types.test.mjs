@@ -24,4 +24,9 @@ test('a TypeScript consumer type-checks against the published declarations', () 
   const wrong = spawnSync(tsc, ['-p', config], { encoding: 'utf8', cwd: here });
   assert.notEqual(wrong.status, 0);
   assert.match(wrong.stdout + wrong.stderr, /not assignable to type 'string'/);
+  // The small entry declares the Delaunay family only: the meshing API is not there.
+  writeFileSync(join(here, 'wrong.ts'), "import { refine } from 'crustmesh/delaunay';\nexport { refine };\n");
+  const notThere = spawnSync(tsc, ['-p', config], { encoding: 'utf8', cwd: here });
+  assert.notEqual(notThere.status, 0);
+  assert.match(notThere.stdout + notThere.stderr, /has no exported member named 'refine'|has no exported member 'refine'/);
 });
