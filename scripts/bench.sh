@@ -9,6 +9,9 @@ bash scripts/build.sh
 echo "## npm: crustmesh vs delaunator (node bench/triangulate.mjs)"
 node bench/triangulate.mjs
 echo
+echo "## the small entry crustmesh/delaunay beside the full module, CPU time (node bench/delaunay-entry.mjs; sizes and the builds tried: bash scripts/size-delaunay.sh)"
+node bench/delaunay-entry.mjs
+echo
 echo "## curve reconstruction: crust and NN-crust beside triangulate, in wasm, then natively (node bench/reconstruct.mjs; cargo bench -p crustmesh --bench reconstruct)"
 node bench/reconstruct.mjs
 cargo bench -q -p crustmesh --bench reconstruct

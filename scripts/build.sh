@@ -12,7 +12,7 @@ cargo build --quiet --release --target wasm32-unknown-unknown -p crustmesh-wasm
 wasm-bindgen --target web --out-dir web/src/wasm --out-name crustmesh --experimental-reset-state-function \
   target/wasm32-unknown-unknown/release/crustmesh_wasm.wasm
 # The small module of 'crustmesh/delaunay' (crates/crustmesh-delaunay-wasm): the Delaunay family
-# alone, release code generation like the full module's (for size it runs two to four times slower:
+# alone, release code generation like the full module's (built for size it runs 1.7 to 4.6 times slower:
 # BENCHMARKS.md, "The small entry"), without the name section (a sixth of its bytes).
 cargo build --quiet --release --target wasm32-unknown-unknown -p crustmesh-delaunay-wasm
 wasm-bindgen --target web --out-dir web/src/wasm-delaunay --out-name crustmesh_delaunay --experimental-reset-state-function \
