@@ -200,6 +200,9 @@ test("the small entry alone: the Delaunay family works, the full entry's other f
   await initSmall();
   await small.init(); // later calls: the same load
   assert.equal(small.default, small.init);
+  const { delaunayBackend } = await import(new URL('backend.js', dist).href);
+  const rawSmall = await import(new URL('raw-delaunay.js', dist).href);
+  assert.equal(delaunayBackend(), rawSmall.raw, 'the small module serves the Delaunay family');
   state.small = bits(compute(small));
   state.smallMessages = badMessages(small);
   // The Delaunay family of 'crustmesh' is the same code: it runs on the small module too.
@@ -207,6 +210,21 @@ test("the small entry alone: the Delaunay family works, the full entry's other f
   for (const [name, call] of FULL_ONLY) {
     assert.throws(call, (e) => e instanceof Error && !(e instanceof WebAssembly.RuntimeError) && /call `await init\(\)` from 'crustmesh'/.test(e.message), name);
   }
+  // Every other export of 'crustmesh' either refuses clearly or needs no wasm (colours are JS):
+  // no TypeError from an uninitialised glue, no trap.
+  let refused = 0;
+  for (const [name, f] of Object.entries(full)) {
+    if (typeof f !== 'function' || name in small) continue;
+    try {
+      if (/^[A-Z]/.test(name)) new f(SQ, SQ);
+      else f(SQ, SQ);
+    } catch (e) {
+      assert.ok(e.constructor === Error, `${name}: a plain Error, not ${e.constructor.name}: ${e.message}`);
+      if (/call `await init\(\)` from 'crustmesh'/.test(e.message)) refused++;
+      else assert.match(e.message, /^(color|colors?): /, `${name}: ${e.message}`);
+    }
+  }
+  assert.ok(refused >= 30, `${refused} functions of the full entry refuse before its init()`);
   // A Delaunay made on the small module, kept for later (plain arrays, no wasm memory).
   state.delaunay = new small.Delaunay(INPUTS['random 2000']);
   // The triangulation is Delaunay (a property, not only equality between modules): an empty
@@ -241,6 +259,8 @@ test('with both entries initialised: both work, and the results are the same bit
   await initFull();
   const rawFull = await import(new URL('raw.js', dist).href);
   const rawSmall = await import(new URL('raw-delaunay.js', dist).href);
+  const { delaunayBackend } = await import(new URL('backend.js', dist).href);
+  assert.equal(delaunayBackend(), rawFull.raw, 'the full module serves the Delaunay family once ready');
   // The public API (served by the full module now) against what the small module gave alone.
   const now = bits(compute(full));
   for (const name of Object.keys(state.small)) assert.deepStrictEqual(now[name], state.small[name], name);
