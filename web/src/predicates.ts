@@ -1,8 +1,7 @@
 // The exact predicates, in the JS orientation convention (that of npm `robust-predicates` and of
 // every JS triangle array: counter-clockwise on a y-down screen).
 
-import { raw } from './raw.js';
-import { assertReady } from './init.js';
+import { delaunayBackend } from './backend.js';
 import { convertible } from './coords.js';
 
 const ABC = ['ax', 'ay', 'bx', 'by', 'cx', 'cy', 'dx', 'dy'];
@@ -11,9 +10,9 @@ const ABP = ['ax', 'ay', 'bx', 'by', 'px', 'py'];
 /** Exact orientation: positive when a, b, c turn like the JS triangles (counter-clockwise on a
  * y-down screen), negative the other way, zero when collinear. */
 export function orient2d(ax: number, ay: number, bx: number, by: number, cx: number, cy: number): number {
-  assertReady();
+  const wasm = delaunayBackend();
   convertible(ABC, arguments);
-  return raw.orient2d(ax, ay, bx, by, cx, cy);
+  return wasm.orient2d(ax, ay, bx, by, cx, cy);
 }
 
 /** Exact in-circle test: for a, b, c in the JS triangles' order, negative when d is strictly inside
@@ -21,26 +20,26 @@ export function orient2d(ax: number, ay: number, bx: number, by: number, cx: num
 export function incircle(
   ax: number, ay: number, bx: number, by: number, cx: number, cy: number, dx: number, dy: number,
 ): number {
-  assertReady();
+  const wasm = delaunayBackend();
   convertible(ABC, arguments);
-  return raw.incircle(ax, ay, bx, by, cx, cy, dx, dy);
+  return wasm.incircle(ax, ay, bx, by, cx, cy, dx, dy);
 }
 
 /** Exact sign of `(a - p) . (b - p)`: -1 when p lies strictly inside the circle of diameter ab (p
  * encroaches the segment ab: it sees ab at an angle above 90 degrees), 0 on that circle, 1 outside;
  * NaN when a coordinate is not finite. */
 export function dotSign(ax: number, ay: number, bx: number, by: number, px: number, py: number): number {
-  assertReady();
+  const wasm = delaunayBackend();
   convertible(ABP, arguments);
-  return raw.dotSign(ax, ay, bx, by, px, py);
+  return wasm.dotSign(ax, ay, bx, by, px, py);
 }
 
 /** The circumcircle of a triangle. */
 export function circumcircle(
   ax: number, ay: number, bx: number, by: number, cx: number, cy: number,
 ): { x: number; y: number; r: number } {
-  assertReady();
+  const wasm = delaunayBackend();
   convertible(ABC, arguments);
-  const c = raw.circumcircle(ax, ay, bx, by, cx, cy);
+  const c = wasm.circumcircle(ax, ay, bx, by, cx, cy);
   return { x: c[0], y: c[1], r: c[2] };
 }

@@ -1,7 +1,6 @@
 // The 2D Delaunay triangulation in Delaunator's data model, and the Delaunator drop-in.
 
-import { raw } from './raw.js';
-import { assertReady } from './init.js';
+import { delaunayBackend } from './backend.js';
 import { asFloat64, checkNumbers, flatten, defaultX, defaultY, type Coords } from './coords.js';
 
 /** Delaunator's data model (`Triangulation`, README.md). */
@@ -18,10 +17,10 @@ export interface Triangulation {
 }
 
 function compute(coords: Coords, argument: string): { triangles: Uint32Array; halfedges: Int32Array; hull: Uint32Array } {
-  assertReady();
+  const wasm = delaunayBackend();
   // A checked Float64Array (the caller's own, or a copy): what was checked is what wasm reads, even
   // from an array-like whose entries or length change between reads.
-  const result = raw.triangulate(asFloat64(coords, argument));
+  const result = wasm.triangulate(asFloat64(coords, argument));
   try {
     return { triangles: result.takeTriangles(), halfedges: result.takeHalfedges(), hull: result.takeHull() };
   } finally {
