@@ -70,11 +70,14 @@ export async function run(crustmesh, small = null, wasm = {}) {
       await small.default(wasm.small);
       const s = small.triangulate(coords);
       const d = new small.Delaunator(coords);
+      // Against the full entry's Delaunator: its hull starts where Delaunator's does, not where
+      // triangulate()'s does.
+      const fd = new crustmesh.Delaunator(coords);
       const v = new small.Delaunay(coords).voronoi(bounds);
       const probes = [[0, 0, 1, 1, 2, 2.0000000000000004], [0.1, 0.1, 0.26, 0.1, 0.26, 0.26, 0.1, 0.26]];
       result.small = {
         triangulate: same(s.triangles, triangles) && same(s.halfedges, halfedges) && same(s.hull, t.hull),
-        delaunator: same(d.triangles, triangles) && same(d.halfedges, halfedges) && same(d.hull, t.hull),
+        delaunator: same(d.triangles, fd.triangles) && same(d.halfedges, fd.halfedges) && same(d.hull, fd.hull),
         voronoi: same(v.cellCoords, voronoi.cellCoords) && same(v.offsets, voronoi.offsets),
         orient2d: small.orient2d(...probes[0]) === orient2d(...probes[0]),
         incircle: small.incircle(...probes[1]) === incircle(...probes[1]),
