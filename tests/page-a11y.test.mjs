@@ -238,23 +238,31 @@ test('every control of every lesson is reached by Tab, with a visible focus outl
   for (const id of ids) {
     await page.evaluate((id) => { location.hash = id; }, id);
     await page.waitForFunction((id) => document.getElementById(`lesson-${id}`) !== null, id);
-    await frame(page);
-    const wanted = await focusables(page);
-    assert.ok(wanted.length >= 3, `${id}: controls found (${wanted})`);
-    // From the skip link (the page's first Tab stop), through the lesson.
-    await page.focus('.skip-link');
-    await page.keyboard.press('Enter');
-    const reached = new Map();
-    for (let i = 0; i < 3 * wanted.length + 10 && reached.size < wanted.length; i++) {
-      await page.keyboard.press('Tab');
-      const f = await page.evaluate(() => {
-        const el = document.activeElement;
-        if (!el || !el.closest('main')) return null;
-        const s = getComputedStyle(el);
-        return { key: el.id || `${el.tagName}:${el.textContent?.trim() || el.getAttribute('aria-label') || ''}`,
-          outline: s.outlineStyle, width: parseFloat(s.outlineWidth), visible: el.matches(':focus-visible') };
-      });
-      if (f) reached.set(f.key, f);
+    // A lesson that loads a file (the scans) may still enable or redraw controls after its first
+    // frame: a walk that misses a control is made once more, after the lesson has settled.
+    let wanted;
+    let reached;
+    for (let attempt = 0; attempt < 2; attempt++) {
+      await frame(page);
+      if (attempt > 0) await page.waitForTimeout(1000);
+      wanted = await focusables(page);
+      assert.ok(wanted.length >= 3, `${id}: controls found (${wanted})`);
+      // From the skip link (the page's first Tab stop), through the lesson.
+      await page.focus('.skip-link');
+      await page.keyboard.press('Enter');
+      reached = new Map();
+      for (let i = 0; i < 3 * wanted.length + 10 && reached.size < wanted.length; i++) {
+        await page.keyboard.press('Tab');
+        const f = await page.evaluate(() => {
+          const el = document.activeElement;
+          if (!el || !el.closest('main')) return null;
+          const s = getComputedStyle(el);
+          return { key: el.id || `${el.tagName}:${el.textContent?.trim() || el.getAttribute('aria-label') || ''}`,
+            outline: s.outlineStyle, width: parseFloat(s.outlineWidth), visible: el.matches(':focus-visible') };
+        });
+        if (f) reached.set(f.key, f);
+      }
+      if (wanted.every((key) => reached.has(key))) break;
     }
     for (const key of wanted) {
       const f = reached.get(key);
