@@ -212,36 +212,16 @@ pub(crate) fn to_js<T: serde::Serialize>(value: &T) -> Result<JsValue, JsError> 
 // a plain `Error` with it, and re-instantiates the module (its memory may be inconsistent: a
 // `RefCell` left borrowed, the shadow stack pointer not restored).
 
-/// The first panic message not yet taken (one module instance is single-threaded).
-static PANIC_MESSAGE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
-
-fn record_panic(info: &std::panic::PanicHookInfo<'_>) {
-    let payload = info
-        .payload()
-        .downcast_ref::<&str>()
-        .map(|s| s.to_string())
-        .or_else(|| info.payload().downcast_ref::<String>().cloned())
-        .unwrap_or_else(|| "a panic without a message".to_string());
-    let message = match info.location() {
-        Some(l) => format!("{payload} (at {}:{})", l.file(), l.line()),
-        None => payload,
-    };
-    if let Ok(mut slot) = PANIC_MESSAGE.lock() {
-        // Keep the first: a later trap while unwinding the JS side would only hide the cause.
-        slot.get_or_insert(message);
-    }
-}
-
 /// Runs once when the module is instantiated (and again for each re-instantiation).
 #[wasm_bindgen(start)]
 pub fn start() {
-    std::panic::set_hook(Box::new(record_panic));
+    std::panic::set_hook(Box::new(|info| crustmesh::error::record_panic(info.payload(), info.location())));
 }
 
 /// Internal (the package's call guard): the first panic message since the last call, then forgotten.
 #[wasm_bindgen(js_name = __crustmesh_take_panic)]
 pub fn take_panic() -> Option<String> {
-    PANIC_MESSAGE.lock().ok().and_then(|mut slot| slot.take())
+    crustmesh::error::take_panic_message()
 }
 
 /// Internal (the package's zero-copy pixel views and memory tests): this instance's memory.

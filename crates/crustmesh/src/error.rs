@@ -109,3 +109,30 @@ impl std::error::Error for Error {}
 
 /// Shorthand for results whose error is [`Error`].
 pub type Result<T> = core::result::Result<T, Error>;
+
+/// The first panic message not yet taken (a wasm instance is single-threaded).
+static PANIC_MESSAGE: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// What the wasm modules' panic hook records, from the hook's payload and location: the first panic's
+/// message and place, kept for [`take_panic_message`]. With panic = abort a panic traps the
+/// instance, and the trap tells JS nothing; the package's call guard reads the message after it.
+pub fn record_panic(payload: &(dyn std::any::Any + Send), location: Option<&std::panic::Location<'_>>) {
+    let payload = payload
+        .downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| payload.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "a panic without a message".to_string());
+    let message = match location {
+        Some(l) => format!("{payload} (at {}:{})", l.file(), l.line()),
+        None => payload,
+    };
+    if let Ok(mut slot) = PANIC_MESSAGE.lock() {
+        // Keep the first: a later trap while unwinding the JS side would only hide the cause.
+        slot.get_or_insert(message);
+    }
+}
+
+/// The first panic message [`record_panic`] kept since the last call, then forgotten.
+pub fn take_panic_message() -> Option<String> {
+    PANIC_MESSAGE.lock().ok().and_then(|mut slot| slot.take())
+}
